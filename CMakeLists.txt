@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.20)
+project(pushbelt VERSION 0.1.0 LANGUAGES C CXX)
+
+# C++20 everywhere, release build by default: the simulator is useless at -O0.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(PUSHBELT_NATIVE "Optimise for the build machine's CPU" ON)
+if(PUSHBELT_NATIVE)
+  add_compile_options($<$<CONFIG:Release>:-march=native>)
+endif()
+# No fast-math: results must be reproducible and NaN checks must work.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
+# GCC 12 false positives inside libstdc++ and yaml-cpp headers.
+add_compile_options(-Wno-restrict -Wno-dangling-pointer)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+include(cmake/pushbelt.cmake)
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+# One library per folder; a folder's path says what it owns.
+add_subdirectory(contact)
+add_subdirectory(pulleys)
+add_subdirectory(belt)
+add_subdirectory(sim)
+add_subdirectory(render)
+
+# The single executable, built to build/pushbelt.
+add_executable(pushbelt sim/main.cpp)
+target_link_libraries(pushbelt PRIVATE pb_cli)
+set_target_properties(pushbelt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(PUSHBELT_TESTS "Build the test suite" ON)
+if(PUSHBELT_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+option(PUSHBELT_BENCH "Build the benchmarks" ON)
+if(PUSHBELT_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

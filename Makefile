@@ -1,0 +1,44 @@
+# Front door of pushbelt. `make demo` and `make test` do all set-up on a fresh Debian 12 machine:
+# missing Debian packages (scripts/deps.sh, apt-get only), configure, build, then run.
+BUILD ?= build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+DEMO_OUT ?= out/demo
+
+.PHONY: all deps configure build demo test bench validate validate-quick docs clean
+
+all: build
+
+deps:
+	@./scripts/deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	@$(MAKE) --no-print-directory deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+configure: $(BUILD)/CMakeCache.txt
+
+build: deps configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The reference variator (P811 beltbox, embedded): geometry, then what later stages add.
+demo: build
+	@./scripts/demo.sh $(BUILD) $(DEMO_OUT)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+bench: build
+	@mkdir -p $(BUILD)/bench-results
+	@for b in $(BUILD)/bench/*_bench; do \
+	  [ -x "$$b" ] || continue; \
+	  echo "== $$b"; \
+	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
+	done
+
+# Regenerates docs/scenario.md from the schema (a test checks they agree).
+docs: build
+	$(BUILD)/pushbelt scenario --doc > docs/scenario.md
+
+clean:
+	rm -rf $(BUILD)
