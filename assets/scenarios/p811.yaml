@@ -1,0 +1,63 @@
+# Reference scenario: the P811 beltbox of Bonsen (2006), ch. 6.1, at medium ratio.
+# Every key of the schema is here with its reference value; other scenario files state only what
+# differs (docs/scenario.md explains each key). SI units; angles in degrees where the key says _deg.
+
+variator:
+  center_distance: 0.155        # m, thesis 6.1
+  wedge_angle_deg: 11           # deg, thesis 6.1
+  aligned_ratio: 1.0            # belt without misalignment at medium
+  primary:
+    min_running_radius: 0.030   # m, gives rg from about 0.41
+    max_running_radius: 0.0745  # m, to about 2.45
+    cylinder_area: 0.02598      # m^2, 259.8 cm^2, thesis 6.1
+  secondary:
+    min_running_radius: 0.030   # m
+    max_running_radius: 0.0745  # m
+    cylinder_area: 0.0124       # m^2, 124.0 cm^2, thesis 6.1
+
+belt:
+  length: 0.650                 # m, pitch length, thesis 6.1
+  play: 0.0002                  # m, total play of the new belt: 361 blocks of 1.8 mm
+  block:
+    thickness: 0.0018           # m, thesis 3.1.2 (one block removed adds 1.8 mm of play)
+    width: 0.024                # m, at the pitch line
+  rings:
+    layers: 12                  # per pack
+    thickness: 0.000185         # m per layer
+    width: 0.0092               # m per pack
+    youngs_modulus: 2.0e11      # Pa, maraging steel
+
+friction:
+  block_pulley:                 # mu2; thesis fits 0.08 (pushbelt model) and 0.1 (continuous model)
+    model: continuous-stribeck
+    mu: 0.08
+    mu_static: 0.10
+    stribeck_velocity: 0.1      # m/s, macro-slip range of thesis figs 3.1-3.2
+    viscous_slope: 0.0          # s/m
+    viscous_damping: 2.0e5      # N s/m per contact, viscous laws only (estimate)
+    regularization_velocity: 0.001  # m/s
+  block_ring:                   # mu1; thesis fit 0.03
+    model: continuous-stribeck
+    mu: 0.03
+    mu_static: 0.035
+    stribeck_velocity: 0.1
+    viscous_slope: 0.0
+    viscous_damping: 1.0e5
+    regularization_velocity: 0.001
+  ring_ring:                    # estimate: lubricated steel on steel
+    model: continuous-stribeck
+    mu: 0.03
+    mu_static: 0.035
+    stribeck_velocity: 0.1
+    viscous_slope: 0.0
+    viscous_damping: 1.0e5
+    regularization_velocity: 0.001
+
+operation:
+  ratio: 1.0                    # MED
+  secondary_clamping_force: 20000   # N
+  primary_speed: 100            # rad/s
+  primary_torque: 80            # N m, about half the torque capacity at 20 kN
+
+simulation:
+  end_time: 0.1                 # s

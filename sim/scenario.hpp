@@ -1,0 +1,106 @@
+// Scenario files: the researcher's description of a variator, a belt and an operating point.
+//
+// A scenario file is YAML. It states what differs from the embedded reference scenario (the P811
+// beltbox, assets/scenarios/p811.yaml, compiled into the binary); every key is checked against the
+// schema in scenario_schema.cpp for type and range, and `pushbelt scenario` prints the resolved
+// values with where each came from. At this edge angles are in degrees and named *_deg; inside the
+// program everything is SI, angles in radians.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pulleys/variator_geometry.hpp"
+
+namespace pushbelt {
+
+// Parameters of one friction law of thesis fig 2.4 (see contact/friction.hpp for the laws).
+struct FrictionParams {
+  std::string model;                 // coulomb|static|viscous|viscoplastic|stribeck|continuous-stribeck
+  double mu = 0;                     // Coulomb (sliding) coefficient mu_c, a0 of eq 2.13 [-]
+  double mu_static = 0;              // static coefficient mu_s = a0 + a1 of eq 2.13 [-]
+  double stribeck_velocity = 0;      // v1 of eq 2.13 [m/s]
+  double viscous_slope = 0;          // c0 of eq 2.13/2.15, friction per normal force per speed [s/m]
+  double viscous_damping = 0;        // c0 of eqs 2.11/2.12, force per speed [N s/m]
+  double regularization_velocity = 0;  // arctan smoothing of eq 2.15: 2/pi atan(v / v_reg) [m/s]
+};
+
+struct PulleySetParams {
+  double min_running_radius = 0;  // [m]
+  double max_running_radius = 0;  // [m]
+  double cylinder_area = 0;       // hydraulic piston area [m^2]
+};
+
+struct Scenario {
+  struct Variator {
+    double center_distance = 0;  // a [m]
+    double wedge_angle = 0;      // beta [rad] (file: wedge_angle_deg)
+    double aligned_ratio = 1;    // ratio without belt misalignment [-]
+    PulleySetParams primary;
+    PulleySetParams secondary;
+  } variator;
+
+  struct Belt {
+    double length = 0;  // pitch length L [m]
+    double play = 0;    // total play between the blocks of the unloaded belt [m]
+    struct Block {
+      double thickness = 0;  // at the rocking edge [m]
+      double width = 0;      // at the pitch line [m]
+    } block;
+    struct Rings {
+      int layers = 0;             // layers per pack
+      double thickness = 0;       // one layer [m]
+      double width = 0;           // one pack [m]
+      double youngs_modulus = 0;  // [Pa]
+    } rings;
+  } belt;
+
+  struct Friction {
+    FrictionParams block_pulley;  // mu2 of the thesis
+    FrictionParams block_ring;    // mu1 of the thesis
+    FrictionParams ring_ring;
+  } friction;
+
+  struct Operation {
+    double ratio = 1;                     // geometric ratio rg = Rp/Rs [-]
+    double secondary_clamping_force = 0;  // Fs [N]
+    double primary_speed = 0;             // omega_p [rad/s]
+    double primary_torque = 0;            // Tp [N m], positive when the primary drives
+  } operation;
+
+  struct Simulation {
+    double end_time = 0;  // [s]
+  } simulation;
+
+  // Where the scenario came from: "<reference>" or the file path, for messages and outputs.
+  std::string source;
+
+  // The rigid-path geometry inputs of this scenario.
+  VariatorDims variator_dims() const;
+};
+
+// One `--set key.path=value` override from the command line.
+struct Override {
+  std::string key;
+  std::string value;
+};
+
+// Parses "key.path=value"; throws InputError naming the argument when there is no '='.
+Override parse_override(const std::string& arg);
+
+// Loads the reference scenario, overlays `file` (when given) and the overrides, checks every key
+// and the consistency between keys. Throws InputError (file, line, key, allowed range) on any
+// problem; the first problem found is reported.
+Scenario load_scenario(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});
+
+// The resolved scenario as YAML, every key with its value and a comment saying where it came from.
+std::string resolved_scenario_yaml(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});
+
+// Markdown documentation of every key (docs/scenario.md is this text; a test keeps them equal).
+std::string scenario_documentation();
+
+// The embedded reference scenario text (assets/scenarios/p811.yaml at build time).
+std::string_view reference_scenario_text();
+
+}  // namespace pushbelt

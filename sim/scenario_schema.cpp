@@ -1,0 +1,221 @@
+#include "sim/scenario_schema.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+namespace pushbelt {
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_kind == Bound::open && !(v > lo)) return false;
+  if (lo_kind == Bound::closed && !(v >= lo)) return false;
+  if (hi_kind == Bound::open && !(v < hi)) return false;
+  if (hi_kind == Bound::closed && !(v <= hi)) return false;
+  return true;
+}
+
+std::string Range::describe(std::string_view unit) const {
+  auto num = [](double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+  };
+  std::string out;
+  const char* lo_op = lo_kind == Bound::open ? " < " : " <= ";
+  const char* hi_op = hi_kind == Bound::open ? " < " : " <= ";
+  if (lo_kind != Bound::none && hi_kind != Bound::none) {
+    out = num(lo) + lo_op + "value" + hi_op + num(hi);
+  } else if (lo_kind != Bound::none) {
+    out = std::string("value") + (lo_kind == Bound::open ? " > " : " >= ") + num(lo);
+  } else if (hi_kind != Bound::none) {
+    out = std::string("value") + hi_op + num(hi);
+  } else {
+    out = "any finite value";
+  }
+  if (!unit.empty() && unit != "-") out += " " + std::string(unit);
+  return out;
+}
+
+Range positive() { return {0, Bound::open, std::numeric_limits<double>::infinity(), Bound::none}; }
+Range non_negative() { return {0, Bound::closed, std::numeric_limits<double>::infinity(), Bound::none}; }
+Range any_real() { return {}; }
+Range open_interval(double lo, double hi) { return {lo, Bound::open, hi, Bound::open}; }
+Range closed_interval(double lo, double hi) { return {lo, Bound::closed, hi, Bound::closed}; }
+Range at_least(double lo) { return {lo, Bound::closed, std::numeric_limits<double>::infinity(), Bound::none}; }
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+const char* const friction_models = "coulomb|static|viscous|viscoplastic|stribeck|continuous-stribeck";
+
+// Small builders so each table row reads as: path, unit, range, meaning, destination.
+struct Table {
+  std::vector<KeySpec> keys;
+  std::vector<SectionDoc> sections;
+
+  void section(std::string path, std::string doc) { sections.push_back({std::move(path), std::move(doc)}); }
+  void real(std::string path, std::string unit, Range r, std::string doc, RealField f, double to_si = 1.0) {
+    keys.push_back({std::move(path), std::move(unit), r, {}, std::move(doc), std::move(f), to_si});
+  }
+  void integer(std::string path, Range r, std::string doc, IntField f) {
+    keys.push_back({std::move(path), "-", r, {}, std::move(doc), std::move(f), 1.0});
+  }
+  void text(std::string path, std::string choices, std::string doc, TextField f) {
+    keys.push_back({std::move(path), "", {}, std::move(choices), std::move(doc), std::move(f), 1.0});
+  }
+
+  // The keys of one pulley set, under variator.primary or variator.secondary.
+  void pulley_set(const std::string& p, std::function<PulleySetParams&(Scenario&)> set) {
+    real(p + ".min_running_radius", "m", positive(), "Smallest running radius of the belt on this pulley (moveable sheave fully open).",
+         [set](Scenario& s) -> double& { return set(s).min_running_radius; });
+    real(p + ".max_running_radius", "m", positive(), "Largest running radius of the belt on this pulley (moveable sheave fully closed).",
+         [set](Scenario& s) -> double& { return set(s).max_running_radius; });
+    real(p + ".cylinder_area", "m^2", positive(), "Area of the hydraulic piston that clamps the moveable sheave.",
+         [set](Scenario& s) -> double& { return set(s).cylinder_area; });
+  }
+
+  // The keys of one friction law, under friction.<pair>.
+  void friction(const std::string& p, std::function<FrictionParams&(Scenario&)> law) {
+    text(p + ".model", friction_models, "Friction law of thesis fig 2.4 for this contact pair.",
+         [law](Scenario& s) -> std::string& { return law(s).model; });
+    real(p + ".mu", "-", positive(), "Coulomb (sliding) friction coefficient mu_c, a0 of eq 2.13.",
+         [law](Scenario& s) -> double& { return law(s).mu; });
+    real(p + ".mu_static", "-", positive(), "Static friction coefficient mu_s (eq 2.9), a0 + a1 of eq 2.13; not below mu.",
+         [law](Scenario& s) -> double& { return law(s).mu_static; });
+    real(p + ".stribeck_velocity", "m/s", positive(), "Stribeck velocity v1 of eq 2.13: speed over which friction falls from mu_static to mu.",
+         [law](Scenario& s) -> double& { return law(s).stribeck_velocity; });
+    real(p + ".viscous_slope", "s/m", non_negative(), "Viscous term c0 of eqs 2.13 and 2.15: friction coefficient added per unit sliding speed.",
+         [law](Scenario& s) -> double& { return law(s).viscous_slope; });
+    real(p + ".viscous_damping", "N s/m", positive(), "Viscous damping c0 of eqs 2.11 and 2.12: friction force per unit sliding speed.",
+         [law](Scenario& s) -> double& { return law(s).viscous_damping; });
+    real(p + ".regularization_velocity", "m/s", positive(), "Smoothing of the sign function in eq 2.15: 2/pi atan(v / v_reg).",
+         [law](Scenario& s) -> double& { return law(s).regularization_velocity; });
+  }
+};
+
+Table build_table() {
+  Table t;
+
+  t.section("variator", "The pulley sets: centre distance, sheave angle and running-radius limits (thesis ch. 2.1.1, P811 beltbox of ch. 6.1).");
+  t.real("variator.center_distance", "m", positive(), "Distance a between the primary and secondary shaft axes.",
+         [](Scenario& s) -> double& { return s.variator.center_distance; });
+  t.real("variator.wedge_angle_deg", "deg", open_interval(0, 45), "Sheave half-angle beta: angle between a sheave face and the plane normal to the shaft.",
+         [](Scenario& s) -> double& { return s.variator.wedge_angle; }, deg);
+  t.real("variator.aligned_ratio", "-", positive(), "Geometric ratio at which the belt runs without misalignment (sets the fixed-sheave positions).",
+         [](Scenario& s) -> double& { return s.variator.aligned_ratio; });
+  t.section("variator.primary", "Primary (input) pulley set.");
+  t.pulley_set("variator.primary", [](Scenario& s) -> PulleySetParams& { return s.variator.primary; });
+  t.section("variator.secondary", "Secondary (output) pulley set.");
+  t.pulley_set("variator.secondary", [](Scenario& s) -> PulleySetParams& { return s.variator.secondary; });
+
+  t.section("belt", "The pushbelt: pitch length, play, blocks and ring packs.");
+  t.real("belt.length", "m", positive(), "Pitch length L of the belt (eq 2.1): length of the rocking-edge line of the block stack.",
+         [](Scenario& s) -> double& { return s.belt.length; });
+  t.real("belt.play", "m", non_negative(), "Total play between the blocks of the unloaded belt (delta_o of eq 3.4); the belt gets as many blocks as leave at least this play.",
+         [](Scenario& s) -> double& { return s.belt.play; });
+  t.section("belt.block", "Geometry of one block (element).");
+  t.real("belt.block.thickness", "m", positive(), "Block thickness at the rocking edge, in the running direction.",
+         [](Scenario& s) -> double& { return s.belt.block.thickness; });
+  t.real("belt.block.width", "m", positive(), "Block width at the pitch line (rocking edge), across the belt.",
+         [](Scenario& s) -> double& { return s.belt.block.width; });
+  t.section("belt.rings", "The two ring packs (bands), each of nested layers.");
+  t.integer("belt.rings.layers", closed_interval(1, 20), "Number of ring layers in each of the two packs.",
+            [](Scenario& s) -> int& { return s.belt.rings.layers; });
+  t.real("belt.rings.thickness", "m", positive(), "Thickness of one ring layer.",
+         [](Scenario& s) -> double& { return s.belt.rings.thickness; });
+  t.real("belt.rings.width", "m", positive(), "Width of one ring pack.",
+         [](Scenario& s) -> double& { return s.belt.rings.width; });
+  t.real("belt.rings.youngs_modulus", "Pa", positive(), "Young's modulus E of the ring steel.",
+         [](Scenario& s) -> double& { return s.belt.rings.youngs_modulus; });
+
+  t.section("friction", "Friction laws per contact pair (thesis section 2.1.2, fig 2.4).");
+  t.section("friction.block_pulley", "Blocks against the sheaves: mu2 of the pushbelt model (thesis fit 0.08), mu of the continuous model (fit 0.1).");
+  t.friction("friction.block_pulley", [](Scenario& s) -> FrictionParams& { return s.friction.block_pulley; });
+  t.section("friction.block_ring", "Innermost ring layer against the block saddles: mu1 of the pushbelt model (thesis fit 0.03).");
+  t.friction("friction.block_ring", [](Scenario& s) -> FrictionParams& { return s.friction.block_ring; });
+  t.section("friction.ring_ring", "Ring layer against ring layer (lubricated steel, an estimate).");
+  t.friction("friction.ring_ring", [](Scenario& s) -> FrictionParams& { return s.friction.ring_ring; });
+
+  t.section("operation", "The operating point.");
+  t.real("operation.ratio", "-", positive(), "Geometric ratio rg = Rp/Rs (eq 2.5); must lie within the reachable range of the variator.",
+         [](Scenario& s) -> double& { return s.operation.ratio; });
+  t.real("operation.secondary_clamping_force", "N", positive(), "Secondary clamping force Fs.",
+         [](Scenario& s) -> double& { return s.operation.secondary_clamping_force; });
+  t.real("operation.primary_speed", "rad/s", non_negative(), "Primary shaft speed omega_p.",
+         [](Scenario& s) -> double& { return s.operation.primary_speed; });
+  t.real("operation.primary_torque", "N m", any_real(), "Primary torque Tp; positive when the primary drives.",
+         [](Scenario& s) -> double& { return s.operation.primary_torque; });
+
+  t.section("simulation", "Time integration of the element-level simulator.");
+  t.real("simulation.end_time", "s", positive(), "Simulated time of a run.",
+         [](Scenario& s) -> double& { return s.simulation.end_time; });
+  return t;
+}
+
+const Table& table() {
+  static const Table t = build_table();
+  return t;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string_view leaf_of(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+}  // namespace
+
+std::span<const KeySpec> scenario_schema() { return table().keys; }
+std::span<const SectionDoc> scenario_sections() { return table().sections; }
+
+const KeySpec* find_key(std::string_view path) {
+  for (const KeySpec& k : table().keys) {
+    if (k.path == path) return &k;
+  }
+  return nullptr;
+}
+
+bool is_section(std::string_view path) {
+  for (const KeySpec& k : table().keys) {
+    if (k.path.size() > path.size() && k.path.compare(0, path.size(), path) == 0 && k.path[path.size()] == '.') {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The nearest path by edit distance, also accepting a right leaf under the wrong section
+// ("operation.wedge_angle_deg" -> "variator.wedge_angle_deg").
+std::string suggest_key(std::string_view unknown) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const KeySpec& k : table().keys) {
+    std::size_t d = edit_distance(unknown, k.path);
+    if (leaf_of(k.path) == leaf_of(unknown)) d = std::min<std::size_t>(d, 2);
+    if (d < best_d) {
+      best_d = d;
+      best = k.path;
+    }
+  }
+  const std::size_t limit = std::max<std::size_t>(3, unknown.size() / 3);
+  return best_d <= limit ? best : std::string();
+}
+
+}  // namespace pushbelt
