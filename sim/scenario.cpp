@@ -268,6 +268,18 @@ void check_consistency(const Scenario& s, const Entries& entries) {
 
 }  // namespace
 
+FrictionLaw friction_law(const FrictionParams& p) {
+  FrictionLaw law;
+  law.model = friction_model_from_name(p.model).value();
+  law.mu = p.mu;
+  law.mu_static = p.mu_static;
+  law.stribeck_velocity = p.stribeck_velocity;
+  law.viscous_slope = p.viscous_slope;
+  law.viscous_damping = p.viscous_damping;
+  law.regularization_velocity = p.regularization_velocity;
+  return law;
+}
+
 VariatorDims Scenario::variator_dims() const {
   VariatorDims d;
   d.center_distance = variator.center_distance;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/friction.hpp"
 #include "pulleys/variator_geometry.hpp"
 
 namespace pushbelt {
@@ -25,6 +26,9 @@ struct FrictionParams {
   double viscous_damping = 0;        // c0 of eqs 2.11/2.12, force per speed [N s/m]
   double regularization_velocity = 0;  // arctan smoothing of eq 2.15: 2/pi atan(v / v_reg) [m/s]
 };
+
+// The law these parameters describe (the model name was checked when the scenario loaded).
+FrictionLaw friction_law(const FrictionParams& p);
 
 struct PulleySetParams {
   double min_running_radius = 0;  // [m]

@@ -1,5 +1,7 @@
 #include "sim/scenario_schema.hpp"
 
+#include "contact/friction.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -49,7 +51,12 @@ Range at_least(double lo) { return {lo, Bound::closed, std::numeric_limits<doubl
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
-const char* const friction_models = "coulomb|static|viscous|viscoplastic|stribeck|continuous-stribeck";
+// "coulomb|static|...": the law names of contact/friction.hpp, so the schema cannot miss one.
+std::string friction_model_choices() {
+  std::string out;
+  for (FrictionModel m : all_friction_models()) out += (out.empty() ? "" : "|") + std::string(friction_model_name(m));
+  return out;
+}
 
 // Small builders so each table row reads as: path, unit, range, meaning, destination.
 struct Table {
@@ -79,7 +86,7 @@ struct Table {
 
   // The keys of one friction law, under friction.<pair>.
   void friction(const std::string& p, std::function<FrictionParams&(Scenario&)> law) {
-    text(p + ".model", friction_models, "Friction law of thesis fig 2.4 for this contact pair.",
+    text(p + ".model", friction_model_choices(), "Friction law of thesis fig 2.4 for this contact pair.",
          [law](Scenario& s) -> std::string& { return law(s).model; });
     real(p + ".mu", "-", positive(), "Coulomb (sliding) friction coefficient mu_c, a0 of eq 2.13.",
          [law](Scenario& s) -> double& { return law(s).mu; });
