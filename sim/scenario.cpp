@@ -252,6 +252,24 @@ void check_consistency(const Scenario& s, const Entries& entries) {
          number(ratios.min) + " <= value <= " + number(ratios.max));
   }
   if (s.belt.play >= s.belt.length) fail("belt.play", "play must be less than the belt length", "0 <= value < belt.length");
+  if (const std::string problem = block_geometry_problem(s.belt.block); !problem.empty()) {
+    // The message starts with the parameter's key name.
+    const std::string leaf = problem.substr(0, problem.find(' '));
+    fail("belt.block." + leaf, problem.substr(leaf.size() + 1), "see docs/scenario.md, belt.block");
+  }
+  if (s.belt.block_mesh != "parametric") {
+    fail("belt.block.mesh", "block meshes from files are not supported by this build yet", "parametric");
+  }
+  const double pack = s.belt.rings.layers * s.belt.rings.thickness;
+  if (pack >= s.belt.block.slot_height) {
+    fail("belt.rings.layers", "the ring pack (" + number(pack * 1e3) + " mm) does not fit the slot height (" +
+                                  number(s.belt.block.slot_height * 1e3) + " mm)",
+         "layers * thickness < belt.block.slot_height");
+  }
+  if (s.belt.rings.width > s.belt.block.saddle_width()) {
+    fail("belt.rings.width", "a ring pack is wider than the saddle (" + number(s.belt.block.saddle_width() * 1e3) + " mm)",
+         "value <= " + number(s.belt.block.saddle_width()) + " m");
+  }
   if (s.belt.block.thickness >= s.belt.length / 10) {
     fail("belt.block.thickness", "a belt needs at least ten blocks", "0 < value < " + number(s.belt.length / 10) + " m");
   }

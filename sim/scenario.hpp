@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "belt/block_geometry.hpp"
 #include "contact/friction.hpp"
 #include "pulleys/variator_geometry.hpp"
 
@@ -48,10 +49,8 @@ struct Scenario {
   struct Belt {
     double length = 0;  // pitch length L [m]
     double play = 0;    // total play between the blocks of the unloaded belt [m]
-    struct Block {
-      double thickness = 0;  // at the rocking edge [m]
-      double width = 0;      // at the pitch line [m]
-    } block;
+    BlockGeometry block;      // the belt.block.* keys (belt/block_geometry.hpp)
+    std::string block_mesh;   // "parametric" or a mesh file for the block's mass properties
     struct Rings {
       int layers = 0;             // layers per pack
       double thickness = 0;       // one layer [m]

@@ -123,11 +123,32 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.belt.length; });
   t.real("belt.play", "m", non_negative(), "Total play between the blocks of the unloaded belt (delta_o of eq 3.4); the belt gets as many blocks as leave at least this play.",
          [](Scenario& s) -> double& { return s.belt.play; });
-  t.section("belt.block", "Geometry of one block (element).");
-  t.real("belt.block.thickness", "m", positive(), "Block thickness at the rocking edge, in the running direction.",
-         [](Scenario& s) -> double& { return s.belt.block.thickness; });
-  t.real("belt.block.width", "m", positive(), "Block width at the pitch line (rocking edge), across the belt.",
-         [](Scenario& s) -> double& { return s.belt.block.width; });
+  t.section("belt.block", "Geometry of one block (element); see belt/block_geometry.hpp for the block frame and a sketch.");
+  auto block = [&](const char* leaf, std::string doc, double BlockGeometry::*member) {
+    t.real(std::string("belt.block.") + leaf, "m", positive(), std::move(doc),
+           [member](Scenario& s) -> double& { return s.belt.block.*member; });
+  };
+  block("thickness", "Block thickness above the rocking edge, in the running direction.", &BlockGeometry::thickness);
+  block("bottom_thickness", "Thickness at the bottom of the block: the front face tapers below the rocking edge so neighbours can pivot on the arcs.",
+        &BlockGeometry::bottom_thickness);
+  block("width", "Block width at the pitch line (rocking edge), across the belt.", &BlockGeometry::width);
+  t.real("belt.block.flank_angle_deg", "deg", open_interval(0, 45), "Half-angle of the block flanks (normally the sheave wedge angle).",
+         [](Scenario& s) -> double& { return s.belt.block.flank_angle; }, deg);
+  block("flank_height", "Radial height of the flanks, from the bottom of the block to the saddles.", &BlockGeometry::flank_height);
+  block("saddle_height", "Height of the saddles (where the inner ring layers rest) above the rocking edge.", &BlockGeometry::saddle_height);
+  block("neck_width", "Width of the pillar between the two ring slots.", &BlockGeometry::neck_width);
+  block("slot_height", "Radial height of the ring slots, saddle to head underside.", &BlockGeometry::slot_height);
+  block("head_width", "Width of the head (its ears keep the rings in the slots).", &BlockGeometry::head_width);
+  block("head_height", "Radial height of the head.", &BlockGeometry::head_height);
+  block("nose_diameter", "Diameter of the nose on the front of the head (the hole in the back takes the neighbour's nose).",
+        &BlockGeometry::nose_diameter);
+  block("nose_length", "How far the nose protrudes from the front face.", &BlockGeometry::nose_length);
+  t.real("belt.block.nose_clearance", "m", non_negative(), "Radial clearance of the nose in the neighbour's hole (lateral play).",
+         [](Scenario& s) -> double& { return s.belt.block.nose_clearance; });
+  t.real("belt.block.density", "kg/m^3", positive(), "Density of the block steel.",
+         [](Scenario& s) -> double& { return s.belt.block.density; });
+  t.text("belt.block.mesh", "", "'parametric' (mass properties from the keys above) or a closed triangle mesh file (OBJ, STL, glTF) in the block frame.",
+         [](Scenario& s) -> std::string& { return s.belt.block_mesh; });
   t.section("belt.rings", "The two ring packs (bands), each of nested layers.");
   t.integer("belt.rings.layers", closed_interval(1, 20), "Number of ring layers in each of the two packs.",
             [](Scenario& s) -> int& { return s.belt.rings.layers; });

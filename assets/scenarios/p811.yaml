@@ -18,9 +18,22 @@ variator:
 belt:
   length: 0.650                 # m, pitch length, thesis 6.1
   play: 0.0002                  # m, total play of the new belt: 361 blocks of 1.8 mm
-  block:
+  block:                        # estimates for a 24 mm block of this belt class, except where noted
     thickness: 0.0018           # m, thesis 3.1.2 (one block removed adds 1.8 mm of play)
+    bottom_thickness: 0.0012    # m, taper lets neighbours pivot down to about 14 mm radius
     width: 0.024                # m, at the pitch line
+    flank_angle_deg: 11         # deg, as the sheaves
+    flank_height: 0.0060        # m
+    saddle_height: 0.0012       # m, rings run this much outside the rocking edge (thesis 2.2.3)
+    neck_width: 0.0040          # m
+    slot_height: 0.0026         # m, room for 12 layers of 0.185 mm
+    head_width: 0.022           # m
+    head_height: 0.0030         # m
+    nose_diameter: 0.0025       # m
+    nose_length: 0.0010         # m
+    nose_clearance: 0.00005     # m
+    density: 7850               # kg/m^3, steel
+    mesh: parametric            # or a mesh file in the block frame
   rings:
     layers: 12                  # per pack
     thickness: 0.000185         # m per layer

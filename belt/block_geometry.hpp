@@ -1,0 +1,92 @@
+// Parametric geometry of one pushbelt block (element) and what follows from it: mass properties,
+// a closed triangle mesh, and the contact features the element-level simulator uses.
+//
+// Block frame (metres): x along the running direction (the front face leads), y radially outward,
+// z = x cross y across the belt. The origin is on the rocking edge, in the block's mid-plane
+// (z = 0): the rocking edge is the line y = 0 on the front face x = 0, the block's pitch line.
+//
+//   y
+//   ^   +-----------------------+          head (ears over both ring packs)
+//   |   +-------+       +-------+  <- head underside = saddle + slot height
+//   |   ring    | neck  |   ring           ring slots: one pack each side of the neck
+//   |   +-------+       +-------+  <- saddles at y = saddle_height
+//   0  --\----- rocking edge ----/--       flanks at the sheave angle, pitch width at y = 0
+//   |     \                     /
+//   |      +-------------------+  <- bottom at y = saddle_height - flank_height
+//
+// Seen from the side, the front face is flat above the rocking edge and tapers below it (the block
+// is bottom_thickness thick at its bottom), so neighbours can pivot about the rocking edge on the
+// pulley arcs; the back face is flat.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+#include "contact/mesh.hpp"
+
+namespace pushbelt {
+
+struct BlockGeometry {
+  double thickness = 0;         // t, above the rocking edge [m]
+  double bottom_thickness = 0;  // at the bottom, front face tapered below the rocking edge [m]
+  double width = 0;             // at the pitch line (rocking edge) [m]
+  double flank_angle = 0;       // half-angle of the flanks, matching the sheave wedge angle [rad]
+  double flank_height = 0;      // radial height from the bottom to the saddles [m]
+  double saddle_height = 0;     // saddles above the rocking edge [m]
+  double neck_width = 0;        // pillar between the two ring slots [m]
+  double slot_height = 0;       // ring slot, saddle to head underside [m]
+  double head_width = 0;        // [m]
+  double head_height = 0;       // [m]
+  double nose_diameter = 0;     // nose on the front face of the head, hole in the back face [m]
+  double nose_length = 0;       // how far the nose protrudes [m]
+  double nose_clearance = 0;    // radial clearance of the nose in the neighbour's hole [m]
+  double density = 0;           // [kg/m^3]
+
+  // Derived heights in the block frame.
+  double bottom_y() const { return saddle_height - flank_height; }
+  double head_bottom_y() const { return saddle_height + slot_height; }
+  double top_y() const { return saddle_height + slot_height + head_height; }
+  double nose_y() const { return head_bottom_y() + 0.5 * head_height; }
+  // Half-width of the flanks at height y (they widen outward at the flank angle).
+  double flank_half_width(double y) const;
+  // Front face position at height y: 0 above the rocking edge, tapering below it.
+  double front_x(double y) const;
+  // Width of each saddle (from the neck to the flank) at the saddle height.
+  double saddle_width() const { return flank_half_width(saddle_height) - 0.5 * neck_width; }
+};
+
+// Checks the geometry can be built (positive sizes, the taper and slots fit, flank angle in
+// (0, 45) deg). Returns an empty string when it can, else what is wrong, naming the parameter as
+// the scenario key's last part ("bottom_thickness must be ...").
+std::string block_geometry_problem(const BlockGeometry& g);
+
+// Mass, centre of mass and inertia tensor (about the centre of mass, block axes) by exact
+// integration of the block's rectangular slabs over the height.
+MassProperties block_mass_properties(const BlockGeometry& g);
+
+// Closed, outward-oriented triangle mesh of the block in the block frame (body, neck, head; the
+// nose and hole are left out, their volumes nearly cancel). Its mesh_mass_properties equal
+// block_mass_properties.
+TriangleMesh block_mesh(const BlockGeometry& g);
+
+// Where the block can touch the sheaves: sample points on each flank (block frame) with the
+// flank's outward normal. n_radial levels from near the bottom to near the saddle, n_across
+// points over the thickness at each level.
+struct FlankPoints {
+  std::vector<Eigen::Vector3d> points;  // first half on the +z flank, second half on the -z flank
+  Eigen::Vector3d normal_plus_z;        // outward normal of the +z flank: (0, -sin b, cos b)
+  Eigen::Vector3d normal_minus_z;       // (0, -sin b, -cos b)
+};
+FlankPoints flank_sample_points(const BlockGeometry& g, int n_radial, int n_across);
+
+// Points on the front face that can touch the next block's back face (x = -thickness in that
+// block's frame): the two ends of the rocking edge and two points at the top of the head; on the
+// arcs the blocks pivot on the first, in the strands they touch on all four.
+std::array<Eigen::Vector3d, 4> front_face_points(const BlockGeometry& g);
+
+// Number of blocks of a belt: as many as leave at least `play` of the pitch length free.
+int block_count(double pitch_length, double play, double thickness);
+
+}  // namespace pushbelt

@@ -1,0 +1,119 @@
+// Block geometry: the analytic mass properties against the mesh (divergence theorem) and against
+// hand formulas, the contact features lying on the surfaces they claim, and the block count.
+#include "belt/block_geometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/scenario.hpp"
+
+namespace pushbelt {
+namespace {
+
+BlockGeometry reference_block() { return load_scenario(std::nullopt).belt.block; }
+
+TEST(BlockGeometry, ReferenceBlockIsBuildableAndWeighsAboutTwoGrams) {
+  const BlockGeometry g = reference_block();
+  EXPECT_EQ(block_geometry_problem(g), "");
+  const MassProperties m = block_mass_properties(g);
+  EXPECT_GT(m.mass, 1.5e-3);
+  EXPECT_LT(m.mass, 3.5e-3);
+}
+
+TEST(BlockGeometry, MeshIsClosedAndHasTheAnalyticMassProperties) {
+  const BlockGeometry g = reference_block();
+  const TriangleMesh mesh = block_mesh(g);
+  ASSERT_TRUE(is_closed(mesh));  // four closed shells that touch, sharing no vertices
+  const MassProperties a = block_mass_properties(g);
+  const MassProperties b = mesh_mass_properties(mesh, g.density);
+  EXPECT_NEAR(b.volume / a.volume, 1.0, 1e-12);
+  EXPECT_LT((b.center_of_mass - a.center_of_mass).norm(), 1e-12);
+  EXPECT_LT((b.inertia - a.inertia).norm() / a.inertia.norm(), 1e-10) << a.inertia << "\n" << b.inertia;
+}
+
+TEST(BlockGeometry, VolumeMatchesHandFormula) {
+  const BlockGeometry g = reference_block();
+  const double tb = std::tan(g.flank_angle);
+  const double D = -g.bottom_y();
+  // Lower body: thickness and width both linear in y; integral of (a + b s)(c + d s) over s in [0, 1].
+  const double t0 = g.bottom_thickness, t1 = g.thickness;
+  const double w0 = g.width - 2 * D * tb, w1 = g.width;
+  const double lower = D * (t0 * w0 + (t0 * (w1 - w0) + w0 * (t1 - t0)) / 2 + (t1 - t0) * (w1 - w0) / 3);
+  const double upper = g.thickness * g.saddle_height * (g.width + g.saddle_height * tb);
+  const double neck = g.thickness * g.neck_width * g.slot_height;
+  const double head = g.thickness * g.head_width * g.head_height;
+  EXPECT_NEAR(block_mass_properties(g).volume, lower + upper + neck + head, 1e-18);
+}
+
+TEST(BlockGeometry, MassPropertiesAreSymmetricAcrossTheBelt) {
+  const MassProperties m = block_mass_properties(reference_block());
+  EXPECT_NEAR(m.center_of_mass.z(), 0.0, 1e-18);
+  EXPECT_NEAR(m.inertia(0, 2), 0.0, 1e-18);
+  EXPECT_NEAR(m.inertia(1, 2), 0.0, 1e-18);
+  // Behind the front face, inside the thickness.
+  EXPECT_LT(m.center_of_mass.x(), 0.0);
+  EXPECT_GT(m.center_of_mass.x(), -reference_block().thickness);
+  // Largest moment about the running direction (the block is widest across the belt).
+  EXPECT_GT(m.inertia(0, 0), m.inertia(1, 1));
+  EXPECT_GT(m.inertia(2, 2), 0.0);
+}
+
+TEST(BlockGeometry, UntaperedBlockHasItsCentreHalfwayThroughTheThickness) {
+  BlockGeometry g = reference_block();
+  g.bottom_thickness = g.thickness;
+  EXPECT_NEAR(block_mass_properties(g).center_of_mass.x(), -0.5 * g.thickness, 1e-15);
+  EXPECT_NEAR(block_mass_properties(g).inertia(0, 1), 0.0, 1e-18);
+}
+
+TEST(BlockGeometry, FlankPointsLieOnTheFlanksWithOutwardNormals) {
+  const BlockGeometry g = reference_block();
+  const FlankPoints f = flank_sample_points(g, 3, 2);
+  ASSERT_EQ(f.points.size(), 12u);
+  const double tb = std::tan(g.flank_angle);
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    const Eigen::Vector3d& p = f.points[i];
+    const double side = i < 6 ? 1.0 : -1.0;
+    EXPECT_NEAR(side * p.z(), 0.5 * g.width + p.y() * tb, 1e-15);
+    EXPECT_GT(p.y(), g.bottom_y());
+    EXPECT_LT(p.y(), g.saddle_height);
+    EXPECT_GT(p.x(), -g.thickness);
+    EXPECT_LT(p.x(), g.front_x(p.y()));
+  }
+  // The +z flank's normal is perpendicular to the flank line z = w/2 + y tan(beta) and points out.
+  EXPECT_NEAR(f.normal_plus_z.dot(Eigen::Vector3d(0, 1, tb)), 0.0, 1e-15);
+  EXPECT_GT(f.normal_plus_z.z(), 0.0);
+  EXPECT_LT(f.normal_plus_z.y(), 0.0);  // the sheave pushes the block radially inward
+  EXPECT_NEAR(f.normal_plus_z.norm(), 1.0, 1e-15);
+}
+
+TEST(BlockGeometry, TaperLetsNeighboursPivotOnTheSmallestRadius) {
+  const BlockGeometry g = reference_block();
+  // Two blocks pivoting on the rocking edge at radius R open an angle t / R; the taper must keep
+  // their lower parts apart at the smallest running radius of the reference variator.
+  const double R = load_scenario(std::nullopt).variator.primary.min_running_radius;
+  const double taper_angle = (g.thickness - g.bottom_thickness) / (-g.bottom_y());
+  EXPECT_GT(taper_angle, g.thickness / R);
+}
+
+TEST(BlockGeometry, BlockCountLeavesThePlay) {
+  EXPECT_EQ(block_count(0.650, 0.0002, 0.0018), 361);
+  EXPECT_EQ(block_count(0.650, 0.0020, 0.0018), 360);
+  EXPECT_EQ(block_count(0.650, 0.0, 0.0018), 361);
+  const int n = block_count(0.650, 0.0005, 0.0018);
+  EXPECT_GE(0.650 - n * 0.0018, 0.0005);
+  EXPECT_LT(0.650 - n * 0.0018, 0.0005 + 0.0018);
+}
+
+TEST(BlockGeometry, ImpossibleGeometryIsNamed) {
+  BlockGeometry g = reference_block();
+  g.bottom_thickness = 2 * g.thickness;
+  EXPECT_EQ(block_geometry_problem(g).rfind("bottom_thickness", 0), 0u);
+  g = reference_block();
+  g.flank_height = g.saddle_height / 2;
+  EXPECT_EQ(block_geometry_problem(g).rfind("flank_height", 0), 0u);
+}
+
+}  // namespace
+}  // namespace pushbelt
