@@ -189,6 +189,18 @@ void assign(const KeySpec& key, const Entry& e, Scenario& s) {
             throw InputError(e.file, e.line, key.path, "'" + e.text + "' is not a known choice", choices_text(key.choices));
           }
           field(s) = e.text;
+        } else if constexpr (std::is_same_v<F, AutoRealField>) {
+          double v = 0;
+          if (e.text == "auto") {
+            field(s) = std::nullopt;
+          } else if (!parse_real(e.text, v)) {
+            throw InputError(e.file, e.line, key.path, "expected 'auto' or a number, got '" + e.text + "'",
+                             "auto or " + key.range.describe(key.unit));
+          } else if (!key.range.contains(v)) {
+            throw InputError(e.file, e.line, key.path, e.text + " is out of range", "auto or " + key.range.describe(key.unit));
+          } else {
+            field(s) = v * key.to_si;
+          }
         } else {
           if (e.text == "true") {
             field(s) = true;
@@ -282,6 +294,24 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   check_friction("friction.block_pulley", s.friction.block_pulley);
   check_friction("friction.block_ring", s.friction.block_ring);
   check_friction("friction.ring_ring", s.friction.ring_ring);
+  check_friction("friction.block_block", s.friction.block_block);
+  auto check_pulley = [&](const std::string& p, const PulleySetParams& set) {
+    const double flank_top = set.max_running_radius + s.belt.block.saddle_height;
+    if (set.sheave_outer_radius <= flank_top) {
+      fail(p + ".sheave_outer_radius", "the block flanks run off the sheaves at the largest running radius",
+           "value > " + number(flank_top) + " m");
+    }
+    const double bottom = set.min_running_radius + s.belt.block.bottom_y();
+    if (set.shaft_radius >= bottom) {
+      fail(p + ".shaft_radius", "the block bottoms hit the shaft at the smallest running radius", "value < " + number(bottom) + " m");
+    }
+  };
+  check_pulley("variator.primary", v.primary);
+  check_pulley("variator.secondary", v.secondary);
+  if (s.operation.primary_drive == "torque" && s.operation.secondary_load == "torque") {
+    fail("operation.secondary_load", "with a torque-driven primary the secondary must be speed-controlled (else nothing sets the speed)",
+         "speed");
+  }
 }
 
 }  // namespace
@@ -395,6 +425,8 @@ std::string scenario_documentation() {
       allowed = key.choices.empty() ? "any text" : choices_text(key.choices);
     } else if (std::holds_alternative<BoolField>(key.field)) {
       allowed = "true, false";
+    } else if (std::holds_alternative<AutoRealField>(key.field)) {
+      allowed = "auto or " + key.range.describe("");
     } else {
       allowed = key.range.describe("");
     }

@@ -32,9 +32,21 @@ struct FrictionParams {
 FrictionLaw friction_law(const FrictionParams& p);
 
 struct PulleySetParams {
-  double min_running_radius = 0;  // [m]
-  double max_running_radius = 0;  // [m]
-  double cylinder_area = 0;       // hydraulic piston area [m^2]
+  double min_running_radius = 0;       // [m]
+  double max_running_radius = 0;       // [m]
+  double cylinder_area = 0;            // hydraulic piston area [m^2]
+  double shaft_inertia = 0;            // shaft with both sheaves, about its axis [kg m^2]
+  double moveable_sheave_mass = 0;     // axially moving mass [kg]
+  double moveable_sheave_damping = 0;  // axial damping of the moveable sheave (hydraulics) [N s/m]
+  double sheave_outer_radius = 0;      // [m]
+  double shaft_radius = 0;             // [m]
+};
+
+// Penalty contact of one pair type of the element-level simulator.
+struct ContactParams {
+  double stiffness = 0;             // normal stiffness per contact point [N/m]
+  double damping_ratio = 0;         // normal damping as a fraction of critical [-]
+  double tangential_stiffness = 0;  // stick stiffness of the spring-slider per point [N/m]
 };
 
 struct Scenario {
@@ -52,10 +64,14 @@ struct Scenario {
     BlockGeometry block;      // the belt.block.* keys (belt/block_geometry.hpp)
     std::string block_mesh;   // "parametric" or a mesh file for the block's mass properties
     struct Rings {
-      int layers = 0;             // layers per pack
-      double thickness = 0;       // one layer [m]
-      double width = 0;           // one pack [m]
-      double youngs_modulus = 0;  // [Pa]
+      int layers = 0;                  // layers per pack
+      double thickness = 0;            // one layer [m]
+      double width = 0;                // one pack [m]
+      double youngs_modulus = 0;       // [Pa]
+      double density = 0;              // [kg/m^3]
+      int nodes_per_layer = 0;         // nodes of each layer's closed loop
+      double fit_clearance = 0;        // length of a layer over 2 pi t plus the one beneath [m]
+      double axial_damping_ratio = 0;  // of the axial springs between nodes [-]
     } rings;
   } belt;
 
@@ -63,17 +79,46 @@ struct Scenario {
     FrictionParams block_pulley;  // mu2 of the thesis
     FrictionParams block_ring;    // mu1 of the thesis
     FrictionParams ring_ring;
+    FrictionParams block_block;   // front face against back face of neighbours
   } friction;
+
+  struct Contact {
+    ContactParams block_pulley;
+    ContactParams block_block;
+    ContactParams block_ring;     // saddles and head underside against the packs
+    ContactParams ring_ring;
+    ContactParams nose;           // nose in the neighbour's hole, beyond the clearance
+    std::string tangential;       // "spring-slider" or "law"
+    int flank_points_radial = 0;  // sample points per flank, over its height
+    int flank_points_across = 0;  // and over the block thickness
+  } contact;
 
   struct Operation {
     double ratio = 1;                     // geometric ratio rg = Rp/Rs [-]
     double secondary_clamping_force = 0;  // Fs [N]
     double primary_speed = 0;             // omega_p [rad/s]
     double primary_torque = 0;            // Tp [N m], positive when the primary drives
+    std::string primary_drive;            // "speed" (PI to primary_speed) or "torque" (primary_torque)
+    double primary_torque_limit = 0;      // of the speed controller [N m]
+    double speed_control_bandwidth = 0;   // of the speed controllers [Hz]
+    std::string secondary_load;           // "torque" (primary_torque / ratio) or "speed"
+    double slip = 0;                      // target slip when the secondary is speed-controlled [-]
+    std::string primary_sheave;           // "position" (ratio held) or "force"
+    std::string secondary_sheave;         // "force" or "position"
+    double primary_clamping_force = 0;    // Fp when the primary sheave is force-controlled [N]
   } operation;
 
   struct Simulation {
-    double end_time = 0;  // [s]
+    double end_time = 0;                 // [s]
+    std::optional<double> time_step;     // nullopt: automatic (critical-step estimate) [s]
+    double time_step_safety = 0;         // fraction of the critical step the automatic step uses [-]
+    double ramp_time = 0;                // load and clamping force ramp from assembly [s]
+    double average_window = 0;           // sliding-average window of the measurements [s]
+    double steady_tolerance = 0;         // relative change between windows that counts as steady [-]
+    bool stop_at_steady_state = false;   // end the run once steady (after the ramp)
+    double sample_interval = 0;          // time series sampling [s]
+    int wrap_bins = 0;                   // bins per pulley for the distributions along the wrap
+    int threads = 0;                     // OpenMP threads, 0: all cores
   } simulation;
 
   // Where the scenario came from: "<reference>" or the file path, for messages and outputs.

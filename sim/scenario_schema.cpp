@@ -73,6 +73,22 @@ struct Table {
   void text(std::string path, std::string choices, std::string doc, TextField f) {
     keys.push_back({std::move(path), "", {}, std::move(choices), std::move(doc), std::move(f), 1.0});
   }
+  void boolean(std::string path, std::string doc, BoolField f) {
+    keys.push_back({std::move(path), "-", {}, {}, std::move(doc), std::move(f), 1.0});
+  }
+  void real_or_auto(std::string path, std::string unit, Range r, std::string doc, AutoRealField f) {
+    keys.push_back({std::move(path), std::move(unit), r, {}, std::move(doc), std::move(f), 1.0});
+  }
+
+  // The keys of one contact pair type of the element-level simulator, under contact.<pair>.
+  void contact(const std::string& p, const std::string& what, std::function<ContactParams&(Scenario&)> c) {
+    real(p + ".stiffness", "N/m", positive(), "Normal penalty stiffness per contact point, " + what + ".",
+         [c](Scenario& s) -> double& { return c(s).stiffness; });
+    real(p + ".damping_ratio", "-", closed_interval(0, 2), "Normal damping as a fraction of critical; the damped force never pulls.",
+         [c](Scenario& s) -> double& { return c(s).damping_ratio; });
+    real(p + ".tangential_stiffness", "N/m", positive(), "Stick stiffness of the spring-slider friction per contact point.",
+         [c](Scenario& s) -> double& { return c(s).tangential_stiffness; });
+  }
 
   // The keys of one pulley set, under variator.primary or variator.secondary.
   void pulley_set(const std::string& p, std::function<PulleySetParams&(Scenario&)> set) {
@@ -82,6 +98,16 @@ struct Table {
          [set](Scenario& s) -> double& { return set(s).max_running_radius; });
     real(p + ".cylinder_area", "m^2", positive(), "Area of the hydraulic piston that clamps the moveable sheave.",
          [set](Scenario& s) -> double& { return set(s).cylinder_area; });
+    real(p + ".shaft_inertia", "kg m^2", positive(), "Moment of inertia of the shaft with both sheaves about its axis.",
+         [set](Scenario& s) -> double& { return set(s).shaft_inertia; });
+    real(p + ".moveable_sheave_mass", "kg", positive(), "Axially moving mass of the moveable sheave (with the piston).",
+         [set](Scenario& s) -> double& { return set(s).moveable_sheave_mass; });
+    real(p + ".moveable_sheave_damping", "N s/m", non_negative(), "Axial damping of the moveable sheave (hydraulic cylinder).",
+         [set](Scenario& s) -> double& { return set(s).moveable_sheave_damping; });
+    real(p + ".sheave_outer_radius", "m", positive(), "Outer radius of the sheaves; must clear the block flanks at the largest running radius.",
+         [set](Scenario& s) -> double& { return set(s).sheave_outer_radius; });
+    real(p + ".shaft_radius", "m", positive(), "Radius of the shaft; must stay inside the block bottoms at the smallest running radius.",
+         [set](Scenario& s) -> double& { return set(s).shaft_radius; });
   }
 
   // The keys of one friction law, under friction.<pair>.
@@ -158,6 +184,15 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.belt.rings.width; });
   t.real("belt.rings.youngs_modulus", "Pa", positive(), "Young's modulus E of the ring steel.",
          [](Scenario& s) -> double& { return s.belt.rings.youngs_modulus; });
+  t.real("belt.rings.density", "kg/m^3", positive(), "Density of the ring steel.",
+         [](Scenario& s) -> double& { return s.belt.rings.density; });
+  t.integer("belt.rings.nodes_per_layer", closed_interval(12, 20000), "Nodes of each layer's closed loop in the element-level simulator.",
+            [](Scenario& s) -> int& { return s.belt.rings.nodes_per_layer; });
+  t.real("belt.rings.fit_clearance", "m", closed_interval(-1e-3, 1e-3),
+         "Length by which each layer exceeds the one beneath beyond 2 pi t (0: all layers equally strained at assembly).",
+         [](Scenario& s) -> double& { return s.belt.rings.fit_clearance; });
+  t.real("belt.rings.axial_damping_ratio", "-", closed_interval(0, 2), "Damping of the axial ring elasticity as a fraction of critical.",
+         [](Scenario& s) -> double& { return s.belt.rings.axial_damping_ratio; });
 
   t.section("friction", "Friction laws per contact pair (thesis section 2.1.2, fig 2.4).");
   t.section("friction.block_pulley", "Blocks against the sheaves: mu2 of the pushbelt model (thesis fit 0.08), mu of the continuous model (fit 0.1).");
@@ -166,6 +201,28 @@ Table build_table() {
   t.friction("friction.block_ring", [](Scenario& s) -> FrictionParams& { return s.friction.block_ring; });
   t.section("friction.ring_ring", "Ring layer against ring layer (lubricated steel, an estimate).");
   t.friction("friction.ring_ring", [](Scenario& s) -> FrictionParams& { return s.friction.ring_ring; });
+  t.section("friction.block_block", "Front face of a block against the back face of the next (an estimate).");
+  t.friction("friction.block_block", [](Scenario& s) -> FrictionParams& { return s.friction.block_block; });
+
+  t.section("contact", "Penalty contacts of the element-level simulator, per pair type.");
+  t.text("contact.tangential", "spring-slider|law",
+         "Friction in the element-level simulator: 'spring-slider' (elastic stick, the friction law as sliding limit) or 'law' (force straight from a continuous law).",
+         [](Scenario& s) -> std::string& { return s.contact.tangential; });
+  t.integer("contact.flank_points_radial", closed_interval(1, 20), "Sample points per block flank over its height.",
+            [](Scenario& s) -> int& { return s.contact.flank_points_radial; });
+  t.integer("contact.flank_points_across", closed_interval(1, 20), "Sample points per block flank over the block thickness.",
+            [](Scenario& s) -> int& { return s.contact.flank_points_across; });
+  t.section("contact.block_pulley", "Block flanks against the sheave faces.");
+  t.contact("contact.block_pulley", "flank sample point on a sheave", [](Scenario& s) -> ContactParams& { return s.contact.block_pulley; });
+  t.section("contact.block_block", "Front face of a block against the back face of the next.");
+  t.contact("contact.block_block", "front-face point (two on the rocking edge, two at the head)",
+            [](Scenario& s) -> ContactParams& { return s.contact.block_block; });
+  t.section("contact.block_ring", "Saddles against the inner ring layer, head underside against the outer layer.");
+  t.contact("contact.block_ring", "saddle or head point on a ring layer", [](Scenario& s) -> ContactParams& { return s.contact.block_ring; });
+  t.section("contact.ring_ring", "Ring layer on the layer beneath.");
+  t.contact("contact.ring_ring", "ring node on the layer beneath", [](Scenario& s) -> ContactParams& { return s.contact.ring_ring; });
+  t.section("contact.nose", "Nose of a block in the hole of the next, beyond the clearance.");
+  t.contact("contact.nose", "nose in hole", [](Scenario& s) -> ContactParams& { return s.contact.nose; });
 
   t.section("operation", "The operating point.");
   t.real("operation.ratio", "-", positive(), "Geometric ratio rg = Rp/Rs (eq 2.5); must lie within the reachable range of the variator.",
@@ -176,10 +233,49 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.operation.primary_speed; });
   t.real("operation.primary_torque", "N m", any_real(), "Primary torque Tp; positive when the primary drives.",
          [](Scenario& s) -> double& { return s.operation.primary_torque; });
+  t.text("operation.primary_drive", "speed|torque",
+         "Primary shaft: 'speed' (PI control to primary_speed, torque limited) or 'torque' (driven with primary_torque).",
+         [](Scenario& s) -> std::string& { return s.operation.primary_drive; });
+  t.real("operation.primary_torque_limit", "N m", positive(), "Torque limit of the primary speed controller.",
+         [](Scenario& s) -> double& { return s.operation.primary_torque_limit; });
+  t.real("operation.speed_control_bandwidth", "Hz", positive(), "Bandwidth of the shaft speed controllers.",
+         [](Scenario& s) -> double& { return s.operation.speed_control_bandwidth; });
+  t.text("operation.secondary_load", "torque|speed",
+         "Secondary shaft: 'torque' (load torque primary_torque / ratio) or 'speed' (PI control to (1 - slip) ratio primary_speed).",
+         [](Scenario& s) -> std::string& { return s.operation.secondary_load; });
+  t.real("operation.slip", "-", open_interval(-1, 1), "Target slip nu = 1 - rs/rg (eq 3.3) when the secondary is speed-controlled.",
+         [](Scenario& s) -> double& { return s.operation.slip; });
+  t.text("operation.primary_sheave", "position|force",
+         "Primary moveable sheave: 'position' (held at the ratio, axial force measured: Psi = Fp/Fs) or 'force' (primary_clamping_force).",
+         [](Scenario& s) -> std::string& { return s.operation.primary_sheave; });
+  t.text("operation.secondary_sheave", "force|position",
+         "Secondary moveable sheave: 'force' (secondary_clamping_force) or 'position' (held at the ratio).",
+         [](Scenario& s) -> std::string& { return s.operation.secondary_sheave; });
+  t.real("operation.primary_clamping_force", "N", positive(), "Primary clamping force Fp when the primary sheave is force-controlled.",
+         [](Scenario& s) -> double& { return s.operation.primary_clamping_force; });
 
   t.section("simulation", "Time integration of the element-level simulator.");
   t.real("simulation.end_time", "s", positive(), "Simulated time of a run.",
          [](Scenario& s) -> double& { return s.simulation.end_time; });
+  t.real_or_auto("simulation.time_step", "s", positive(),
+                 "'auto' (critical-step estimate times time_step_safety) or a step; a step above the estimate is refused.",
+                 [](Scenario& s) -> std::optional<double>& { return s.simulation.time_step; });
+  t.real("simulation.time_step_safety", "-", {0, Bound::open, 1, Bound::closed}, "Fraction of the critical step that the automatic step uses.",
+         [](Scenario& s) -> double& { return s.simulation.time_step_safety; });
+  t.real("simulation.ramp_time", "s", non_negative(), "Load torque and clamping force rise from their assembly values to the operating point over this time.",
+         [](Scenario& s) -> double& { return s.simulation.ramp_time; });
+  t.real("simulation.average_window", "s", positive(), "Window of the sliding averages (Tp, Ts, Fp, Fs, speeds, slip) and of the steady-state check.",
+         [](Scenario& s) -> double& { return s.simulation.average_window; });
+  t.real("simulation.steady_tolerance", "-", positive(), "Relative change of the averages between two windows below which the run is steady.",
+         [](Scenario& s) -> double& { return s.simulation.steady_tolerance; });
+  t.boolean("simulation.stop_at_steady_state", "End the run as soon as it is steady (after the ramp), instead of at end_time.",
+            [](Scenario& s) -> bool& { return s.simulation.stop_at_steady_state; });
+  t.real("simulation.sample_interval", "s", positive(), "Interval of the time series output.",
+         [](Scenario& s) -> double& { return s.simulation.sample_interval; });
+  t.integer("simulation.wrap_bins", closed_interval(4, 1000), "Bins per pulley of the distributions along the wrap angle.",
+            [](Scenario& s) -> int& { return s.simulation.wrap_bins; });
+  t.integer("simulation.threads", closed_interval(0, 256), "OpenMP threads (0: one per core). Results are the same for any count.",
+            [](Scenario& s) -> int& { return s.simulation.threads; });
   return t;
 }
 

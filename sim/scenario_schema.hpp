@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <limits>
 #include <span>
 #include <string>
@@ -39,6 +40,8 @@ using RealField = std::function<double&(Scenario&)>;
 using IntField = std::function<int&(Scenario&)>;
 using TextField = std::function<std::string&(Scenario&)>;
 using BoolField = std::function<bool&(Scenario&)>;
+// A number or the word "auto" (stored as nullopt): for values the program can choose itself.
+using AutoRealField = std::function<std::optional<double>&(Scenario&)>;
 
 struct KeySpec {
   std::string path;     // "variator.wedge_angle_deg"
@@ -46,7 +49,7 @@ struct KeySpec {
   Range range;          // numbers only
   std::string choices;  // text only: "a|b|c"; empty means any text
   std::string doc;      // one sentence: what the key means
-  std::variant<RealField, IntField, TextField, BoolField> field;
+  std::variant<RealField, IntField, TextField, BoolField, AutoRealField> field;
   double to_si = 1.0;   // file value times this is the SI value (pi/180 for degrees)
 };
 

@@ -10,10 +10,20 @@ variator:
     min_running_radius: 0.030   # m, gives rg from about 0.41
     max_running_radius: 0.0745  # m, to about 2.45
     cylinder_area: 0.02598      # m^2, 259.8 cm^2, thesis 6.1
+    shaft_inertia: 0.02         # kg m^2, shaft and sheaves (estimate)
+    moveable_sheave_mass: 2.0   # kg (estimate)
+    moveable_sheave_damping: 5.0e4  # N s/m, hydraulic cylinder (estimate)
+    sheave_outer_radius: 0.080  # m
+    shaft_radius: 0.020         # m
   secondary:
     min_running_radius: 0.030   # m
     max_running_radius: 0.0745  # m
     cylinder_area: 0.0124       # m^2, 124.0 cm^2, thesis 6.1
+    shaft_inertia: 0.02         # kg m^2, shaft and sheaves (estimate)
+    moveable_sheave_mass: 2.0   # kg (estimate)
+    moveable_sheave_damping: 5.0e4  # N s/m, hydraulic cylinder (estimate)
+    sheave_outer_radius: 0.080  # m
+    shaft_radius: 0.020         # m
 
 belt:
   length: 0.650                 # m, pitch length, thesis 6.1
@@ -39,6 +49,10 @@ belt:
     thickness: 0.000185         # m per layer
     width: 0.0092               # m per pack
     youngs_modulus: 2.0e11      # Pa, maraging steel
+    density: 8000               # kg/m^3, maraging steel
+    nodes_per_layer: 120        # element-level simulator: nodes per layer loop
+    fit_clearance: 0.0          # m, layers equally strained at assembly
+    axial_damping_ratio: 0.05   # fraction of critical
 
 friction:
   block_pulley:                 # mu2; thesis fits 0.08 (pushbelt model) and 0.1 (continuous model)
@@ -66,11 +80,62 @@ friction:
     viscous_damping: 1.0e5
     regularization_velocity: 0.001
 
+  block_block:                  # estimate: lubricated steel faces
+    model: continuous-stribeck
+    mu: 0.05
+    mu_static: 0.06
+    stribeck_velocity: 0.1
+    viscous_slope: 0.0
+    viscous_damping: 1.0e5
+    regularization_velocity: 0.001
+
+contact:                        # element-level simulator penalty contacts (estimates)
+  tangential: spring-slider     # elastic stick, the friction law as sliding limit
+  flank_points_radial: 3        # 3 x 2 sample points per flank, 12 per block
+  flank_points_across: 2
+  block_pulley:                 # per flank point: 6 points give about 1e9 N/m per flank
+    stiffness: 1.7e8
+    damping_ratio: 0.2
+    tangential_stiffness: 1.0e8
+  block_block:                  # per face point: 4 points give about 1e9 N/m
+    stiffness: 2.5e8
+    damping_ratio: 0.2
+    tangential_stiffness: 1.0e8
+  block_ring:
+    stiffness: 1.0e8
+    damping_ratio: 0.2
+    tangential_stiffness: 5.0e7
+  ring_ring:
+    stiffness: 1.0e8
+    damping_ratio: 0.2
+    tangential_stiffness: 5.0e7
+  nose:
+    stiffness: 1.0e8
+    damping_ratio: 0.2
+    tangential_stiffness: 1.0e7
+
 operation:
   ratio: 1.0                    # MED
   secondary_clamping_force: 20000   # N
   primary_speed: 100            # rad/s
   primary_torque: 80            # N m, about half the torque capacity at 20 kN
+  primary_drive: speed          # PI control to primary_speed
+  primary_torque_limit: 400     # N m
+  speed_control_bandwidth: 50   # Hz
+  secondary_load: torque        # load torque primary_torque / ratio
+  slip: 0.01                    # used when secondary_load is speed
+  primary_sheave: position      # ratio held, Fp measured (Psi = Fp / Fs)
+  secondary_sheave: force       # Fs applied
+  primary_clamping_force: 20000 # N, used when primary_sheave is force
 
 simulation:
   end_time: 0.1                 # s
+  time_step: auto               # critical-step estimate times time_step_safety
+  time_step_safety: 0.7
+  ramp_time: 0.01               # s
+  average_window: 0.01          # s
+  steady_tolerance: 0.01
+  stop_at_steady_state: false
+  sample_interval: 1.0e-4       # s
+  wrap_bins: 36
+  threads: 0                    # all cores
