@@ -1,5 +1,6 @@
 #include "belt/belt_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -80,6 +81,26 @@ PathPoint BeltCurve::at(double s) const {
     p.normal = radial(0.5 * pi - phi);
   }
   return p;
+}
+
+PathPoint BeltCurve::locate(const Eigen::Vector3d& x, double reach_p, double reach_s) const {
+  const double phi = path_.phi;
+  auto wrapped = [](double a) {
+    a = std::fmod(a, 2 * pi);
+    return a < 0 ? a + 2 * pi : a;
+  };
+  const double rp = std::hypot(x.x(), x.y());
+  const double w_p = wrapped(std::atan2(x.y(), x.x()) - (0.5 * pi - phi));
+  if (rp < reach_p && w_p <= path_.wrap_primary) return at(start_[0] + w_p * (path_.Rp + offset_));
+  const double rs = std::hypot(x.x() - a_, x.y());
+  const double w_s = wrapped(std::atan2(x.y(), x.x() - a_) + (0.5 * pi - phi));
+  if (rs < reach_s && w_s <= path_.wrap_secondary) return at(start_[2] + w_s * (path_.Rs + offset_));
+  // On a strand: the projection onto it from its start.
+  const PathSegment seg = x.y() < 0 ? PathSegment::lower_strand : PathSegment::upper_strand;
+  const PathPoint start = at(start_[int(seg)]);
+  double along = (x - start.position).dot(start.tangent);
+  along = std::clamp(along, 0.0, span_[int(seg)] * (1.0 - 1e-12));
+  return at(start_[int(seg)] + along);
 }
 
 }  // namespace pushbelt

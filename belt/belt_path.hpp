@@ -44,6 +44,12 @@ class BeltCurve {
   double segment_start(PathSegment seg) const { return start_[int(seg)]; }
   double segment_length(PathSegment seg) const { return span_[int(seg)]; }
   const BeltPath& path() const { return path_; }
+
+  // Where a point lies relative to the path: the segment, the arc length of its projection and,
+  // on an arc, its wrap angle from the entry. Points near a pulley (within `arc_reach` of its
+  // axis) inside the angular sector of the wrap belong to that arc; the rest to the strand on
+  // their side (lower for y < 0).
+  PathPoint locate(const Eigen::Vector3d& x, double arc_reach_primary, double arc_reach_secondary) const;
   double offset() const { return offset_; }
 
  private:

@@ -39,5 +39,6 @@ int cli_main(int argc, char** argv);
 // Subcommands (one file each).
 Command add_geometry_command(CLI::App& parent);
 Command add_scenario_command(CLI::App& parent);
+Command add_run_command(CLI::App& parent);
 
 }  // namespace pushbelt

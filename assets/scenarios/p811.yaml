@@ -101,14 +101,14 @@ contact:                        # element-level simulator penalty contacts (esti
     stiffness: 2.5e8
     damping_ratio: 0.2
     tangential_stiffness: 1.0e8
-  block_ring:
-    stiffness: 1.0e8
+  block_ring:                   # per saddle: a few um under the ring pressure at medium
+    stiffness: 3.0e7
     damping_ratio: 0.2
-    tangential_stiffness: 5.0e7
-  ring_ring:
-    stiffness: 1.0e8
+    tangential_stiffness: 2.0e7
+  ring_ring:                    # per node: pack thinning a few um per layer
+    stiffness: 3.0e7
     damping_ratio: 0.2
-    tangential_stiffness: 5.0e7
+    tangential_stiffness: 2.0e7
   nose:
     stiffness: 1.0e8
     damping_ratio: 0.2
@@ -131,7 +131,7 @@ operation:
 simulation:
   end_time: 0.1                 # s
   time_step: auto               # critical-step estimate times time_step_safety
-  time_step_safety: 0.7
+  time_step_safety: 0.8
   ramp_time: 0.01               # s
   average_window: 0.01          # s
   steady_tolerance: 0.01

@@ -1,0 +1,59 @@
+// One contact point of the DEM: the penalty normal law and the tangential law (spring-slider or
+// direct friction) composed, for any pair type. The pair code finds the geometry (normal,
+// penetration, relative velocity); this applies the laws, so every pair is treated alike.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "contact/friction.hpp"
+#include "contact/normal_contact.hpp"
+#include "contact/spring_slider.hpp"
+
+namespace pushbelt {
+
+struct PointContactLaw {
+  double stiffness = 0, damping = 0;
+  double tangential_stiffness = 0, tangential_damping = 0;
+  FrictionLaw law;
+  bool spring_slider = true;
+};
+
+struct PointContactResult {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();     // total force on the first body
+  Eigen::Vector3d friction = Eigen::Vector3d::Zero();  // its tangential part
+  double normal_force = 0;
+  double slip_speed = 0;
+  double power = 0;    // dissipated by the normal damper and by friction [W]
+  double elastic = 0;  // energy in the normal and tangential springs [J]
+  bool sliding = false;
+};
+
+// n: unit normal, the direction the contact pushes the first body; penetration > 0 in contact;
+// v_rel: velocity of the first body relative to the second at the contact; xi: spring-slider
+// displacement (world frame), projected here onto the tangent plane and updated; reset when the
+// contact opens.
+inline PointContactResult point_contact(const PointContactLaw& c, const Eigen::Vector3d& n, double penetration,
+                                        const Eigen::Vector3d& v_rel, double dt, Eigen::Vector3d& xi) {
+  PointContactResult r;
+  if (!(penetration > 0)) {
+    xi.setZero();
+    return r;
+  }
+  const double vn = v_rel.dot(n);
+  const NormalContactResult nc = normal_contact(c.stiffness, c.damping, penetration, -vn);
+  const Eigen::Vector3d slip = v_rel - vn * n;
+  xi -= xi.dot(n) * n;
+  const TangentialResult t = c.spring_slider
+                                 ? spring_slider(c.law, c.tangential_stiffness, c.tangential_damping, nc.force, slip, dt, xi)
+                                 : direct_friction(c.law, nc.force, slip);
+  r.normal_force = nc.force;
+  r.friction = t.force;
+  r.force = nc.force * n + t.force;
+  r.slip_speed = slip.norm();
+  r.power = nc.dissipation + t.dissipation;
+  r.elastic = nc.elastic_energy + t.elastic_energy;
+  r.sliding = t.sliding;
+  return r;
+}
+
+}  // namespace pushbelt

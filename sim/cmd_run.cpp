@@ -1,0 +1,75 @@
+// `pushbelt run`: the element-level simulation of a scenario, written to a run directory.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "sim/belt_assembly.hpp"
+#include "sim/cli.hpp"
+#include "sim/model.hpp"
+#include "sim/run.hpp"
+
+namespace pushbelt {
+namespace {
+
+// Exit status of a run that diverged (its files stay, summary.json says why).
+constexpr int exit_diverged = 3;
+
+struct RunOptions {
+  ScenarioArgs scenario;
+  std::string out;
+  std::optional<int> threads;
+  bool quiet = false;
+};
+
+void print_summary(const Model& m, const RunReport& r, const std::string& out) {
+  const Sample& a = r.average;
+  std::printf("pushbelt run: %s, %d blocks, %d ring layers x %d nodes, dt %.3g s (critical %.3g s)\n", m.scenario.source.c_str(),
+              m.block.count, m.ring.layer_count(), m.ring.nodes, m.opt.dt, m.opt.critical_dt);
+  std::printf("  status %s%s%s\n", r.status.c_str(), r.diagnosis.empty() ? "" : ": ", r.diagnosis.c_str());
+  std::printf("  averages %s\n", r.status == "steady" ? "over the steady state" : "over the last window (not steady)");
+  std::printf("  Tp %9.3f N m    Ts %9.3f N m    Fp %9.1f N    Fs %9.1f N    Psi %.4f\n", a.Tp, a.Ts, a.Fp, a.Fs, a.psi);
+  std::printf("  wp %9.3f rad/s  ws %9.3f rad/s  rg %.5f  rs %.5f  slip %.4f %%\n", a.omega_p, a.omega_s, a.ratio_geometric,
+              a.ratio_speed, 100 * a.slip);
+  std::printf("  traction %.4f   efficiency %.4f   band tension %.1f N   energy balance error %.3g\n", a.traction, a.efficiency,
+              a.band_tension, r.last.energy_balance_error);
+  std::printf("  simulated %.4f s in %.1f s wall\n", r.last.time, r.wall_time);
+  if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
+}
+
+int run_command(const RunOptions& o) {
+  std::vector<Override> sets = o.scenario.overrides();
+  if (o.threads) {
+    if (*o.threads < 0 || *o.threads > 256) bad_option("--threads", "out of range", "0 <= value <= 256 (0: one per core)");
+    sets.push_back({"simulation.threads", std::to_string(*o.threads)});
+  }
+  const Scenario s = load_scenario(o.scenario.file_or_reference(), sets);
+  if (o.out.empty()) bad_option("--out", "a run needs an output directory", "a writable directory path");
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec || !std::filesystem::is_directory(o.out)) bad_option("--out", "cannot create the directory '" + o.out + "'", "a writable directory path");
+
+  const Model m = build_model(s);
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  RunConfig cfg;
+  cfg.out_dir = o.out;
+  cfg.progress = !o.quiet;
+  cfg.scenario_yaml = resolved_scenario_yaml(o.scenario.file_or_reference(), sets);
+  const RunReport r = run_simulation(m, d, cfg);
+  print_summary(m, r, o.out);
+  return r.status == "diverged" ? exit_diverged : 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& parent) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* app = parent.add_subcommand("run", "Element-level simulation of every block and ring layer; writes a run directory");
+  o->scenario.add_to(app);
+  app->add_option("--out", o->out, "Output directory (summary.json, timeseries.csv, blocks.csv, rings.csv, wrap.csv)");
+  app->add_option("--threads", o->threads, "OpenMP threads (0: one per core); results are identical for any count");
+  app->add_flag("--quiet", o->quiet, "No progress bar");
+  return {app, [o] { return run_command(*o); }};
+}
+
+}  // namespace pushbelt

@@ -1,0 +1,196 @@
+// Contacts of the blocks with the sheaves and with their neighbours.
+#include <cmath>
+
+#include "pulleys/sheave_surface.hpp"
+#include "sim/stages.hpp"
+
+namespace pushbelt {
+namespace {
+
+// The two faces of a pulley's groove at this instant.
+SheaveFace face_of(const PulleyModel& pm, const PulleyState& ps, int side) {
+  SheaveFace f;
+  f.axis = pm.axis;
+  f.side = side;
+  f.tan_beta = pm.tan_beta;
+  f.sin_beta = pm.sin_beta;
+  f.cos_beta = pm.cos_beta;
+  f.omega = ps.omega;
+  f.outer_radius = pm.outer_radius;
+  if (side == pm.fixed_side) {
+    f.c = pm.c_fixed;
+  } else {
+    f.c = ps.c;
+    f.c_rate = ps.c_rate;
+  }
+  return f;
+}
+
+// The pulley whose sheaves a block can reach: its centre within the sheaves' outer radius.
+int reachable_pulley(const Model& m, const Vec3& p) {
+  for (int pi = 0; pi < 2; ++pi) {
+    const Vec3 r = p - m.pulley[pi].axis;
+    const double reach = m.pulley[pi].outer_radius;
+    if (r.x() * r.x() + r.y() * r.y() < reach * reach) return pi;
+  }
+  return -1;
+}
+
+}  // namespace
+
+void stage_clear(const Model& m, Data& d) {
+  const int nb = m.block.count;
+#pragma omp for schedule(static)
+  for (int b = 0; b < nb; ++b) {
+    d.acc.block_force[b].setZero();
+    d.acc.block_torque[b].setZero();
+    d.acc.sheave[b] = SheaveReaction{};
+  }
+  const int nn = m.ring.node_count();
+#pragma omp for schedule(static)
+  for (int i = 0; i < nn; ++i) d.acc.node_force[i].setZero();
+}
+
+void stage_block_sheave(const Model& m, Data& d) {
+  const int nb = m.block.count;
+  const int np = static_cast<int>(m.block.flank_points.size());
+  const double dt = m.opt.dt;
+#pragma omp for schedule(static)
+  for (int b = 0; b < nb; ++b) {
+    const Mat3& R = d.block_rot[b];
+    const Vec3& p = d.blocks.pos[b];
+    const int pi = reachable_pulley(m, p);
+    d.block_pulley[b] = pi;
+    ContactPoint* cps = &d.flank[std::size_t(b) * np];
+    if (pi < 0) {
+      for (int j = 0; j < np; ++j) cps[j] = ContactPoint{};
+      continue;
+    }
+    const PulleyModel& pm = m.pulley[pi];
+    const SheaveFace faces[2] = {face_of(pm, d.pulley[pi], +1), face_of(pm, d.pulley[pi], -1)};
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    SheaveReaction reaction;
+    reaction.pulley = pi;
+    for (int j = 0; j < np; ++j) {
+      ContactPoint& cp = cps[j];
+      const Vec3 x = p + R * m.block.flank_points[j];
+      // A flank facing +z touches the face on the +z side of the groove.
+      const Vec3 flank_normal = R * (m.block.flank_side[j] > 0 ? m.block.axial_axis : Vec3(-m.block.axial_axis));
+      const int side = flank_normal.z() > 0 ? +1 : -1;
+      const SheaveFace& face = faces[side > 0 ? 0 : 1];
+      const SheaveContact sc = sheave_contact(face, x);
+      const double penetration = -sc.gap;
+      if (!sc.on_face || !(penetration > 0)) {
+        cp = ContactPoint{};
+        continue;
+      }
+      const Vec3 v_rel = block_point_velocity(d, b, x) - sc.velocity;
+      Vec3 xi = to_world(R, cp.xi);
+      const PointContactResult r = point_contact(m.block_pulley, sc.normal, penetration, v_rel, dt, xi);
+      cp.xi = to_body(R, xi);
+      cp.normal = sc.normal;
+      cp.normal_force = r.normal_force;
+      cp.friction = r.friction;
+      cp.penetration = penetration;
+      cp.slip_speed = r.slip_speed;
+      cp.power = r.power;
+      cp.elastic = r.elastic;
+      cp.active = true;
+      cp.sliding = r.sliding;
+      force += r.force;
+      torque += (x - p).cross(r.force);
+      // The sheave feels the opposite force; its torque about the shaft and axial push.
+      const Vec3 arm = x - pm.axis;
+      reaction.torque -= arm.x() * r.force.y() - arm.y() * r.force.x();
+      if (side == pm.fixed_side) {
+        reaction.axial_fixed -= r.force.z();
+      } else {
+        reaction.axial_moveable -= r.force.z();
+      }
+    }
+    d.acc.block_force[b] += force;
+    d.acc.block_torque[b] += torque;
+    d.acc.sheave[b] = reaction;
+  }
+}
+
+void stage_block_block(const Model& m, Data& d) {
+  const int nb = m.block.count;
+  const double dt = m.opt.dt;
+  const double clearance = m.block.geom.nose_clearance;
+  const double engage = 0.5 * m.block.geom.nose_length;
+#pragma omp for schedule(static)
+  for (int b = 0; b < nb; ++b) {
+    const int a = (b + 1) % nb;  // the block ahead
+    const Mat3& Rb = d.block_rot[b];
+    const Mat3& Ra = d.block_rot[a];
+    const Vec3& pb = d.blocks.pos[b];
+    const Vec3& pa = d.blocks.pos[a];
+    Vec3 force_b = Vec3::Zero(), torque_b = Vec3::Zero(), torque_a = Vec3::Zero();
+
+    // Front-face points of b against the back-face plane of a; the contact pushes b backwards.
+    const Vec3 n = -(Ra * m.block.running_axis);
+    const Vec3 plane = pa + Ra * m.block.back_plane_point;
+    for (int j = 0; j < 4; ++j) {
+      ContactPoint& cp = d.face[std::size_t(b) * 4 + j];
+      const Vec3 x = pb + Rb * m.block.front_points[j];
+      const double penetration = (x - plane).dot(-n);
+      if (!(penetration > 0)) {
+        cp = ContactPoint{};
+        continue;
+      }
+      const Vec3 v_rel = block_point_velocity(d, b, x) - block_point_velocity(d, a, x);
+      Vec3 xi = to_world(Rb, cp.xi);
+      const PointContactResult r = point_contact(m.block_block, n, penetration, v_rel, dt, xi);
+      cp.xi = to_body(Rb, xi);
+      cp.normal = n;
+      cp.normal_force = r.normal_force;
+      cp.friction = r.friction;
+      cp.penetration = penetration;
+      cp.slip_speed = r.slip_speed;
+      cp.power = r.power;
+      cp.elastic = r.elastic;
+      cp.active = true;
+      cp.sliding = r.sliding;
+      force_b += r.force;
+      torque_b += (x - pb).cross(r.force);
+      torque_a -= (x - pa).cross(r.force);
+    }
+
+    // Nose of b in the hole of a: beyond the radial clearance the hole wall pushes it back.
+    ContactPoint& nc = d.nose[b];
+    nc = ContactPoint{};
+    const Vec3 nose = pb + Rb * m.block.nose_point;
+    const Vec3 local = Ra.transpose() * (nose - pa) - m.block.hole_axis_point;
+    const double along = local.dot(m.block.running_axis);
+    const Vec3 lateral = local - along * m.block.running_axis;
+    const double offset = lateral.norm();
+    if (along > -engage && offset > clearance) {
+      const Vec3 dir = Ra * (lateral / offset);  // from the hole axis towards the nose
+      const Vec3 v_rel = block_point_velocity(d, b, nose) - block_point_velocity(d, a, nose);
+      const NormalContactResult r = normal_contact(m.nose.stiffness, m.nose.damping, offset - clearance, v_rel.dot(dir));
+      const Vec3 f = -r.force * dir;
+      force_b += f;
+      torque_b += (nose - pb).cross(f);
+      torque_a -= (nose - pa).cross(f);
+      nc.normal = -dir;
+      nc.normal_force = r.force;
+      nc.penetration = offset - clearance;
+      nc.power = r.dissipation;
+      nc.elastic = r.elastic_energy;
+      nc.active = true;
+    }
+    d.acc.pair_force[b] = force_b;
+    d.acc.pair_torque_front[b] = torque_b;
+    d.acc.pair_torque_back[b] = torque_a;
+  }
+  // Every block gathers its pair with the block ahead (as the rear one) and behind (as the front).
+#pragma omp for schedule(static)
+  for (int b = 0; b < nb; ++b) {
+    const int behind = (b + nb - 1) % nb;
+    d.acc.block_force[b] += d.acc.pair_force[b] - d.acc.pair_force[behind];
+    d.acc.block_torque[b] += d.acc.pair_torque_front[b] + d.acc.pair_torque_back[behind];
+  }
+}
+
+}  // namespace pushbelt

@@ -1,0 +1,164 @@
+// The ring packs: blocks on the inner layer and under the outer layer, layer on layer, and the
+// axial elasticity of every layer; then each ring node gathers its forces.
+#include <cmath>
+
+#include "belt/ring_layer.hpp"
+#include "contact/ring_spline.hpp"
+#include "sim/stages.hpp"
+
+namespace pushbelt {
+namespace {
+
+void record(ContactPoint& cp, const Vec3& n, double penetration, const PointContactResult& r) {
+  cp.normal = n;
+  cp.normal_force = r.normal_force;
+  cp.friction = r.friction;
+  cp.penetration = penetration;
+  cp.slip_speed = r.slip_speed;
+  cp.power = r.power;
+  cp.elastic = r.elastic;
+  cp.active = r.normal_force > 0 || penetration > 0;
+  cp.sliding = r.sliding;
+}
+
+void set_coupling(RingCoupling& c, std::size_t base, const SplinePoint& sp, const Vec3& force) {
+  c.base = base;
+  c.node = sp.support;
+  c.weight = sp.weights;
+  c.force = force;
+}
+
+// Adds the spline-point forces to their nodes, in contact order: the same sums for any thread
+// count.
+void scatter(const std::vector<RingCoupling>& couplings, std::vector<Vec3>& node_force) {
+  for (const RingCoupling& c : couplings) {
+    for (int k = 0; k < 4; ++k) node_force[c.base + c.node[k]] += c.weight[k] * c.force;
+  }
+}
+
+}  // namespace
+
+void stage_block_ring(const Model& m, Data& d) {
+  const int nb = m.block.count;
+  const int n = m.ring.nodes;
+  const double half_t = 0.5 * m.ring.thickness;
+  const double dt = m.opt.dt;
+#pragma omp for schedule(static)
+  for (int b = 0; b < nb; ++b) {
+    const Mat3& R = d.block_rot[b];
+    const Vec3& p = d.blocks.pos[b];
+    const Vec3 up = R * m.block.radial_axis;  // the saddle normal, outward
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    for (int pack = 0; pack < 2; ++pack) {
+      const int c = b * 2 + pack;
+      // Saddle under the inner layer: pushes the ring outward.
+      {
+        const std::size_t base = std::size_t(m.ring.layer_index(pack, 0)) * n;
+        const Vec3 s = p + R * m.block.saddle_points[pack];
+        SplineHint& h = d.saddle_hint[c];
+        const SplinePoint sp = closest_on_spline(&d.rings.pos[base], n, s, h.segment, h.u);
+        h = {sp.segment, sp.u};
+        const double penetration = half_t - (sp.position - s).dot(up);
+        const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
+        Vec3 xi = to_world(R, d.saddle[c].xi);
+        const PointContactResult r = point_contact(m.block_ring, up, penetration, v_rel, dt, xi);
+        d.saddle[c].xi = to_body(R, xi);
+        record(d.saddle[c], up, penetration, r);
+        set_coupling(d.acc.saddle[c], base, sp, r.force);
+        force -= r.force;
+        torque -= (s - p).cross(r.force);
+      }
+      // Head underside over the outer layer: pushes the ring inward.
+      {
+        const std::size_t base = std::size_t(m.ring.layer_index(pack, m.ring.layers - 1)) * n;
+        const Vec3 s = p + R * m.block.head_points[pack];
+        SplineHint& h = d.head_hint[c];
+        const SplinePoint sp = closest_on_spline(&d.rings.pos[base], n, s, h.segment, h.u);
+        h = {sp.segment, sp.u};
+        const double penetration = (sp.position - s).dot(up) + half_t;
+        const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
+        Vec3 xi = to_world(R, d.head[c].xi);
+        const PointContactResult r = point_contact(m.block_ring, -up, penetration, v_rel, dt, xi);
+        d.head[c].xi = to_body(R, xi);
+        record(d.head[c], -up, penetration, r);
+        set_coupling(d.acc.head[c], base, sp, r.force);
+        force -= r.force;
+        torque -= (s - p).cross(r.force);
+      }
+    }
+    d.acc.block_force[b] += force;
+    d.acc.block_torque[b] += torque;
+  }
+}
+
+void stage_ring_ring(const Model& m, Data& d) {
+  const int n = m.ring.nodes;
+  const int layers = m.ring.layers;
+  const int total = m.ring.node_count();
+  const double t = m.ring.thickness;
+  const double dt = m.opt.dt;
+#pragma omp for schedule(static)
+  for (int idx = 0; idx < total; ++idx) {
+    const int l = idx / n;
+    const int k = l % layers;
+    RingCoupling& coupling = d.acc.layer[idx];
+    if (k == 0) {
+      coupling.force.setZero();
+      continue;
+    }
+    const std::size_t below = std::size_t(l - 1) * n;
+    const Vec3& x = d.rings.pos[idx];
+    SplineHint& h = d.ring_hint[idx];
+    const SplinePoint sp = closest_on_spline(&d.rings.pos[below], n, x, h.segment, h.u);
+    h = {sp.segment, sp.u};
+    // Outward normal of the layer beneath, in the belt plane: tangent x z for a counter-clockwise
+    // loop.
+    const Vec3 normal = Vec3(sp.tangent.y(), -sp.tangent.x(), 0.0).normalized();
+    const double penetration = t - (x - sp.position).dot(normal);
+    const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
+    ContactPoint& cp = d.ring_ring[idx];
+    const PointContactResult r = point_contact(m.ring_ring, normal, penetration, v_rel, dt, cp.xi);
+    record(cp, normal, penetration, r);
+    set_coupling(coupling, below, sp, -r.force);
+  }
+}
+
+void stage_ring_axial(const Model& m, Data& d) {
+  const int n = m.ring.nodes;
+  const int layers = m.ring.layers;
+  const int total = m.ring.node_count();
+  const double EA = m.ring.EA;
+#pragma omp for schedule(static)
+  for (int idx = 0; idx < total; ++idx) {
+    const int l = idx / n;
+    const int k = l % layers;
+    const int i = idx % n;
+    const std::size_t next = std::size_t(l) * n + (i + 1) % n;
+    const SegmentForce f = segment_force(EA, m.ring.segment_rest[k], m.ring.axial_damping[k], d.rings.pos[idx], d.rings.pos[next],
+                                         d.rings.vel[idx], d.rings.vel[next]);
+    d.segment_dir[idx] = f.direction;
+    d.segment_rate[idx] = f.rate;
+    d.segment_tension[idx] = f.tension;
+    d.segment_power[idx] = f.power;
+    d.segment_elastic[idx] = f.elastic;
+  }
+  // Contact forces on the nodes, in a fixed order: saddles, heads, then layer on layer.
+#pragma omp single
+  {
+    scatter(d.acc.saddle, d.acc.node_force);
+    scatter(d.acc.head, d.acc.node_force);
+    scatter(d.acc.layer, d.acc.node_force);
+  }
+  // Each node: its own ring-ring contact force, and the tensions of its two segments.
+#pragma omp for schedule(static)
+  for (int idx = 0; idx < total; ++idx) {
+    const int l = idx / n;
+    const int i = idx % n;
+    const std::size_t prev = std::size_t(l) * n + (i + n - 1) % n;
+    Vec3 f = d.segment_tension[idx] * d.segment_dir[idx] - d.segment_tension[prev] * d.segment_dir[prev];
+    if (l % m.ring.layers != 0) f += d.ring_ring[idx].normal * d.ring_ring[idx].normal_force + d.ring_ring[idx].friction;
+    d.acc.node_force[idx] += f;
+  }
+}
+
+}  // namespace pushbelt

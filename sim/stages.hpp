@@ -1,0 +1,46 @@
+// The stages of one time step, each a function stage(const Model&, Data&). sim/step.cpp runs
+// them in order with a timer each; this header is the list.
+//
+// Contact stages compute per-contact results in parallel (each contact writes only its own
+// record and its own body's accumulator), then every body gathers its own forces; nothing is
+// summed with atomics, so the result is the same for any number of threads.
+#pragma once
+
+#include "sim/data.hpp"
+#include "sim/model.hpp"
+
+namespace pushbelt {
+
+// Clears the accumulators of the step.
+void stage_clear(const Model& m, Data& d);
+// Block flanks against the sheave faces; reactions per block on its pulley.
+void stage_block_sheave(const Model& m, Data& d);
+// Front face of each block against the back face of the next, and the nose in the next hole.
+void stage_block_block(const Model& m, Data& d);
+// Saddles against the inner layer and head undersides against the outer layer of each pack.
+void stage_block_ring(const Model& m, Data& d);
+// Every ring node of layer k >= 1 on layer k - 1.
+void stage_ring_ring(const Model& m, Data& d);
+// Axial elasticity and damping of every ring segment, and the gather of all ring-node forces.
+void stage_ring_axial(const Model& m, Data& d);
+// Shaft drives and loads, sheave actuators, reactions of the belt on the pulleys, work done.
+void stage_pulleys(const Model& m, Data& d);
+// Symplectic Euler for every body; free rotation of the blocks by the symmetric splitting of the
+// rigid-body Hamiltonian into its three principal parts.
+void stage_integrate(const Model& m, Data& d);
+
+// Ramp of load torque from assembly to the operating point: smooth, 0 at t = 0, 1 after the ramp.
+double load_ramp(const Model& m, double t);
+
+// Velocity of a world point x of block b.
+inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {
+  const Vec3 omega = d.block_rot[b] * d.blocks.omega_body[b];
+  return d.blocks.vel[b] + omega.cross(x - d.blocks.pos[b]);
+}
+
+// Moves a contact's spring-slider displacement between world and a body frame, so it turns with
+// the body it is fixed to.
+inline Vec3 to_world(const Mat3& R, const Vec3& v) { return R * v; }
+inline Vec3 to_body(const Mat3& R, const Vec3& v) { return R.transpose() * v; }
+
+}  // namespace pushbelt

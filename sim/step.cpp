@@ -1,0 +1,151 @@
+// The whole step of the element-level simulator. Each stage is a function stage(const Model&,
+// Data&) in its own file; the timer of each lands in d.timers for the benchmark and the summary.
+#include "sim/step.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/stages.hpp"
+
+namespace pushbelt {
+namespace {
+
+// Dissipation rate of every contact of one type, summed in contact order.
+double total_power(const std::vector<ContactPoint>& contacts) {
+  double p = 0;
+  for (const ContactPoint& c : contacts) p += c.power;
+  return p;
+}
+
+// Energy leaving through dampers and friction during this step, summed in a fixed order.
+void account_dissipation(const Model& m, Data& d) {
+  Energy& e = d.energy;
+  const double dt = m.opt.dt;
+  e.dissipated_block_pulley += dt * total_power(d.flank);
+  e.dissipated_block_block += dt * (total_power(d.face) + total_power(d.nose));
+  e.dissipated_block_ring += dt * (total_power(d.saddle) + total_power(d.head));
+  e.dissipated_ring_ring += dt * total_power(d.ring_ring);
+  double ring_damping = 0;
+  for (double p : d.segment_power) ring_damping += p;
+  e.dissipated_ring_damping += dt * ring_damping;
+}
+
+double total_elastic(const std::vector<ContactPoint>& contacts) {
+  double e = 0;
+  for (const ContactPoint& c : contacts) e += c.elastic;
+  return e;
+}
+
+}  // namespace
+
+// One parallel region for the whole step: the stages' loops are orphaned `omp for` (each ends in a
+// barrier) and their serial parts `omp single`, so threads are forked once per step. The master
+// thread times each stage after its barrier.
+void step(const Model& m, Data& d) {
+  auto& t = d.timers.seconds;
+  double t0 = omp_get_wtime();
+  auto lap = [&](int stage) {
+    const double now = omp_get_wtime();
+    t[stage] += now - t0;
+    t0 = now;
+  };
+#pragma omp parallel
+  {
+    stage_clear(m, d);
+#pragma omp master
+    lap(0);
+    stage_block_sheave(m, d);
+#pragma omp master
+    lap(1);
+    stage_block_block(m, d);
+#pragma omp master
+    lap(2);
+    stage_block_ring(m, d);
+#pragma omp master
+    lap(3);
+    stage_ring_ring(m, d);
+#pragma omp master
+    lap(4);
+    stage_ring_axial(m, d);
+#pragma omp master
+    lap(5);
+    stage_pulleys(m, d);
+#pragma omp single
+    account_dissipation(m, d);
+#pragma omp master
+    lap(6);
+    stage_integrate(m, d);
+#pragma omp master
+    lap(7);
+  }
+}
+
+double elastic_energy(const Model& m, const Data& d) {
+  double e = total_elastic(d.flank) + total_elastic(d.face) + total_elastic(d.nose) + total_elastic(d.saddle) +
+             total_elastic(d.head) + total_elastic(d.ring_ring);
+  for (double s : d.segment_elastic) e += s;
+  return e;
+}
+
+std::string check_health(const Model& m, const Data& d) {
+  std::ostringstream why;
+  for (int b = 0; b < m.block.count; ++b) {
+    if (!d.blocks.pos[b].allFinite() || !d.blocks.vel[b].allFinite() || !d.blocks.omega_body[b].allFinite()) {
+      why << "block " << b << ": position or velocity is not finite";
+      return why.str();
+    }
+  }
+  for (std::size_t i = 0; i < d.rings.pos.size(); ++i) {
+    if (!d.rings.pos[i].allFinite() || !d.rings.vel[i].allFinite()) {
+      why << "ring layer " << i / m.ring.nodes << " node " << i % m.ring.nodes << ": position or velocity is not finite";
+      return why.str();
+    }
+  }
+  for (int p = 0; p < 2; ++p) {
+    if (!std::isfinite(d.pulley[p].omega) || !std::isfinite(d.pulley[p].c)) {
+      why << (p == primary ? "primary" : "secondary") << " pulley: speed or sheave position is not finite";
+      return why.str();
+    }
+  }
+  // Penetrations a penalty contact can still mean: a tenth of a block thickness, half a ring layer.
+  const double block_limit = 0.1 * m.block.geom.thickness;
+  const double ring_limit = 0.5 * m.ring.thickness;
+  auto deepest = [](const std::vector<ContactPoint>& cps, std::size_t& where) {
+    double worst = 0;
+    for (std::size_t i = 0; i < cps.size(); ++i) {
+      if (cps[i].penetration > worst) {
+        worst = cps[i].penetration;
+        where = i;
+      }
+    }
+    return worst;
+  };
+  std::size_t i = 0;
+  const std::size_t np = m.block.flank_points.size();
+  if (double w = deepest(d.flank, i); w > block_limit) {
+    why << "block " << i / np << ": flank penetration " << w * 1e6 << " um into the "
+        << (d.block_pulley[i / np] == primary ? "primary" : "secondary") << " sheave exceeds " << block_limit * 1e6
+        << " um (contact.block_pulley.stiffness too low for the clamping force, or the step too large)";
+    return why.str();
+  }
+  if (double w = deepest(d.face, i); w > block_limit) {
+    why << "block " << i / 4 << ": face penetration " << w * 1e6 << " um into block " << (i / 4 + 1) % m.block.count
+        << " exceeds " << block_limit * 1e6 << " um (contact.block_block.stiffness too low for the compression)";
+    return why.str();
+  }
+  if (double w = deepest(d.saddle, i); w > ring_limit) {
+    why << "block " << i / 2 << ": saddle penetration " << w * 1e6 << " um into the inner ring layer exceeds "
+        << ring_limit * 1e6 << " um (contact.block_ring.stiffness too low)";
+    return why.str();
+  }
+  if (double w = deepest(d.ring_ring, i); w > ring_limit) {
+    why << "ring layer " << i / m.ring.nodes << " node " << i % m.ring.nodes << ": penetration " << w * 1e6
+        << " um into the layer beneath exceeds " << ring_limit * 1e6 << " um (contact.ring_ring.stiffness too low)";
+    return why.str();
+  }
+  return {};
+}
+
+}  // namespace pushbelt
