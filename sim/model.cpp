@@ -57,11 +57,14 @@ BlockModel make_block(const Scenario& s) {
   b.radial_axis = b.R_gb.transpose() * Vec3::UnitY();
   b.axial_axis = b.R_gb.transpose() * Vec3::UnitZ();
 
-  const FlankPoints f = flank_sample_points(b.geom, s.contact.flank_points_radial, s.contact.flank_points_across);
+  const FlankPoints f = flank_sample_points(b.geom, s.contact.flank_points, 1);
   const std::size_t half = f.points.size() / 2;
   for (std::size_t i = 0; i < f.points.size(); ++i) {
-    b.flank_points.push_back(b.body_point(f.points[i]));
+    const Vec3& g = f.points[i];
+    b.flank_points.push_back(b.body_point(g));
     b.flank_side.push_back(i < half ? +1 : -1);
+    b.flank_back.push_back(-b.geom.thickness - g.x());
+    b.flank_front.push_back(b.geom.front_x(g.y()) - g.x());
   }
   const auto front = front_face_points(b.geom);
   for (int i = 0; i < 4; ++i) b.front_points[i] = b.body_point(front[i]);

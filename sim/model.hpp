@@ -36,8 +36,13 @@ struct BlockModel {
   Vec3 com_geom = Vec3::Zero();   // centre of mass in the geometry frame
   Vec3 running_axis, radial_axis, axial_axis;  // geometry x, y, z in the body frame
 
-  std::vector<Vec3> flank_points;  // body frame
-  std::vector<int> flank_side;     // +1: on the +z (geometry) flank, -1: on the -z flank
+  // Flank contact levels: a point on the flank at mid-thickness (body frame), which side it is on
+  // (+1: the +z geometry flank), and how far it may move along the running axis within the
+  // block (negative: back, positive: front), so the contact sits where the flat flank touches the
+  // cone across the thickness.
+  std::vector<Vec3> flank_points;
+  std::vector<int> flank_side;
+  std::vector<double> flank_back, flank_front;
   std::array<Vec3, 4> front_points;
   Vec3 back_plane_point;           // a point of the back face (geometry x = -thickness)
   std::array<Vec3, 2> saddle_points;  // per pack: saddle surface under the pack centre

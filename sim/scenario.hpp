@@ -89,8 +89,7 @@ struct Scenario {
     ContactParams ring_ring;
     ContactParams nose;           // nose in the neighbour's hole, beyond the clearance
     std::string tangential;       // "spring-slider" or "law"
-    int flank_points_radial = 0;  // sample points per flank, over its height
-    int flank_points_across = 0;  // and over the block thickness
+    int flank_points = 0;         // contact points per flank, over its height
   } contact;
 
   struct Operation {

@@ -208,10 +208,9 @@ Table build_table() {
   t.text("contact.tangential", "spring-slider|law",
          "Friction in the element-level simulator: 'spring-slider' (elastic stick, the friction law as sliding limit) or 'law' (force straight from a continuous law).",
          [](Scenario& s) -> std::string& { return s.contact.tangential; });
-  t.integer("contact.flank_points_radial", closed_interval(1, 20), "Sample points per block flank over its height.",
-            [](Scenario& s) -> int& { return s.contact.flank_points_radial; });
-  t.integer("contact.flank_points_across", closed_interval(1, 20), "Sample points per block flank over the block thickness.",
-            [](Scenario& s) -> int& { return s.contact.flank_points_across; });
+  t.integer("contact.flank_points", closed_interval(1, 20),
+            "Contact points per block flank over its height; across the thickness each sits where the flat flank meets the cone.",
+            [](Scenario& s) -> int& { return s.contact.flank_points; });
   t.section("contact.block_pulley", "Block flanks against the sheave faces.");
   t.contact("contact.block_pulley", "flank sample point on a sheave", [](Scenario& s) -> ContactParams& { return s.contact.block_pulley; });
   t.section("contact.block_block", "Front face of a block against the back face of the next.");

@@ -1,4 +1,5 @@
 // Contacts of the blocks with the sheaves and with their neighbours.
+#include <algorithm>
 #include <cmath>
 
 #include "pulleys/sheave_surface.hpp"
@@ -73,11 +74,20 @@ void stage_block_sheave(const Model& m, Data& d) {
     reaction.pulley = pi;
     for (int j = 0; j < np; ++j) {
       ContactPoint& cp = cps[j];
-      const Vec3 x = p + R * m.block.flank_points[j];
       // A flank facing +z touches the face on the +z side of the groove.
       const Vec3 flank_normal = R * (m.block.flank_side[j] > 0 ? m.block.axial_axis : Vec3(-m.block.axial_axis));
       const int side = flank_normal.z() > 0 ? +1 : -1;
       const SheaveFace& face = faces[side > 0 ? 0 : 1];
+      // The flat flank meets the cone where the gap is least across the thickness: along the
+      // running axis e from the mid-thickness point x0, the gap (s (c - z) + r tan b) cos b is
+      // least at xi = (s e_z r / tan b - d . e) / |e_xy|^2 (d: from the axis to x0, in the plane).
+      const Vec3 x0 = p + R * m.block.flank_points[j];
+      const Vec3 e = R * m.block.running_axis;
+      const double dx = x0.x() - pm.axis.x(), dy = x0.y() - pm.axis.y();
+      const double exy2 = e.x() * e.x() + e.y() * e.y();
+      double shift = (side * e.z() * std::sqrt(dx * dx + dy * dy) / pm.tan_beta - (dx * e.x() + dy * e.y())) / exy2;
+      shift = std::clamp(shift, m.block.flank_back[j], m.block.flank_front[j]);
+      const Vec3 x = x0 + shift * e;
       const SheaveContact sc = sheave_contact(face, x);
       const double penetration = -sc.gap;
       if (!sc.on_face || !(penetration > 0)) {
@@ -135,7 +145,11 @@ void stage_block_block(const Model& m, Data& d) {
       ContactPoint& cp = d.face[std::size_t(b) * 4 + j];
       const Vec3 x = pb + Rb * m.block.front_points[j];
       const double penetration = (x - plane).dot(-n);
-      if (!(penetration > 0)) {
+      // Only where a's back face is: within its outline, and not through the whole block.
+      const Vec3 g = m.block.R_gb * (Ra.transpose() * (x - pa)) + m.block.com_geom;
+      const bool on_face = penetration < m.block.geom.thickness && g.y() > m.block.geom.bottom_y() - m.block.geom.thickness &&
+                           g.y() < m.block.geom.top_y() + m.block.geom.thickness && std::fabs(g.z()) < m.block.geom.width;
+      if (!(penetration > 0) || !on_face) {
         cp = ContactPoint{};
         continue;
       }
@@ -165,7 +179,9 @@ void stage_block_block(const Model& m, Data& d) {
     const double along = local.dot(m.block.running_axis);
     const Vec3 lateral = local - along * m.block.running_axis;
     const double offset = lateral.norm();
-    if (along > -engage && offset > clearance) {
+    // Engaged while the nose is in the hole: not pulled out backwards, not a diameter aside.
+    const bool engaged = along > -engage && along < m.block.geom.thickness && offset < m.block.geom.nose_diameter;
+    if (engaged && offset > clearance) {
       const Vec3 dir = Ra * (lateral / offset);  // from the hole axis towards the nose
       const Vec3 v_rel = block_point_velocity(d, b, nose) - block_point_velocity(d, a, nose);
       const NormalContactResult r = normal_contact(m.nose.stiffness, m.nose.damping, offset - clearance, v_rel.dot(dir));

@@ -91,10 +91,9 @@ friction:
 
 contact:                        # element-level simulator penalty contacts (estimates)
   tangential: spring-slider     # elastic stick, the friction law as sliding limit
-  flank_points_radial: 3        # 3 x 2 sample points per flank, 12 per block
-  flank_points_across: 2
-  block_pulley:                 # per flank point: 6 points give about 1e9 N/m per flank
-    stiffness: 1.7e8
+  flank_points: 3               # per flank, over its height: 6 per block
+  block_pulley:                 # per flank point: 3 points give about 1e9 N/m per flank
+    stiffness: 3.3e8
     damping_ratio: 0.2
     tangential_stiffness: 1.0e8
   block_block:                  # per face point: 4 points give about 1e9 N/m

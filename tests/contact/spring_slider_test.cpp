@@ -1,0 +1,80 @@
+// The DEM contact laws: the penalty normal force never pulls and its damper only dissipates;
+// the spring-slider sticks below the friction limit without drift and slides at the law's value
+// above it, always dissipating.
+#include "contact/spring_slider.hpp"
+
+#include <gtest/gtest.h>
+
+#include "contact/normal_contact.hpp"
+#include "contact/point_contact.hpp"
+
+namespace pushbelt {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+FrictionLaw stribeck() {
+  FrictionLaw l;
+  l.model = FrictionModel::stribeck;
+  l.mu = 0.08;
+  l.mu_static = 0.1;
+  l.stribeck_velocity = 0.1;
+  return l;
+}
+
+TEST(NormalContact, NeverPullsAndDampingOnlyDissipates) {
+  EXPECT_EQ(normal_contact(1e8, 1e3, -1e-6, 0.0).force, 0.0);
+  const auto r = normal_contact(1e8, 1e3, 1e-6, 0.05);
+  EXPECT_NEAR(r.force, 100.0 + 50.0, 1e-9);
+  EXPECT_NEAR(r.dissipation, 50.0 * 0.05, 1e-12);
+  // Separating fast: the damped force would be negative; it is cut at zero, still dissipating.
+  const auto s = normal_contact(1e8, 1e3, 1e-6, -1.0);
+  EXPECT_EQ(s.force, 0.0);
+  EXPECT_GT(s.dissipation, 0.0);
+  EXPECT_NEAR(s.elastic_energy, 0.5 * 1e8 * 1e-12, 1e-18);
+}
+
+TEST(SpringSlider, SticksWithoutDriftBelowTheLimit) {
+  Vec3 xi = Vec3::Zero();
+  const double k = 1e7, fn = 1000.0, dt = 1e-6;
+  // A slip that stretches the spring to 50 N, then none: the force stays, no creep.
+  TangentialResult r;
+  for (int i = 0; i < 5; ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3(1.0, 0, 0), dt, xi);
+  EXPECT_FALSE(r.sliding);
+  EXPECT_NEAR(r.force.x(), -k * 5e-6, 1e-9);
+  for (int i = 0; i < 1000; ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3::Zero(), dt, xi);
+  EXPECT_NEAR(r.force.x(), -50.0, 1e-9);
+}
+
+TEST(SpringSlider, SlidesAtTheLawAboveTheLimit) {
+  Vec3 xi = Vec3::Zero();
+  const double k = 1e7, fn = 1000.0, dt = 1e-6;
+  TangentialResult r;
+  const Vec3 slip(0.3, 0.4, 0.0);  // 0.5 m/s: far above v1, mu -> 0.08
+  for (int i = 0; i < 200; ++i) r = spring_slider(stribeck(), k, 0.0, fn, slip, dt, xi);
+  EXPECT_TRUE(r.sliding);
+  EXPECT_NEAR(r.force.norm(), stribeck_curve(stribeck(), 0.5) * fn, 1e-9);
+  EXPECT_NEAR(r.force.normalized().dot(-slip.normalized()), 1.0, 1e-12);
+  EXPECT_NEAR(r.dissipation, r.force.norm() * 0.5, 1e-6);
+  // The static peak holds just off zero speed.
+  EXPECT_NEAR(sliding_limit(stribeck(), 1e-9, fn, true), 100.0, 1e-9);
+}
+
+TEST(PointContact, OpenContactForgetsItsHistory) {
+  PointContactLaw c;
+  c.stiffness = 1e8;
+  c.tangential_stiffness = 1e7;
+  c.law = stribeck();
+  Vec3 xi(1e-6, 0, 0);
+  const auto r = point_contact(c, Vec3::UnitZ(), -1e-7, Vec3(1, 0, 0), 1e-6, xi);
+  EXPECT_EQ(r.force.norm(), 0.0);
+  EXPECT_EQ(xi.norm(), 0.0);
+  // Closed: normal along n, friction against the slip, in the tangent plane.
+  const auto s = point_contact(c, Vec3::UnitZ(), 1e-6, Vec3(0.2, 0, -0.01), 1e-6, xi);
+  EXPECT_NEAR(s.normal_force, 100.0, 1e-9);
+  EXPECT_NEAR(s.friction.z(), 0.0, 1e-15);
+  EXPECT_LT(s.friction.x(), 0.0);
+}
+
+}  // namespace
+}  // namespace pushbelt
