@@ -1,0 +1,48 @@
+// The same bits for any number of threads: every parallel loop writes per-contact results and
+// every body gathers its own forces in a fixed order, so there is nothing to reorder.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "sim/step.hpp"
+#include "tests/support/dem_fixture.hpp"
+
+namespace pushbelt {
+namespace {
+
+Data run_steps(const Model& m, int threads, int steps) {
+  omp_set_num_threads(threads);
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  for (int k = 0; k < steps; ++k) step(m, d);
+  return d;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
+  // Loaded, so friction, compression and the ring contacts are all at work.
+  const Model m = test::reference_model({{"operation.primary_torque", "120"}, {"simulation.ramp_time", "0"}});
+  const int steps = 400;
+  const Data one = run_steps(m, 1, steps);
+  const Data two = run_steps(m, 2, steps);
+  EXPECT_TRUE(same_bits(one.blocks.pos, two.blocks.pos));
+  EXPECT_TRUE(same_bits(one.blocks.vel, two.blocks.vel));
+  EXPECT_TRUE(same_bits(one.blocks.omega_body, two.blocks.omega_body));
+  EXPECT_TRUE(same_bits(one.rings.pos, two.rings.pos));
+  EXPECT_TRUE(same_bits(one.rings.vel, two.rings.vel));
+  EXPECT_EQ(std::memcmp(&one.pulley[0], &two.pulley[0], sizeof(PulleyState)), 0);
+  EXPECT_EQ(std::memcmp(&one.pulley[1], &two.pulley[1], sizeof(PulleyState)), 0);
+  EXPECT_EQ(one.energy.dissipated_block_pulley, two.energy.dissipated_block_pulley);
+  EXPECT_EQ(one.energy.input_work, two.energy.input_work);
+  // And the run did something: the belt moved and carried load.
+  EXPECT_GT(std::fabs(one.pulley[primary].belt_torque), 1.0);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+}  // namespace
+}  // namespace pushbelt
