@@ -32,7 +32,7 @@ int nearest_node(const Vec3* nodes, int n, const Vec3& p) {
 
 SplineHint seed_hint(const Vec3* nodes, int n, const Vec3& p) {
   const int i = nearest_node(nodes, n, p);
-  const SplinePoint sp = closest_on_spline(nodes, n, p, i, 0.0, 20);
+  const SplinePoint sp = closest_on_spline({nodes, nullptr, n}, p, i, 0.0, 20);
   return {sp.segment, sp.u};
 }
 
@@ -133,7 +133,7 @@ void assemble_belt(const Model& m, Data& d) {
       const Vec3* below = &d.rings.pos[std::size_t(m.ring.layer_index(pack, k - 1)) * n];
       SplineHint h = seed_hint(below, n, d.rings.pos[base]);
       for (int i = 0; i < n; ++i) {
-        const SplinePoint sp = closest_on_spline(below, n, d.rings.pos[base + i], h.segment, h.u, 20);
+        const SplinePoint sp = closest_on_spline({below, nullptr, n}, d.rings.pos[base + i], h.segment, h.u, 20);
         h = {sp.segment, sp.u};
         d.ring_hint[base + i] = h;
       }

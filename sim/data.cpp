@@ -31,6 +31,7 @@ Data make_data(const Model& m) {
   d.block_rot.assign(nb, Mat3::Identity());
   d.segment_tension.assign(nn, 0.0);
   d.segment_rate.assign(nn, 0.0);
+  d.ring_scale.assign(nn, 1.0);
   d.segment_dir.assign(nn, Vec3::Zero());
   d.acc.saddle.assign(std::size_t(nb) * 2, RingCoupling{});
   d.acc.head.assign(std::size_t(nb) * 2, RingCoupling{});

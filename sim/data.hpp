@@ -131,6 +131,7 @@ struct Data {
   std::vector<Mat3> block_rot;           // body to world
   std::vector<double> segment_tension;   // per ring segment (node i to i+1) [N]
   std::vector<double> segment_rate;      // its elongation rate [m/s]
+  std::vector<double> ring_scale;        // arc-correcting tangent factor of every node (contact/ring_spline.hpp)
   std::vector<Vec3> segment_dir;         // unit vector from node i to node i+1
   std::vector<double> segment_power;     // damping dissipation of the segment [W]
   std::vector<double> segment_elastic;   // elastic energy of the segment [J]

@@ -271,6 +271,14 @@ void choose_time_step(const Scenario& s, Model& m) {
     c.push_back({critical_step(k / m.pulley[p].sheave_mass, 0.0), "moveable sheave on the blocks"});
   }
   const auto best = std::min_element(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) { return a.dt < b.dt; });
+  for (const Candidate& x : c) {
+    auto same = std::find_if(m.opt.step_limits.begin(), m.opt.step_limits.end(), [&](const auto& p) { return p.first == x.what; });
+    if (same == m.opt.step_limits.end()) {
+      m.opt.step_limits.emplace_back(x.what, x.dt);
+    } else {
+      same->second = std::min(same->second, x.dt);
+    }
+  }
   m.opt.critical_dt = best->dt;
   m.opt.critical_what = best->what;
   if (s.simulation.time_step) {

@@ -115,6 +115,7 @@ struct Options {
   double dt = 0;              // time step [s]
   double critical_dt = 0;     // estimate [s]
   std::string critical_what;  // which pair sets it
+  std::vector<std::pair<std::string, double>> step_limits;  // every estimate, for the summary
   double end_time = 0, ramp_time = 0, average_window = 0, steady_tolerance = 0, sample_interval = 0;
   bool stop_at_steady_state = false;
   int wrap_bins = 0;

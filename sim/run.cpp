@@ -158,6 +158,9 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.field("blocks", m.block.count).field("ring_layers", m.ring.layer_count()).field("ring_nodes_per_layer", m.ring.nodes);
   j.field("play", m.block.play).field("block_mass", m.block.mass);
   j.field("dt", m.opt.dt).field("critical_dt", m.opt.critical_dt).field("critical_dt_set_by", m.opt.critical_what);
+  j.key("step_limits").begin_object();
+  for (const auto& [what, dt] : m.opt.step_limits) j.field(what, dt);
+  j.end_object();
   j.field("steps", static_cast<long long>(d.step)).field("sim_time", d.time).field("wall_time", r.wall_time);
   j.field("steady_since", r.steady_since).field("samples", r.samples);
   j.field("threads", omp_get_max_threads());

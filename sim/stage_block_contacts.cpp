@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/ring_spline.hpp"
 #include "pulleys/sheave_surface.hpp"
 #include "sim/stages.hpp"
 
@@ -47,9 +48,16 @@ void stage_clear(const Model& m, Data& d) {
     d.acc.block_torque[b].setZero();
     d.acc.sheave[b] = SheaveReaction{};
   }
+  // The ring layers' shape for this step's contacts: each node's tangent factor.
   const int nn = m.ring.node_count();
+  const int n = m.ring.nodes;
 #pragma omp for schedule(static)
-  for (int i = 0; i < nn; ++i) d.acc.node_force[i].setZero();
+  for (int idx = 0; idx < nn; ++idx) {
+    d.acc.node_force[idx].setZero();
+    const std::size_t base = std::size_t(idx / n) * n;
+    const int i = idx % n;
+    d.ring_scale[idx] = tangent_scale(d.rings.pos[base + (i + n - 1) % n], d.rings.pos[idx], d.rings.pos[base + (i + 1) % n]);
+  }
 }
 
 void stage_block_sheave(const Model& m, Data& d) {

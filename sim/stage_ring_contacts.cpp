@@ -56,7 +56,7 @@ void stage_block_ring(const Model& m, Data& d) {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, 0)) * n;
         const Vec3 s = p + R * m.block.saddle_points[pack];
         SplineHint& h = d.saddle_hint[c];
-        const SplinePoint sp = closest_on_spline(&d.rings.pos[base], n, s, h.segment, h.u);
+        const SplinePoint sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, s, h.segment, h.u);
         h = {sp.segment, sp.u};
         const double penetration = half_t - (sp.position - s).dot(up);
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
@@ -73,7 +73,7 @@ void stage_block_ring(const Model& m, Data& d) {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, m.ring.layers - 1)) * n;
         const Vec3 s = p + R * m.block.head_points[pack];
         SplineHint& h = d.head_hint[c];
-        const SplinePoint sp = closest_on_spline(&d.rings.pos[base], n, s, h.segment, h.u);
+        const SplinePoint sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, s, h.segment, h.u);
         h = {sp.segment, sp.u};
         const double penetration = (sp.position - s).dot(up) + half_t;
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
@@ -109,7 +109,7 @@ void stage_ring_ring(const Model& m, Data& d) {
     const std::size_t below = std::size_t(l - 1) * n;
     const Vec3& x = d.rings.pos[idx];
     SplineHint& h = d.ring_hint[idx];
-    const SplinePoint sp = closest_on_spline(&d.rings.pos[below], n, x, h.segment, h.u);
+    const SplinePoint sp = closest_on_spline({&d.rings.pos[below], &d.ring_scale[below], n}, x, h.segment, h.u);
     h = {sp.segment, sp.u};
     // Outward normal of the layer beneath, in the belt plane: tangent x z for a counter-clockwise
     // loop.

@@ -50,7 +50,7 @@ belt:
     width: 0.0092               # m per pack
     youngs_modulus: 2.0e11      # Pa, maraging steel
     density: 8000               # kg/m^3, maraging steel
-    nodes_per_layer: 120        # element-level simulator: nodes per layer loop
+    nodes_per_layer: 90         # element-level simulator: nodes per layer loop (7.2 mm apart)
     fit_clearance: 0.0          # m, layers equally strained at assembly
     axial_damping_ratio: 0.05   # fraction of critical
 
@@ -120,7 +120,7 @@ operation:
   primary_torque: 80            # N m, about half the torque capacity at 20 kN
   primary_drive: speed          # PI control to primary_speed
   primary_torque_limit: 400     # N m
-  speed_control_bandwidth: 50   # Hz
+  speed_control_bandwidth: 200  # Hz, stiff: the operating point holds
   secondary_load: torque        # load torque primary_torque / ratio
   slip: 0.01                    # used when secondary_load is speed
   primary_sheave: position      # ratio held, Fp measured (Psi = Fp / Fs)

@@ -25,7 +25,7 @@ std::vector<Vec3> circle(int n, double R) {
 
 TEST(RingSpline, WeightsSumToOneAndInterpolateTheNodes) {
   for (double u : {0.0, 0.1, 0.37, 0.5, 0.9, 1.0}) {
-    const auto w = spline_weights(u), d1 = spline_weights_d1(u), d2 = spline_weights_d2(u);
+    const auto w = spline_weights(u, 1.01, 0.99), d1 = spline_weights_d1(u, 1.01, 0.99), d2 = spline_weights_d2(u, 1.01, 0.99);
     EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-15);
     EXPECT_NEAR(d1[0] + d1[1] + d1[2] + d1[3], 0.0, 1e-15);
     EXPECT_NEAR(d2[0] + d2[1] + d2[2] + d2[3], 0.0, 1e-14);
@@ -34,15 +34,30 @@ TEST(RingSpline, WeightsSumToOneAndInterpolateTheNodes) {
   EXPECT_NEAR(spline_weights(1.0)[2], 1.0, 1e-15);
 }
 
-TEST(RingSpline, CircleErrorIsTheFourthPowerOfTheNodeAngle) {
+TEST(RingSpline, PlainCatmullRomCircleErrorIsTheFourthPowerOfTheNodeAngle) {
   const double R = 0.03;
   for (int n : {60, 120, 240}) {
     const auto x = circle(n, R);
     const double theta = 2 * std::numbers::pi / n;
-    const SplinePoint mid = spline_at(x.data(), n, 7, 0.5);
+    const SplinePoint mid = spline_at({x.data(), nullptr, n}, 7, 0.5);
     const double error = R - mid.position.norm();
     EXPECT_NEAR(error, 0.0234375 * std::pow(theta, 4) * R, 0.05 * 0.0234375 * std::pow(theta, 4) * R) << n;
   }
+}
+
+TEST(RingSpline, ArcCorrectedTangentsFollowTheCircle) {
+  const double R = 0.03;
+  for (int n : {60, 120}) {
+    const auto x = circle(n, R);
+    std::vector<double> f(n);
+    for (int i = 0; i < n; ++i) f[i] = tangent_scale(x[(i + n - 1) % n], x[i], x[(i + 1) % n]);
+    const double theta = 2 * std::numbers::pi / n;
+    double worst = 0;
+    for (double u = 0; u <= 1.0; u += 0.05) worst = std::max(worst, std::fabs(R - spline_at({x.data(), f.data(), n}, 3, u).position.norm()));
+    EXPECT_LT(worst, 1e-3 * 0.0234375 * std::pow(theta, 4) * R) << n;
+  }
+  // Straight: no correction.
+  EXPECT_DOUBLE_EQ(tangent_scale(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)), 1.0);
 }
 
 TEST(RingSpline, ClosestPointWalksAcrossSegmentsAndTheSeam) {
@@ -52,18 +67,18 @@ TEST(RingSpline, ClosestPointWalksAcrossSegmentsAndTheSeam) {
   // A point outside the circle near node 0 (the seam), found from a hint several segments away.
   const double a = 0.013;
   const Vec3 p(1.01 * R * std::cos(a), 1.01 * R * std::sin(a), 0.0);
-  const SplinePoint sp = closest_on_spline(x.data(), n, p, n - 3, 0.5, 30);
+  const SplinePoint sp = closest_on_spline({x.data(), nullptr, n}, p, n - 3, 0.5, 30);
   EXPECT_NEAR(std::atan2(sp.position.y(), sp.position.x()), a, 1e-6);
   EXPECT_NEAR(sp.tangent.normalized().dot(Vec3(-std::sin(a), std::cos(a), 0.0)), 1.0, 1e-6);
   EXPECT_EQ(sp.segment, 0);
-  const SplinePoint back = closest_on_spline(x.data(), n, Vec3(R * std::cos(-0.02), R * std::sin(-0.02), 0), 2, 0.1, 30);
+  const SplinePoint back = closest_on_spline({x.data(), nullptr, n}, Vec3(R * std::cos(-0.02), R * std::sin(-0.02), 0), 2, 0.1, 30);
   EXPECT_EQ(back.segment, n - 1);
 }
 
 TEST(RingSpline, VelocityUsesTheSameWeights) {
   const int n = 12;
   std::vector<Vec3> x = circle(n, 1.0), v(n, Vec3(0.2, -0.1, 0.3));
-  const SplinePoint sp = spline_at(x.data(), n, 4, 0.3);
+  const SplinePoint sp = spline_at({x.data(), nullptr, n}, 4, 0.3);
   EXPECT_TRUE(spline_velocity(v.data(), sp).isApprox(Vec3(0.2, -0.1, 0.3), 1e-14));
 }
 
