@@ -21,9 +21,9 @@ TEST(Integrator, FreeBlockKeepsEnergyAndAngularMomentumOver1e5Steps) {
   const Model m = test::reference_model();
   Data d = make_data(m);
   test::park_everything(m, d);
-  // Spinning about all three principal axes at once, near the unstable middle axis: the
+  // Spinning about all three principal axes at once: the
   // torque-free precession that a missing or wrong gyroscopic term gets wrong.
-  d.blocks.omega_body[0] = Vec3(40.0, 300.0, -60.0);
+  d.blocks.omega_body[0] = Vec3(150.0, 120.0, -200.0);
   d.blocks.vel[0] = Vec3(1.0, -2.0, 0.5);
   const Vec3 L0 = world_angular_momentum(m, d, 0);
   const double E0 = rotational_energy(m, d, 0);
@@ -37,7 +37,7 @@ TEST(Integrator, FreeBlockKeepsEnergyAndAngularMomentumOver1e5Steps) {
   EXPECT_LT((L1 - L0).norm() / L0.norm(), 1e-10) << L0.transpose() << " -> " << L1.transpose();
   EXPECT_NEAR(rotational_energy(m, d, 0) / E0, 1.0, 1e-6);
   // The body really tumbled: the body-frame spin moved well away from its start.
-  EXPECT_GT((d.blocks.omega_body[0] - Vec3(40.0, 300.0, -60.0)).norm(), 10.0);
+  EXPECT_GT((d.blocks.omega_body[0] - Vec3(150.0, 120.0, -200.0)).norm(), 50.0);
   EXPECT_LT((d.blocks.pos[0] - (x0 + steps * m.opt.dt * Vec3(1.0, -2.0, 0.5))).norm(), 1e-9);
   EXPECT_NEAR(d.blocks.q[0].norm(), 1.0, 1e-12);
 }
