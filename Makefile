@@ -35,6 +35,7 @@ bench: build
 	  echo "== $$b"; \
 	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
 	done
+	@./scripts/bench_revolution.sh $(BUILD)
 
 # Regenerates docs/scenario.md from the schema (a test checks they agree).
 docs: build

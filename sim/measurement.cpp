@@ -44,18 +44,10 @@ Sample measure(const Model& m, const Data& d) {
   s.omega_s = d.pulley[secondary].omega;
   const BeltPath path = measured_path(m, d);
   s.ratio_geometric = path.ratio;
-  s.ratio_speed = s.omega_p != 0 ? s.omega_s / s.omega_p : 0.0;
-  s.slip = 1.0 - s.ratio_speed / s.ratio_geometric;
-  const double fmin = std::min(s.Fp, s.Fs);
-  s.traction = fmin > 0 ? s.Ts * m.pulley[secondary].cos_beta / (2.0 * fmin * path.Rs) : 0.0;
-  s.psi = s.Fs > 0 ? s.Fp / s.Fs : 0.0;
-  const double p_in = s.Tp * s.omega_p, p_out = s.Ts * s.omega_s;
-  // Power flows from the primary when Tp wp > 0, from the secondary otherwise.
-  if (p_in > 0 && p_out > 0) {
-    s.efficiency = p_out / p_in;
-  } else if (p_in < 0 && p_out < 0) {
-    s.efficiency = p_in / p_out;
-  }
+  s.Rs = path.Rs;
+  s.power_p = s.Tp * s.omega_p;
+  s.power_s = s.Ts * s.omega_s;
+  derive(s, m.pulley[secondary].cos_beta);
 
   double tension = 0;
   for (double t : d.segment_tension) tension += t;
@@ -91,20 +83,35 @@ Sample measure(const Model& m, const Data& d) {
   return s;
 }
 
+void derive(Sample& s, double cos_beta) {
+  s.ratio_speed = s.omega_p != 0 ? s.omega_s / s.omega_p : 0.0;
+  s.slip = 1.0 - s.ratio_speed / s.ratio_geometric;
+  const double fmin = std::min(s.Fp, s.Fs);
+  s.traction = fmin > 0 ? s.Ts * cos_beta / (2.0 * fmin * s.Rs) : 0.0;
+  s.psi = s.Fs > 0 ? s.Fp / s.Fs : 0.0;
+  // Power flows from the primary when Tp wp > 0, from the secondary otherwise.
+  s.efficiency = 0.0;
+  if (s.power_p > 0 && s.power_s > 0) {
+    s.efficiency = s.power_s / s.power_p;
+  } else if (s.power_p < 0 && s.power_s < 0) {
+    s.efficiency = s.power_p / s.power_s;
+  }
+}
+
 std::array<double, averaged_count> averaged_values(const Sample& s) {
-  return {s.Tp,    s.Ts,       s.Fp,  s.Fs,         s.omega_p,      s.omega_s,          s.ratio_geometric,  s.ratio_speed,
-          s.slip,  s.traction, s.psi, s.efficiency, s.band_tension, s.compression_lower, s.compression_upper};
+  return {s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.Rs, s.power_p, s.power_s, s.band_tension,
+          s.compression_lower, s.compression_upper};
 }
 
 const char* averaged_name(int i) {
-  static const char* names[averaged_count] = {"Tp",    "Ts",       "Fp",  "Fs",         "omega_p",      "omega_s",
-                                              "ratio_geometric", "ratio_speed", "slip", "traction", "psi", "efficiency",
+  static const char* names[averaged_count] = {"Tp",      "Ts",      "Fp",           "Fs",           "omega_p",
+                                              "omega_s", "ratio_geometric", "Rs", "power_p", "power_s",
                                               "band_tension", "compression_lower", "compression_upper"};
   return names[i];
 }
 
-SteadyState::SteadyState(double window, double tolerance, double earliest)
-    : window_(window), tolerance_(tolerance), earliest_(earliest) {}
+SteadyState::SteadyState(double window, double tolerance, double earliest, double cos_beta)
+    : window_(window), tolerance_(tolerance), earliest_(earliest), cos_beta_(cos_beta) {}
 
 void SteadyState::add(const Sample& s) {
   last_ = s;
@@ -147,10 +154,11 @@ Sample SteadyState::average() const {
   } else {
     v = averaged_values(last_);
   }
-  double* fields[averaged_count] = {&out.Tp,    &out.Ts,       &out.Fp,  &out.Fs,         &out.omega_p,      &out.omega_s,
-                                    &out.ratio_geometric, &out.ratio_speed, &out.slip, &out.traction, &out.psi,
-                                    &out.efficiency, &out.band_tension, &out.compression_lower, &out.compression_upper};
+  double* fields[averaged_count] = {&out.Tp,      &out.Ts, &out.Fp,      &out.Fs,           &out.omega_p,
+                                    &out.omega_s, &out.ratio_geometric, &out.Rs, &out.power_p, &out.power_s,
+                                    &out.band_tension, &out.compression_lower, &out.compression_upper};
   for (int i = 0; i < averaged_count; ++i) *fields[i] = v[i];
+  derive(out, cos_beta_);
   return out;
 }
 

@@ -29,6 +29,8 @@ struct Sample {
   double psi = 0;              // Fp / Fs
   double efficiency = 0;       // output over input shaft power (0 when no power flows)
   double band_tension = 0;     // mean over the belt of the tension of all layers together [N]
+  double Rs = 0;               // secondary running radius of the measured path [m]
+  double power_p = 0, power_s = 0;  // Tp omega_p and Ts omega_s [W]
   double compression_lower = 0, compression_upper = 0;  // mean block compression of each strand [N]
   double input_work = 0, output_work = 0, dissipated = 0, stored = 0;
   double energy_balance_error = 0;  // (input - output - dissipated - change of stored) / input
@@ -38,15 +40,19 @@ struct Sample {
 // evaluation (the records in d).
 Sample measure(const Model& m, const Data& d);
 
-// Quantities averaged over the windows of the steady-state check.
-inline constexpr int averaged_count = 15;
+// Fills the derived quantities of a sample (ratio_speed, slip, traction, psi, efficiency) from
+// its base ones, so averages derive them from averaged torques, forces, speeds and powers.
+void derive(Sample& s, double cos_beta);
+
+// The base quantities averaged over the windows of the steady-state check.
+inline constexpr int averaged_count = 13;
 std::array<double, averaged_count> averaged_values(const Sample& s);
 const char* averaged_name(int i);
 
 // Window averages of the samples; steady when two consecutive windows agree.
 class SteadyState {
  public:
-  SteadyState(double window, double tolerance, double earliest);
+  SteadyState(double window, double tolerance, double earliest, double cos_beta);
   void add(const Sample& s);
   bool steady() const { return steady_; }
   double steady_since() const { return steady_since_; }
@@ -56,7 +62,7 @@ class SteadyState {
   double last_change() const { return last_change_; }
 
  private:
-  double window_, tolerance_, earliest_;
+  double window_, tolerance_, earliest_, cos_beta_;
   double window_start_ = 0;
   std::array<double, averaged_count> sum_{}, previous_{}, steady_sum_{};
   int count_ = 0, steady_count_ = 0, windows_ = 0;

@@ -79,7 +79,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
 
   const long steps_per_sample = std::max(1L, std::lround(m.opt.sample_interval / m.opt.dt));
   const long total_steps = std::lround(m.opt.end_time / m.opt.dt);
-  SteadyState steady(m.opt.average_window, m.opt.steady_tolerance, m.opt.ramp_time);
+  SteadyState steady(m.opt.average_window, m.opt.steady_tolerance, m.opt.ramp_time, m.pulley[secondary].cos_beta);
   Distributions steady_dist(m), tail_dist(m);
   double next_progress = wall0;
   int frame = 0;

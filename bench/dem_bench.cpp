@@ -1,0 +1,63 @@
+// Cost of one step of the element-level simulator: the reference belt at 1 and 2 threads, and the
+// cost per block-step at 100, 200 and 400 blocks (the same variator, blocks of a third, two thirds
+// and four thirds the reference count... by their thickness; ring nodes in proportion), which must
+// stay flat: nothing in the step is worse than linear.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/belt_assembly.hpp"
+#include "sim/model.hpp"
+#include "sim/step.hpp"
+
+namespace pushbelt {
+namespace {
+
+Model model_with(const std::vector<Override>& sets) { return build_model(load_scenario(std::nullopt, sets)); }
+
+// A loaded belt a few hundred steps in, so contacts are closed and friction works.
+Data warm_data(const Model& m) {
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  for (int k = 0; k < 300; ++k) step(m, d);
+  return d;
+}
+
+void BM_ReferenceStep(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(0)));
+  const Model m = model_with({});
+  Data d = warm_data(m);
+  for (auto _ : state) step(m, d);
+  state.counters["blocks"] = m.block.count;
+  state.counters["dt_us"] = m.opt.dt * 1e6;
+  // Wall seconds per belt revolution at this step: L / (omega_p Rp) of simulated time.
+  const double revolution = m.scenario.belt.length / (m.pulley[primary].speed_target * m.path.Rp);
+  state.counters["steps_per_revolution"] = revolution / m.opt.dt;
+}
+BENCHMARK(BM_ReferenceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
+
+void BM_StepPerBlock(benchmark::State& state) {
+  omp_set_num_threads(1);
+  const int blocks = int(state.range(0));
+  const double L = 0.650, play = 0.0002;
+  const double t = (L - play) / blocks;
+  const int nodes = std::max(24, blocks / 4);
+  const Model m = model_with({{"belt.block.thickness", std::to_string(t)},
+                              {"belt.rings.nodes_per_layer", std::to_string(nodes)},
+                              {"belt.block.bottom_thickness", std::to_string(t * 2.0 / 3.0)},
+                              {"belt.block.nose_length", std::to_string(std::min(0.001, 0.5 * t))}});
+  Data d = warm_data(m);
+  for (auto _ : state) step(m, d);
+  state.counters["blocks"] = m.block.count;
+  state.counters["ring_nodes"] = m.ring.node_count();
+  state.counters["s_per_block_step"] =
+      benchmark::Counter(double(m.block.count), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_StepPerBlock)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+
+}  // namespace
+}  // namespace pushbelt
+
+BENCHMARK_MAIN();
