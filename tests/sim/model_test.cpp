@@ -1,0 +1,87 @@
+// Building the Model: mass properties and counts from the geometry, the critical step against an
+// independent single-spring estimate, and the refusals (unstable step override, zero clamping
+// force, a belt that cannot be assembled), each naming its key.
+#include "sim/model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/scenario_error.hpp"
+#include "tests/support/dem_fixture.hpp"
+#include "tests/support/process.hpp"
+
+namespace pushbelt {
+namespace {
+
+TEST(Model, ReferenceBeltHasAbout360BlocksAndTheRingsNest) {
+  const Model m = test::reference_model();
+  EXPECT_EQ(m.block.count, 361);
+  EXPECT_NEAR(m.block.play, 0.650 - 361 * 0.0018, 1e-12);
+  EXPECT_EQ(m.ring.layer_count(), 24);
+  // Each layer about 2 pi t longer than the one beneath (equal strain at assembly).
+  for (int k = 1; k < m.ring.layers; ++k) {
+    EXPECT_NEAR(m.ring.free_length[k] - m.ring.free_length[k - 1], 2 * M_PI * m.ring.thickness, 1e-6);
+  }
+  // Pretension from the clamping force: S = 2 Fs tan(beta) / wrap_s.
+  EXPECT_NEAR(m.ring.assembly_tension, 2 * 20000 * std::tan(11 * M_PI / 180) / m.path.wrap_secondary, 1e-9);
+}
+
+TEST(Model, CriticalStepIsBelowTheStiffestSingleSpring) {
+  const Model m = test::reference_model();
+  // Whatever the coupling, the step cannot exceed 2 / omega of one ring segment's axial spring on
+  // its node, nor of one block on all its face springs.
+  const double k_axial = m.ring.EA / m.ring.segment_rest[0];
+  EXPECT_LT(m.opt.critical_dt, 2.0 / std::sqrt(2 * k_axial / m.ring.node_mass[0]));
+  EXPECT_LT(m.opt.critical_dt, 2.0 / std::sqrt(4 * m.block_block.stiffness / m.block.mass));
+  EXPECT_GT(m.opt.critical_dt, 1e-8);
+  EXPECT_LE(m.opt.dt, m.opt.critical_dt);
+  EXPECT_FALSE(m.opt.step_limits.empty());
+}
+
+TEST(Model, UnstableStepOverrideIsRefused) {
+  try {
+    test::reference_model({{"simulation.time_step", "1e-5"}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "simulation.time_step");
+    EXPECT_NE(std::string(e.what()).find("exceeds the critical step"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(test::reference_model({{"simulation.time_step", "1e-7"}}));
+}
+
+TEST(Model, ZeroClampingForceIsRefused) {
+  EXPECT_THROW(load_scenario(std::nullopt, {{"operation.secondary_clamping_force", "0"}}), InputError);
+  const auto r = test::run_pushbelt("run --out /tmp/pushbelt_refused --set operation.secondary_clamping_force=0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("operation.secondary_clamping_force"), std::string::npos) << r.err;
+}
+
+TEST(Model, BeltThatCannotBeAssembledIsRefused) {
+  // Ring pack too thick for the slot, blocks too thick for the belt, a torque-driven primary
+  // with nothing to hold the speed: each names its key.
+  const auto cases = std::vector<std::pair<Override, std::string>>{
+      {{"belt.rings.layers", "15"}, "belt.rings.layers"},
+      {{"belt.block.thickness", "0.07"}, "belt.block.thickness"},
+      {{"operation.primary_drive", "torque"}, "operation.secondary_load"},
+      {{"belt.block.bottom_thickness", "0.0019"}, "belt.block.bottom_thickness"}};
+  for (const auto& [set, key] : cases) {
+    try {
+      test::reference_model({set});
+      ADD_FAILURE() << set.key << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  }
+}
+
+TEST(Model, RunCommandNeedsAnOutputDirectory) {
+  const auto r = test::run_pushbelt("run --set simulation.end_time=1e-5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  const auto t = test::run_pushbelt("run --out /tmp/pushbelt_refused --threads -1");
+  EXPECT_EQ(t.status, 2);
+}
+
+}  // namespace
+}  // namespace pushbelt
