@@ -151,6 +151,8 @@ Sample SteadyState::average() const {
     for (int i = 0; i < averaged_count; ++i) v[i] = steady_sum_[i] / steady_count_;
   } else if (windows_ > 0) {
     v = last_mean_;
+  } else if (count_ > 0) {
+    for (int i = 0; i < averaged_count; ++i) v[i] = sum_[i] / count_;  // the window still open
   } else {
     v = averaged_values(last_);
   }

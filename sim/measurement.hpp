@@ -56,7 +56,8 @@ class SteadyState {
   void add(const Sample& s);
   bool steady() const { return steady_; }
   double steady_since() const { return steady_since_; }
-  // Mean of the samples since the run became steady (or of the last full window when it never did).
+  // Mean of the samples since the run became steady (or of the last full window when it never did,
+  // or of the samples so far when no window has closed yet).
   Sample average() const;
   // Largest relative change between the last two windows (what the tolerance is compared with).
   double last_change() const { return last_change_; }
