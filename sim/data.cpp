@@ -29,6 +29,7 @@ Data make_data(const Model& m) {
   d.ring_hint.assign(nn, SplineHint{});
   d.block_pulley.assign(nb, -1);
   d.block_rot.assign(nb, Mat3::Identity());
+  d.block_omega.assign(nb, Vec3::Zero());
   d.segment_tension.assign(nn, 0.0);
   d.segment_rate.assign(nn, 0.0);
   d.ring_scale.assign(nn, 1.0);

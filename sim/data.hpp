@@ -129,6 +129,7 @@ struct Data {
 
   // Scratch: world positions of block features, ring segment tensions.
   std::vector<Mat3> block_rot;           // body to world
+  std::vector<Vec3> block_omega;         // angular velocity in the world frame
   std::vector<double> segment_tension;   // per ring segment (node i to i+1) [N]
   std::vector<double> segment_rate;      // its elongation rate [m/s]
   std::vector<double> ring_scale;        // arc-correcting tangent factor of every node (contact/ring_spline.hpp)

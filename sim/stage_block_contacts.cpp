@@ -47,6 +47,7 @@ void stage_clear(const Model& m, Data& d) {
     d.acc.block_force[b].setZero();
     d.acc.block_torque[b].setZero();
     d.acc.sheave[b] = SheaveReaction{};
+    d.block_omega[b] = d.block_rot[b] * d.blocks.omega_body[b];
   }
   // The ring layers' shape for this step's contacts: each node's tangent factor.
   const int nn = m.ring.node_count();

@@ -34,8 +34,7 @@ double load_ramp(const Model& m, double t);
 
 // Velocity of a world point x of block b.
 inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {
-  const Vec3 omega = d.block_rot[b] * d.blocks.omega_body[b];
-  return d.blocks.vel[b] + omega.cross(x - d.blocks.pos[b]);
+  return d.blocks.vel[b] + d.block_omega[b].cross(x - d.blocks.pos[b]);
 }
 
 // Moves a contact's spring-slider displacement between world and a body frame, so it turns with

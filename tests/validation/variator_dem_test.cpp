@@ -29,7 +29,7 @@ struct RunResult {
   std::vector<BlockRecord> blocks;
 };
 
-// One run per torque, shared by the tests that look at it.
+// One run per torque (each test runs in its own process under ctest, so each runs one).
 const RunResult& run_at(double torque) {
   static std::map<double, std::unique_ptr<RunResult>> cache;
   auto& slot = cache[torque];
@@ -66,17 +66,12 @@ const RunResult& run_at(double torque) {
   return r;
 }
 
-TEST(VariatorDem, EnergyBalanceClosesToOnePercent) {
-  for (double torque : {20.0, 80.0}) {
-    const RunResult& r = run_at(torque);
-    EXPECT_LT(std::fabs(r.last.energy_balance_error), 0.01) << "Tp " << torque;
-    EXPECT_GT(r.last.input_work, 0.0);
-  }
-}
-
 TEST(VariatorDem, SmallTorquePassesThroughWithItsLosses) {
   const RunResult& r = run_at(20.0);
   const Sample& a = r.average;
+  // Every joule accounted for: input = output + dissipated + change of stored energy.
+  EXPECT_LT(std::fabs(r.last.energy_balance_error), 0.01);
+  EXPECT_GT(r.last.input_work, 0.0);
   EXPECT_NEAR(a.Tp, 20.0, 1.0);  // the load asks for it, the speed controller gives it
   // At rg = 1 the torques are equal up to the losses: Tp wp - Ts ws is what the contacts
   // dissipate plus what the belt stores, both measured independently of the shaft torques.
@@ -104,6 +99,7 @@ std::pair<double, double> compression_and_gaps(const RunResult& r, PathSegment s
 
 TEST(VariatorDem, PositiveTorquePushesThroughTheStrandLeavingThePrimary) {
   const RunResult& r = run_at(80.0);
+  EXPECT_LT(std::fabs(r.last.energy_balance_error), 0.01);
   const auto [q_lower, gaps_lower] = compression_and_gaps(r, PathSegment::lower_strand);
   const auto [q_upper, gaps_upper] = compression_and_gaps(r, PathSegment::upper_strand);
   const auto [q_prim, gaps_prim] = compression_and_gaps(r, PathSegment::primary_arc);
