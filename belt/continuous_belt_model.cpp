@@ -57,8 +57,8 @@ double ContinuousBeltModel::sliding_speed(double dS, double v_entry, int sigma) 
   return v;
 }
 
-// Solves the radial balance S = 2R (q_N sin(beta) + w(q_N) sin(gamma) cos(beta)) for q_N, w signed.
-// For laws whose coefficient does not depend on the normal force, two fixed-point steps are exact;
+// Solves the radial balance S = 2R (q_N sin(beta) - |w(q_N)| sin(gamma) cos(beta)) for q_N. For
+// laws whose coefficient does not depend on the normal force, two fixed-point steps are exact;
 // otherwise (viscous, visco-plastic) Brent on the residual, which grows with q_N because the
 // self-locking check keeps |mu| sin(gamma) cos(beta) below sin(beta).
 ContinuousBeltModel::Contact ContinuousBeltModel::contact(double R, double S, double v) const {
@@ -71,12 +71,12 @@ ContinuousBeltModel::Contact ContinuousBeltModel::contact(double R, double S, do
   double q = q0;
   for (int i = 0; i < 3; ++i) {
     const double mu = friction_coefficient(p_.law, v, q * de);
-    const double q1 = S / (2.0 * R * (sb + mu * sg));
+    const double q1 = S / (2.0 * R * (sb - std::fabs(mu) * sg));
     if (std::fabs(q1 - q) <= 1e-15 * q1) return {q1, w_of(q1)};
     q = q1;
   }
-  auto residual = [&](double x) { return 2.0 * R * (x * sb + w_of(x) * sg) - S; };
-  // The root lies where the friction's radial part is balanced: below q0 when it pushes outward.
+  auto residual = [&](double x) { return 2.0 * R * (x * sb - std::fabs(w_of(x)) * sg) - S; };
+  // The root lies above q0 for gamma > 0 (the friction pulls the belt inward), below for gamma < 0.
   double lo = q0, hi = q0;
   for (int i = 0; i < 200 && residual(hi) <= 0; ++i) hi *= 2.0;
   for (int i = 0; i < 200 && residual(lo) > 0; ++i) lo *= 0.5;
@@ -96,7 +96,7 @@ double ContinuousBeltModel::integrate(const Arc& a, double S_in, int sigma, doub
       return;
     }
     const Contact c = contact(a.radius, S, sliding_speed(dS, v_entry, sigma));
-    out->push(th, S, 0, c.qn * a.radius, -c.w * a.radius * cg, c.w * a.radius * sg);
+    out->push(th, S, 0, c.qn * a.radius, -c.w * a.radius * cg, -std::fabs(c.w) * a.radius * sg);
   };
   if (out) {
     *out = ArcProfile{};

@@ -4,15 +4,17 @@
 // Re-derived balance of a belt element R dtheta (two flanks, q_N per flank and unit length,
 // friction w = mu(v) q_N per flank and unit length, signed like the sliding speed v, in the sheave
 // face at angle gamma to the running direction):
-//   radial      S = 2R (q_N sin(beta) + w sin(gamma) cos(beta))                        (2.20)
+//   radial      S = 2R (q_N sin(beta) - |w| sin(gamma) cos(beta))                      (2.20)
 //   tangential  dS/dtheta = 2R w cos(gamma)                                            (2.21)
-//   so          dS/dtheta = mu S cos(gamma) / (sin(beta) + mu sin(gamma) cos(beta))     (2.24)
-// with a signed mu: on the driving pulley (v < 0, tension falling) this is the thesis's 2.24, and
-// for gamma = 0 it is dS/dtheta = mu(v) S / sin(beta) (2.25 reads -mu S / sin(beta): the driving
-// pulley's sign). gamma is the angle between friction and running direction and turns with the
-// friction: on the driving pulley the radial part of the friction on the belt points to the shaft
-// (the thesis's 2.18), on the driven pulley away from it. Sheave force (2.29 with the radius
-// restored): F = integral R (q_N cos(beta) - w sin(gamma) sin(beta)) dtheta.
+//   so          dS/dtheta = mu S cos(gamma) / (sin(beta) - |mu| sin(gamma) cos(beta))   (2.24)
+// with a signed mu; for gamma = 0 it is dS/dtheta = mu(v) S / sin(beta) (2.25 reads
+// -mu S / sin(beta): the driving pulley's sign). gamma > 0 is the thesis's sign in 2.18 on both
+// pulleys: the radial part of the friction on the belt points to the shaft (a belt spiralling
+// outward over both sheaves). Only with this fixed direction does the thesis's continuous fit
+// (mu 0.1, gamma 0.8) land where its pushbelt fit does, as its conclusion (2.2.4) says; a radial
+// part turning with the friction (the pushbelt model's reading of gamma) would move Psi far off.
+// Sheave force (2.29 with the radius restored): F = integral R (q_N cos(beta) + |w| sin(gamma)
+// sin(beta)) dtheta.
 //
 // v is the sliding speed of the belt over the sheave, positive when the belt runs faster. The belt
 // enters a pulley with the strain of its strand; afterwards v = v_e + v_b (eps - eps_entry) with

@@ -40,5 +40,6 @@ int cli_main(int argc, char** argv);
 Command add_geometry_command(CLI::App& parent);
 Command add_scenario_command(CLI::App& parent);
 Command add_run_command(CLI::App& parent);
+Command add_reduced_command(CLI::App& parent);
 
 }  // namespace pushbelt

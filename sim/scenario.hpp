@@ -120,6 +120,44 @@ struct Scenario {
     int threads = 0;                     // OpenMP threads, 0: all cores
   } simulation;
 
+  // Parameters of the reduced (lumped) models that are not friction laws (docs/reduced_models.md).
+  struct Reduced {
+    struct Continuous {
+      double mu = 0;               // fitted Coulomb coefficient of the continuous belt model [-]
+      double slip_angle = 0;       // gamma [rad] (file: gamma_deg)
+      double axial_stiffness = 0;  // AE [N]
+    } continuous;
+    struct Pushbelt {
+      double ratio_low = 0, ratio_od = 0;                          // where the fitted gammas hold [-]
+      double slip_angle_low = 0, slip_angle_med = 0, slip_angle_od = 0;  // gamma [rad] (file: *_deg)
+      std::string band_slip;                                       // faster|slower
+    } pushbelt;
+    struct Shift {
+      double ide_gain = 0;             // kappa_ide [1/N]
+      double shafai_damping = 0;       // c_r [N s/m]
+      double cmm_gain = 0;             // kappa_cmm [-]
+      double cmm_force_exponent = 0;   // [-]
+      double cmm_reference_force = 0;  // [N]
+    } shift;
+    struct Dynamics {
+      double primary_inertia = 0, secondary_inertia = 0;  // Je, Js [kg m^2]
+    } dynamics;
+    struct Traction {
+      double knee_slip = 0, peak_slip = 0;                           // [-]
+      double micro_slope = 0, transition_slope = 0, macro_slope = 0;  // M_nu per piece [-]
+    } traction;
+    struct Efficiency {
+      double torque_loss_constant = 0, torque_loss_per_clamping = 0, torque_loss_per_speed = 0;
+    } efficiency;
+    struct Pump {
+      double displacement = 0, friction_torque = 0, speed_ratio = 0;
+    } pump;
+    struct Clamping {
+      std::string strategy;  // factor|torque
+      double safety_factor = 0, safety_torque = 0;
+    } clamping;
+  } reduced;
+
   // Where the scenario came from: "<reference>" or the file path, for messages and outputs.
   std::string source;
 

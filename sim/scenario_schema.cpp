@@ -129,6 +129,80 @@ struct Table {
   }
 };
 
+// The reduced models' parameters (docs/reduced_models.md); their friction laws are the friction.* keys.
+void reduced_model_keys(Table& t) {
+  using S = Scenario;
+  t.section("reduced", "Reduced (lumped) variator models of the thesis, `pushbelt reduced ...` (docs/reduced_models.md).");
+  t.section("reduced.continuous", "Continuous belt model (thesis 2.2.1); its friction law is friction.block_pulley with mu replaced by the fit below.");
+  t.real("reduced.continuous.mu", "-", positive(), "Coulomb coefficient of the continuous belt model (thesis fit 0.1); replaces friction.block_pulley.mu in this model only.",
+         [](S& s) -> double& { return s.reduced.continuous.mu; });
+  t.real("reduced.continuous.gamma_deg", "deg", open_interval(-90, 90), "Slip angle gamma between friction and running direction (thesis fit 0.8 rad = 45.84 deg).",
+         [](S& s) -> double& { return s.reduced.continuous.slip_angle; }, deg);
+  t.real("reduced.continuous.axial_stiffness", "N", positive(), "Axial stiffness AE of the belt (eqs 2.26-2.28), sets the sliding speed for speed-dependent friction; reference: both ring packs.",
+         [](S& s) -> double& { return s.reduced.continuous.axial_stiffness; });
+  t.section("reduced.pushbelt", "Pushbelt model (thesis 2.2.2-2.2.3), mu2 = friction.block_pulley.mu, mu1 = friction.block_ring.mu; gamma per ratio, linear in ln(rg) between the three fits, constant outside.");
+  t.real("reduced.pushbelt.ratio_low", "-", open_interval(0, 1), "Ratio below medium at which gamma_low_deg was fitted (thesis: r = 0.5).",
+         [](S& s) -> double& { return s.reduced.pushbelt.ratio_low; });
+  t.real("reduced.pushbelt.gamma_low_deg", "deg", open_interval(-90, 90), "Slip angle gamma at ratio_low (thesis fit 0.05 rad = 2.865 deg).",
+         [](S& s) -> double& { return s.reduced.pushbelt.slip_angle_low; }, deg);
+  t.real("reduced.pushbelt.gamma_med_deg", "deg", open_interval(-90, 90), "Slip angle gamma at rg = 1 (thesis fit 0).",
+         [](S& s) -> double& { return s.reduced.pushbelt.slip_angle_med; }, deg);
+  t.real("reduced.pushbelt.ratio_od", "-", {1, Bound::open, std::numeric_limits<double>::infinity(), Bound::none}, "Ratio above medium at which gamma_od_deg was fitted (thesis: r = 2.5).",
+         [](S& s) -> double& { return s.reduced.pushbelt.ratio_od; });
+  t.real("reduced.pushbelt.gamma_od_deg", "deg", open_interval(-90, 90), "Slip angle gamma at ratio_od (thesis fit 0.22 rad = 12.605 deg).",
+         [](S& s) -> double& { return s.reduced.pushbelt.slip_angle_od; }, deg);
+  t.text("reduced.pushbelt.band_slip", "faster|slower", "Bands faster or slower than the blocks on the pulley where they slip (thesis 2.2.3 says both; faster gives the mu1 trend of fig 2.17).",
+         [](S& s) -> std::string& { return s.reduced.pushbelt.band_slip; });
+  t.section("reduced.shift", "Shift laws of thesis 2.3.3: Ide (2.50), Shafai (2.52-2.53), CMM (2.54); gains fitted to a variator (estimates from thesis fig 2.20).");
+  t.real("reduced.shift.ide_gain", "1/N", positive(), "kappa_ide of eq 2.50: d(rg)/dt = wp kappa Fs (Fp/Fs - Psi).",
+         [](S& s) -> double& { return s.reduced.shift.ide_gain; });
+  t.real("reduced.shift.shafai_damping", "N s/m", positive(), "Damping c_r of eq 2.52: c_r dxp/dt = Fs (Fp/Fs - Psi).",
+         [](S& s) -> double& { return s.reduced.shift.shafai_damping; });
+  t.real("reduced.shift.cmm_gain", "-", positive(), "kappa_cmm of eq 2.54 at the reference force: d(rg)/dt = kappa wp (ln(Fp/Fs) - ln Psi); also kappa of the slip dynamics (3.11).",
+         [](S& s) -> double& { return s.reduced.shift.cmm_gain; });
+  t.real("reduced.shift.cmm_force_exponent", "-", any_real(), "n in kappa_cmm (Fs/cmm_reference_force)^n: the clamping-force effect of thesis fig 2.21 (0: plain CMM).",
+         [](S& s) -> double& { return s.reduced.shift.cmm_force_exponent; });
+  t.real("reduced.shift.cmm_reference_force", "N", positive(), "Secondary clamping force at which cmm_gain holds.",
+         [](S& s) -> double& { return s.reduced.shift.cmm_reference_force; });
+  t.section("reduced.dynamics", "Dynamic slip model (thesis 3.2): the shaft inertias of the test rig (fig 3.7; estimates).");
+  t.real("reduced.dynamics.primary_inertia", "kg m^2", positive(), "Je: inertia on the primary shaft (driving motor and primary pulley).",
+         [](S& s) -> double& { return s.reduced.dynamics.primary_inertia; });
+  t.real("reduced.dynamics.secondary_inertia", "kg m^2", positive(), "Js: inertia on the secondary shaft (pulley and load motor).",
+         [](S& s) -> double& { return s.reduced.dynamics.secondary_inertia; });
+  t.section("reduced.traction", "Piecewise-linear traction curve mu_eff(nu) (eq 3.40, three slopes as in thesis fig 4.5; estimates).");
+  t.real("reduced.traction.knee_slip", "-", open_interval(0, 1), "Slip where the micro-slip slope gives way to the transition slope.",
+         [](S& s) -> double& { return s.reduced.traction.knee_slip; });
+  t.real("reduced.traction.peak_slip", "-", open_interval(0, 1), "Slip at the end of the transition, the top of the curve when macro_slope <= 0; above knee_slip.",
+         [](S& s) -> double& { return s.reduced.traction.peak_slip; });
+  t.real("reduced.traction.micro_slope", "-", positive(), "d(mu_eff)/d(nu) in micro-slip, 0 <= nu <= knee_slip.",
+         [](S& s) -> double& { return s.reduced.traction.micro_slope; });
+  t.real("reduced.traction.transition_slope", "-", any_real(), "d(mu_eff)/d(nu) between knee_slip and peak_slip.",
+         [](S& s) -> double& { return s.reduced.traction.transition_slope; });
+  t.real("reduced.traction.macro_slope", "-", any_real(), "d(mu_eff)/d(nu) above peak_slip (macro-slip: <= 0).",
+         [](S& s) -> double& { return s.reduced.traction.macro_slope; });
+  t.section("reduced.efficiency", "Variator torque loss (thesis 4.3, fig 4.4): independent of slip, Tloss = constant + per_clamping Fs + per_speed wp (estimates).");
+  t.real("reduced.efficiency.torque_loss_constant", "N m", non_negative(), "Torque loss at no clamping force and speed (secondary side, eq 4.2).",
+         [](S& s) -> double& { return s.reduced.efficiency.torque_loss_constant; });
+  t.real("reduced.efficiency.torque_loss_per_clamping", "N m/N", non_negative(), "Growth of the torque loss with the secondary clamping force.",
+         [](S& s) -> double& { return s.reduced.efficiency.torque_loss_per_clamping; });
+  t.real("reduced.efficiency.torque_loss_per_speed", "N m s/rad", non_negative(), "Growth of the torque loss with the primary speed.",
+         [](S& s) -> double& { return s.reduced.efficiency.torque_loss_per_speed; });
+  t.section("reduced.pump", "Hydraulic pump (thesis 4.1.2, eq 4.5): P_h = w_h (displacement p_line + friction_torque) (estimates).");
+  t.real("reduced.pump.displacement", "m^3/rad", non_negative(), "Flow per radian of the pump shaft c_fl.",
+         [](S& s) -> double& { return s.reduced.pump.displacement; });
+  t.real("reduced.pump.friction_torque", "N m", non_negative(), "Friction torque T_fr of the pump.",
+         [](S& s) -> double& { return s.reduced.pump.friction_torque; });
+  t.real("reduced.pump.speed_ratio", "-", positive(), "Pump shaft speed over primary speed (the pump runs with the engine).",
+         [](S& s) -> double& { return s.reduced.pump.speed_ratio; });
+  t.section("reduced.clamping", "Safety clamping strategy (thesis 5.2, eqs 5.1-5.5).");
+  t.text("reduced.clamping.strategy", "factor|torque", "Margin relative to the input torque (factor, eq 5.2) or absolute (torque, eq 5.1).",
+         [](S& s) -> std::string& { return s.reduced.clamping.strategy; });
+  t.real("reduced.clamping.safety_factor", "-", at_least(1), "S_f of eq 5.2: torque capacity over input torque.",
+         [](S& s) -> double& { return s.reduced.clamping.safety_factor; });
+  t.real("reduced.clamping.safety_torque", "N m", non_negative(), "T_sf of eq 5.1: torque capacity above the input torque (thesis: 30-50 N m).",
+         [](S& s) -> double& { return s.reduced.clamping.safety_torque; });
+}
+
 Table build_table() {
   Table t;
 
@@ -275,6 +349,7 @@ Table build_table() {
             [](Scenario& s) -> int& { return s.simulation.wrap_bins; });
   t.integer("simulation.threads", closed_interval(0, 256), "OpenMP threads (0: one per core). Results are the same for any count.",
             [](Scenario& s) -> int& { return s.simulation.threads; });
+  reduced_model_keys(t);
   return t;
 }
 

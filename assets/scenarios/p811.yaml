@@ -138,3 +138,43 @@ simulation:
   sample_interval: 1.0e-4       # s
   wrap_bins: 36
   threads: 0                    # all cores
+
+reduced:                        # reduced models, docs/reduced_models.md
+  continuous:                   # thesis 2.2.1 fit (Coulomb): mu 0.1, gamma 0.8 rad
+    mu: 0.1
+    gamma_deg: 45.83662361046586  # 0.8 rad
+    axial_stiffness: 8.17e6     # N: 2 packs x 12 layers x 0.185 mm x 9.2 mm x 200 GPa
+  pushbelt:                     # thesis 2.2.3 fit: gamma 0.05 rad (r 0.5), 0 (r 1), 0.22 rad (r 2.5)
+    ratio_low: 0.5
+    gamma_low_deg: 2.864788975654116  # 0.05 rad
+    gamma_med_deg: 0.0
+    ratio_od: 2.5
+    gamma_od_deg: 12.60507149287811  # 0.22 rad
+    band_slip: faster
+  shift:                        # estimates from the shift speeds of thesis fig 2.20
+    ide_gain: 3.0e-7            # 1/N
+    shafai_damping: 3.0e6       # N s/m
+    cmm_gain: 6.0e-3
+    cmm_force_exponent: 0.0
+    cmm_reference_force: 20000  # N
+  dynamics:                     # test rig of thesis fig 3.7, estimates
+    primary_inertia: 0.25       # kg m^2
+    secondary_inertia: 0.35     # kg m^2
+  traction:                     # estimate shaped like thesis figs 3.1 and 4.5
+    knee_slip: 0.01
+    peak_slip: 0.025
+    micro_slope: 5.0            # mu 0.05 at 1 % slip
+    transition_slope: 1.6       # mu 0.074 at 2.5 %
+    macro_slope: -0.5
+  efficiency:                   # estimate of the size of thesis fig 4.4
+    torque_loss_constant: 1.0   # N m
+    torque_loss_per_clamping: 5.0e-5  # N m per N of Fs
+    torque_loss_per_speed: 0.0
+  pump:                         # estimate: 16 cm^3 per revolution
+    displacement: 2.5e-6        # m^3/rad
+    friction_torque: 0.5        # N m
+    speed_ratio: 1.0
+  clamping:
+    strategy: factor
+    safety_factor: 1.3
+    safety_torque: 30           # N m, thesis 5.2

@@ -34,23 +34,21 @@ ContinuousBeltParams coulomb_params(double mu, double gamma) {
 
 // Eytelwein with a slip angle, written out from the balance of 2.18-2.24 for constant mu: over
 // the active arc at the exit of each pulley the tension ratio u = S_tight/S_slack grows at rate
-// kappa (the radial friction points to the shaft on the driving pulley, away on the driven one),
-// the inactive arc keeps the entry tension. Returns Psi at tau, the torque ratio of 2.36.
+// kappa, the inactive arc keeps the entry tension. Returns Psi at tau, the torque ratio of 2.36.
 double closed_form_psi(const BeltPath& path, double beta, double mu, double gamma, double tau) {
   const double sb = std::sin(beta), cb = std::cos(beta);
+  const double denom = sb - mu * std::sin(gamma) * cb;
+  const double kappa = mu * std::cos(gamma) / denom;
   const double c_idle = cb / (2.0 * sb);
-  auto kappa = [&](int s) { return mu * std::cos(gamma) / (sb - s * mu * std::sin(gamma) * cb); };
-  auto c_active = [&](int s) { return (cb + s * mu * std::sin(gamma) * sb) / (2.0 * (sb - s * mu * std::sin(gamma) * cb)); };
-  // Clamping force per unit slack tension of the driving (s = +1) and the driven (s = -1) pulley.
-  auto drive = [&](double u, double wrap) { return c_idle * u * (wrap - std::log(u) / kappa(1)) + c_active(1) * (u - 1) / kappa(1); };
-  auto driven = [&](double u, double wrap) { return c_idle * (wrap - std::log(u) / kappa(-1)) + c_active(-1) * (u - 1) / kappa(-1); };
+  const double c_active = (cb + mu * std::sin(gamma) * sb) / (2.0 * denom);
+  // Clamping force per unit slack tension of the driving and the driven pulley.
+  auto drive = [&](double u, double wrap) { return c_idle * u * (wrap - std::log(u) / kappa) + c_active * (u - 1) / kappa; };
+  auto driven = [&](double u, double wrap) { return c_idle * (wrap - std::log(u) / kappa) + c_active * (u - 1) / kappa; };
   const bool primary_drives = tau >= 0;
-  const double wrap_drive = primary_drives ? path.wrap_primary : path.wrap_secondary;
-  const double wrap_driven = primary_drives ? path.wrap_secondary : path.wrap_primary;
-  auto Fs_of = [&](double u) { return primary_drives ? driven(u, wrap_driven) : drive(u, wrap_drive); };
-  auto Fp_of = [&](double u) { return primary_drives ? drive(u, wrap_drive) : driven(u, wrap_driven); };
+  auto Fs_of = [&](double u) { return primary_drives ? driven(u, path.wrap_secondary) : drive(u, path.wrap_secondary); };
+  auto Fp_of = [&](double u) { return primary_drives ? drive(u, path.wrap_primary) : driven(u, path.wrap_primary); };
   auto torque_per_force = [&](double u) { return (u - 1) / Fs_of(u); };
-  const double u_max = std::exp(std::min(kappa(1) * wrap_drive, kappa(-1) * wrap_driven));
+  const double u_max = std::exp(kappa * std::min(path.wrap_primary, path.wrap_secondary));
   const double target = std::fabs(tau) * torque_per_force(u_max);
   double lo = 1, hi = u_max;
   for (int i = 0; i < 200; ++i) {
