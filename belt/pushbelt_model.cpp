@@ -96,9 +96,11 @@ std::optional<ArcProfile> PushbeltModel::arc(bool primary, const Strands& st) co
     if (role == -1 && th > kink) return S_in * std::exp(-band_rate * (th - kink));
     return S_in;
   };
-  auto dS_at = [&](double th) {
+  // Rate of the band tension on the side of the kink where `side` lies (a segment's midpoint):
+  // at the kink itself the derivative jumps, and each segment needs its own one-sided value.
+  auto dS_at = [&](double th, double side) {
     if (role == 1) return band_rate * S_at(th);
-    if (role == -1 && th > kink) return -band_rate * S_at(th);
+    if (role == -1 && side > kink) return -band_rate * S_at(th);
     return 0.0;
   };
 
@@ -139,7 +141,7 @@ std::optional<ArcProfile> PushbeltModel::arc(bool primary, const Strands& st) co
       const double S = S_at(th);
       if (!active) {
         const double P = S - Q_in;
-        out.push(th, S, Q_in, P / (2.0 * sb), -0.5 * dS_at(th), 0.0);
+        out.push(th, S, Q_in, P / (2.0 * sb), -0.5 * dS_at(th, 0.5 * (a + b)), 0.0);
       } else {
         const double P = P_a * std::exp(rate * (th - th_a));
         const double n_flank = P * n_per_pull;

@@ -6,8 +6,8 @@
 // Re-derived balance of the blocks and bands on dtheta (n = dFn/dtheta per flank; theta in the
 // running direction):
 //   bands      dS/dtheta = +- mu1 S               (2.38, 2.39: band pressure on the saddles is S)
-//   blocks     dQ/dtheta = dS/dtheta - f2,        f2 = +-2 mu2 cos(gamma) n, forward on the blocks
-//              where they slide over the sheave   (2.37)
+//   blocks     dQ/dtheta = dS/dtheta + f2,        f2 = +-2 mu2 cos(gamma) n: the sheave friction,
+//              forward on the blocks, where they slide over the sheave  (2.37 with 2.38)
 //   radial     S - Q = 2 n (sin(beta) + s mu2 sin(gamma) cos(beta))                  (2.40, 2.43)
 // so the net pull P = S - Q obeys Eytelwein, dP/dtheta = -s k_s P with
 //   k_s = mu2 cos(gamma) / (sin(beta) + s mu2 sin(gamma) cos(beta)),
