@@ -90,7 +90,7 @@ bool reachable(const PsiSolver& solver, double Fs, double tau) {
 // between tau = 0 (always reachable: no torque) and the failed value.
 double reachable_limit(const PsiSolver& solver, double Fs, double tau_bad) {
   double ok = 0, bad = tau_bad;
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 20; ++i) {
     const double mid = 0.5 * (ok + bad);
     (reachable(solver, Fs, mid) ? ok : bad) = mid;
   }
@@ -107,11 +107,7 @@ PsiCurve psi_curve(const PsiSolver& solver, double Fs, const std::vector<double>
     const double Tp = tau * (tau >= 0 ? ref_pos : ref_neg);
     std::optional<VariatorForces> f = solver.solve(Tp, Fs);
     if (!f) {
-      UnreachableTorque u;
-      u.tau = tau;
-      u.tau_max = tau > 0 ? reachable_limit(solver, Fs, tau) : reachable_limit(solver, Fs, 1.0);
-      u.tau_min = tau < 0 ? reachable_limit(solver, Fs, tau) : reachable_limit(solver, Fs, -1.0);
-      curve.unreachable = u;
+      curve.unreachable = UnreachableTorque{tau, reachable_limit(solver, Fs, tau)};
       return curve;
     }
     curve.points.push_back({tau, std::move(*f)});

@@ -103,16 +103,15 @@ struct PsiPoint {
   VariatorForces forces;
 };
 
-// Thrown when a requested tau is beyond what the model transmits at the clamping force; the
-// message says which tau, and the reachable interval.
+// A requested tau beyond what the model transmits at the clamping force, and the largest |tau|
+// in that direction that it does transmit (by bisection, to 1e-6).
 struct UnreachableTorque {
   double tau = 0;
-  double tau_min = 0;  // reachable interval found by bisection
-  double tau_max = 0;
+  double limit = 0;
 };
 
 // Psi over tau at secondary clamping force Fs. Tp = tau * reference_torque(Fs, sign(tau)).
-// Returns the points, or the first unreachable tau with the reachable interval.
+// Returns the points, or the first unreachable tau with the reachable limit in its direction.
 struct PsiCurve {
   std::vector<PsiPoint> points;
   std::optional<UnreachableTorque> unreachable;

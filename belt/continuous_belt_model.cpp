@@ -255,8 +255,9 @@ std::optional<VariatorForces> ContinuousBeltModel::solve(double Tp, double Fs) c
   double hi = Fs * 2.0 * std::tan(p_.dims.wedge_angle) / path_.wrap_secondary;
   double r_hi = residual(hi);
   for (int i = 0; i < 200 && r_hi < 0; ++i) r_hi = residual(hi *= 2.0);
+  // Still above Fs with a slack tension 1e-12 of the estimate: Tp needs more clamping than Fs.
   double lo = hi, r_lo = r_hi;
-  for (int i = 0; i < 200 && r_lo >= 0; ++i) r_lo = residual(lo *= 0.5);
+  for (int i = 0; i < 40 && r_lo >= 0; ++i) r_lo = residual(lo *= 0.5);
   if (r_hi < 0 || r_lo >= 0) return std::nullopt;
   const std::optional<double> S_low = find_root(residual, lo, r_lo, hi, r_hi, {1e-14 * hi});
   if (!S_low) return std::nullopt;

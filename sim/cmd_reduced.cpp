@@ -31,7 +31,7 @@ const char* tau_option(double tau) { return tau >= 0 ? "--tau-max" : "--tau-min"
 
 [[noreturn]] void unreachable(BeltModelKind kind, const RunVariant& v, double rg, const UnreachableTorque& u) {
   bad_option(tau_option(u.tau), "tau = " + tau_text(u.tau) + " is beyond what the " + describe_run(kind, v, rg) + " transmits",
-             "reachable: " + tau_text(u.tau_min) + " <= tau <= " + tau_text(u.tau_max));
+             std::string("reachable: tau ") + (u.tau >= 0 ? "<= " : ">= ") + tau_text(u.limit));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -157,7 +157,7 @@ int run_traction(const TractionArgs& a) {
         if (!point) {
           // The last tau with micro-slip, by bisection from the unloaded belt.
           double ok = 0, bad = tau;
-          for (int i = 0; i < 40; ++i) ((slip_at(0.5 * (ok + bad), nullptr) ? ok : bad) = 0.5 * (ok + bad));
+          for (int i = 0; i < 20; ++i) ((slip_at(0.5 * (ok + bad), nullptr) ? ok : bad) = 0.5 * (ok + bad));
           bad_option(tau_option(tau), "tau = " + tau_text(tau) + ": " + why + " (" + describe_run(kind, v, rg) + ")",
                      std::string(tau >= 0 ? "tau <= " : "tau >= ") + tau_text(ok));
         }
@@ -178,7 +178,8 @@ int run_traction(const TractionArgs& a) {
 
 Command add_reduced_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand("reduced", "Reduced (lumped) variator models of the thesis as CSV (docs/reduced_models.md)");
-  app->require_subcommand(1);
+  // At most one model; none is reported by run() with the list (CLI11 would only say "required").
+  app->require_subcommand(0, 1);
   std::vector<Command> subs;
 
   auto psi = std::make_shared<PsiArgs>();
@@ -201,10 +202,12 @@ Command add_reduced_command(CLI::App& parent) {
 
   add_reduced_dynamics_commands(app, subs);
   return {app, [subs] {
+            std::string names;
             for (const Command& c : subs) {
               if (c.app->parsed()) return c.run();
+              names += (names.empty() ? "" : ", ") + c.app->get_name();
             }
-            return 1;
+            bad_option("reduced", "which model? a subcommand is missing", names);
           }};
 }
 
