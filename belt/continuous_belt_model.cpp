@@ -288,7 +288,9 @@ double ContinuousBeltModel::torque_capacity(double Fs, int dir) const {
   for (int i = 0; i < 200 && force_at_capacity(hi) < Fs; ++i) hi *= 2.0;
   for (int i = 0; i < 200 && force_at_capacity(lo) > Fs; ++i) lo *= 0.5;
   const double S_low = find_root([&](double s) { return force_at_capacity(s) - Fs; }, lo, hi, {1e-12 * hi}).value_or(lo);
-  return tension_difference_capacity(S_low, dir) * path_.Rp;
+  // 1e-9 below the edge, so that solve() at the capacity (tau = +-1) stays on the feasible side
+  // of the root finders' tolerances.
+  return tension_difference_capacity(S_low, dir) * path_.Rp * (1.0 - 1e-9);
 }
 
 double ContinuousBeltModel::reference_torque(double Fs, int dir) const {

@@ -202,7 +202,11 @@ std::optional<VariatorForces> PushbeltModel::solve(double Tp, double Fs) const {
   const double target = Tp / Fs;
   if (target > h_max_ * (1.0 + 1e-12) || target < h_min_ * (1.0 + 1e-12)) return std::nullopt;
   double x = 0.0;
-  if (target != 0.0) {
+  if (target >= h_max_ * (1.0 - 1e-12)) {
+    x = x_max_;  // at the capacity: the edge found by bisection, on its feasible side
+  } else if (target <= h_min_ * (1.0 - 1e-12)) {
+    x = x_min_;
+  } else if (target != 0.0) {
     const double end = target > 0 ? x_max_ : x_min_;
     const double h_end = target > 0 ? h_max_ : h_min_;
     auto residual = [&](double xx) { return torque_per_force(xx).value_or(h_end) - target; };

@@ -58,11 +58,22 @@ def main():
         xs.append(float(r[args.x]))
         ys.append(float(r[args.y]))
 
+    # With two or more group columns: colour by the first (the ratio), line style by the last
+    # (the swept parameter), as the thesis's figures show them.
     styles = ["-", "--", "-.", ":"]
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    first = list(dict.fromkeys(k[0] for k in lines)) if groups else []
+    last = list(dict.fromkeys(k[-1] for k in lines)) if len(groups) > 1 else []
     fig, ax = plt.subplots(figsize=(7, 5))
     for i, (key, (xs, ys)) in enumerate(lines.items()):
         label = ", ".join("%s %s" % (g, v) for g, v in zip(groups, key)) or None
-        ax.plot(xs, ys, styles[i % len(styles)], label=label)
+        if len(groups) > 1:
+            colour = colours[first.index(key[0]) % len(colours)]
+            style = styles[last.index(key[-1]) % len(styles)]
+        else:
+            colour = colours[i % len(colours)]
+            style = styles[i % len(styles)] if groups else "-"
+        ax.plot(xs, ys, style, color=colour, label=label)
     ax.set_xlabel(args.x)
     ax.set_ylabel(args.y)
     if args.title:
