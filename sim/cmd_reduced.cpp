@@ -34,6 +34,36 @@ const char* tau_option(double tau) { return tau >= 0 ? "--tau-max" : "--tau-min"
              std::string("reachable: tau ") + (u.tau >= 0 ? "<= " : ">= ") + tau_text(u.limit));
 }
 
+// What a belt-model table needs before its rows: the model, the sweep's runs, the ratios, and the
+// columns: the group columns (ratio, sweep) in front, `extra` for the pushbelt model at the end.
+struct BeltTable {
+  BeltModelKind kind;
+  std::vector<RunVariant> variants;
+  std::vector<double> ratios;
+  std::string sweep;
+  std::vector<std::string> groups;
+  CsvTable table;
+
+  BeltTable(const BeltModelArgs& a, const std::vector<std::string>& columns, const std::vector<std::string>& extra)
+      : kind(a.model_kind()),
+        variants(a.variants()),
+        ratios(a.ratio_list(variants.front().scenario)),
+        sweep(a.sweep_name()),
+        groups(group_columns(ratios.size(), sweep)),
+        table(with_columns(columns, kind == BeltModelKind::pushbelt ? extra : std::vector<std::string>{})) {}
+
+  // A row's group cells for ratio rg of run v.
+  std::vector<CsvCell> row(double rg, const RunVariant& v) const { return group_cells(ratios.size(), sweep, rg, v.label); }
+
+ private:
+  std::vector<std::string> with_columns(const std::vector<std::string>& columns, const std::vector<std::string>& extra) const {
+    std::vector<std::string> c = groups;
+    c.insert(c.end(), columns.begin(), columns.end());
+    c.insert(c.end(), extra.begin(), extra.end());
+    return c;
+  }
+};
+
 // ---------------------------------------------------------------------------------------------
 // psi: Psi = Fp/Fs over the torque ratio (thesis figs 2.8a-2.12, 2.15-2.19).
 struct PsiArgs {
@@ -42,30 +72,23 @@ struct PsiArgs {
 };
 
 int run_psi(const PsiArgs& a) {
-  const BeltModelKind kind = a.belt.model_kind();
-  const std::vector<RunVariant> variants = a.belt.variants();
+  BeltTable t(a.belt, {"tau", "psi", "Fp", "Fs", "Tp"}, {"regime", "T0"});
   const std::vector<double> taus = a.tau.values();
-  const std::vector<double> ratios = a.belt.ratio_list(variants.front().scenario);
-  const std::vector<std::string> groups = group_columns(ratios.size(), a.belt.sweep_name());
-  std::vector<std::string> cols = groups;
-  for (const char* c : {"tau", "psi", "Fp", "Fs", "Tp"}) cols.push_back(c);
-  if (kind == BeltModelKind::pushbelt) cols.insert(cols.end(), {"regime", "T0"});
-  CsvTable table(cols);
-  for (const RunVariant& v : variants) {
-    check_ratios(v.scenario, ratios);
-    for (double rg : ratios) {
-      const PsiSolver solver = belt_solver(v.scenario, kind, rg, v.overrides);
+  for (const RunVariant& v : t.variants) {
+    check_ratios(v.scenario, t.ratios);
+    for (double rg : t.ratios) {
+      const PsiSolver solver = belt_solver(v.scenario, t.kind, rg, v.overrides);
       const PsiCurve curve = psi_curve(solver, secondary_clamping_force(v.scenario, v.overrides), taus);
-      if (curve.unreachable) unreachable(kind, v, rg, *curve.unreachable);
+      if (curve.unreachable) unreachable(t.kind, v, rg, *curve.unreachable);
       for (const PsiPoint& p : curve.points) {
-        std::vector<CsvCell> row = group_cells(ratios.size(), a.belt.sweep_name(), rg, v.label);
+        std::vector<CsvCell> row = t.row(rg, v);
         row.insert(row.end(), {p.tau, p.forces.psi, p.forces.Fp, p.forces.Fs, p.forces.Tp});
-        if (kind == BeltModelKind::pushbelt) row.insert(row.end(), {p.forces.regime, p.forces.T0});
-        table.add(row);
+        if (t.kind == BeltModelKind::pushbelt) row.insert(row.end(), {p.forces.regime, p.forces.T0});
+        t.table.add(row);
       }
     }
   }
-  a.belt.output.write(table, {"tau", "psi", groups, "Psi = Fp/Fs, " + belt_model_name(kind) + " model"});
+  a.belt.output.write(t.table, {"tau", "psi", t.groups, "Psi = Fp/Fs, " + belt_model_name(t.kind) + " model"});
   return 0;
 }
 
@@ -86,30 +109,25 @@ VariatorForces forces_at(BeltModelKind kind, const RunVariant& v, double rg, dou
 
 int run_distribution(const DistributionArgs& a) {
   if (!(a.tau >= -1 && a.tau <= 1)) bad_option("--tau", tau_text(a.tau) + " is out of range", "-1 <= value <= 1");
-  const BeltModelKind kind = a.belt.model_kind();
-  const std::vector<RunVariant> variants = a.belt.variants();
-  const std::vector<double> ratios = a.belt.ratio_list(variants.front().scenario);
-  std::vector<std::string> groups = group_columns(ratios.size(), a.belt.sweep_name());
-  std::vector<std::string> cols = groups;
-  for (const char* c : {"pulley", "theta", "S", "Q", "qN", "dFn_dtheta", "dP_dtheta"}) cols.push_back(c);
-  CsvTable table(cols);
-  for (const RunVariant& v : variants) {
-    check_ratios(v.scenario, ratios);
-    for (double rg : ratios) {
-      const VariatorForces f = forces_at(kind, v, rg, a.tau);
+  BeltTable t(a.belt, {"pulley", "theta", "S", "Q", "qN", "dFn_dtheta", "dP_dtheta"}, {});
+  for (const RunVariant& v : t.variants) {
+    check_ratios(v.scenario, t.ratios);
+    for (double rg : t.ratios) {
+      const VariatorForces f = forces_at(t.kind, v, rg, a.tau);
       for (const ArcProfile* arc : {&f.primary, &f.secondary}) {
         const std::vector<double> qn = normal_force_per_length(*arc);
         for (std::size_t i = 0; i < arc->size(); ++i) {
-          std::vector<CsvCell> row = group_cells(ratios.size(), a.belt.sweep_name(), rg, v.label);
+          std::vector<CsvCell> row = t.row(rg, v);
           row.insert(row.end(), {std::string(arc == &f.primary ? "primary" : "secondary"), arc->theta[i], arc->tension[i],
                                  arc->compression[i], qn[i], arc->normal[i], -2.0 * arc->friction_tangential[i]});
-          table.add(row);
+          t.table.add(row);
         }
       }
     }
   }
+  std::vector<std::string> groups = t.groups;
   groups.push_back("pulley");
-  a.belt.output.write(table, {"theta", "qN", groups, "normal force per unit length, " + belt_model_name(kind) + " model"});
+  a.belt.output.write(t.table, {"theta", "qN", groups, "normal force per unit length, " + belt_model_name(t.kind) + " model"});
   return 0;
 }
 
@@ -121,20 +139,14 @@ struct TractionArgs {
 };
 
 int run_traction(const TractionArgs& a) {
-  const BeltModelKind kind = a.belt.model_kind();
-  const std::vector<RunVariant> variants = a.belt.variants();
+  BeltTable t(a.belt, {"tau", "nu", "nu_zero_load", "mu_eff", "Tp", "Fp", "Fs", "gap_arc", "belt_lengthening"}, {"regime"});
+  const BeltModelKind kind = t.kind;
   const std::vector<double> taus = a.tau.values();
-  const std::vector<double> ratios = a.belt.ratio_list(variants.front().scenario);
-  const std::vector<std::string> groups = group_columns(ratios.size(), a.belt.sweep_name());
-  std::vector<std::string> cols = groups;
-  for (const char* c : {"tau", "nu", "nu_zero_load", "mu_eff", "Tp", "Fp", "Fs", "gap_arc", "belt_lengthening"}) cols.push_back(c);
-  if (kind == BeltModelKind::pushbelt) cols.push_back("regime");
-  CsvTable table(cols);
-  for (const RunVariant& v : variants) {
-    check_ratios(v.scenario, ratios);
+  for (const RunVariant& v : t.variants) {
+    check_ratios(v.scenario, t.ratios);
     const Scenario& s = v.scenario;
     const PlaySlipParams pp = play_slip_params(s);
-    for (double rg : ratios) {
+    for (double rg : t.ratios) {
       const BeltPath path = belt_path_for_ratio(s.variator_dims(), rg);
       const PsiSolver solver = belt_solver(s, kind, rg, v.overrides);
       const double Fs = secondary_clamping_force(s, v.overrides);
@@ -162,15 +174,15 @@ int run_traction(const TractionArgs& a) {
                      std::string(tau >= 0 ? "tau <= " : "tau >= ") + tau_text(ok));
         }
         const auto& [f, p] = *point;
-        std::vector<CsvCell> row = group_cells(ratios.size(), a.belt.sweep_name(), rg, v.label);
+        std::vector<CsvCell> row = t.row(rg, v);
         row.insert(row.end(), {tau, p.slip, 1.0 - (1.0 - p.slip) / (1.0 - nu_zero), p.traction, f.Tp, f.Fp, f.Fs, p.gap_arc,
                                p.belt_lengthening});
         if (kind == BeltModelKind::pushbelt) row.push_back(f.regime);
-        table.add(row);
+        t.table.add(row);
       }
     }
   }
-  a.belt.output.write(table, {"nu", "mu_eff", groups, "traction curve (play-slip model), " + belt_model_name(kind) + " model"});
+  a.belt.output.write(t.table, {"nu", "mu_eff", t.groups, "traction curve (play-slip model), " + belt_model_name(kind) + " model"});
   return 0;
 }
 

@@ -63,6 +63,21 @@ std::vector<double> checked_range(const char* lo_name, double lo, const char* hi
   return linspace(lo, hi, points);
 }
 
+// The slip values of a table: --nu-min, --nu-max, --points.
+struct SlipRange {
+  double min = 0, max = 0;
+  int points = 0;
+  void add_to(CLI::App* app, double lo, double hi, int n) {
+    min = lo;
+    max = hi;
+    points = n;
+    app->add_option("--nu-min", min, "Smallest slip")->capture_default_str();
+    app->add_option("--nu-max", max, "Largest slip")->capture_default_str();
+    app->add_option("--points", points, "Number of values")->capture_default_str();
+  }
+  std::vector<double> values() const { return checked_range("--nu-min", min, "--nu-max", max, points, 0.0, true, 1.0); }
+};
+
 // ---------------------------------------------------------------------------------------------
 // shift: d(rg)/dt over Fp/Fs (thesis fig 2.20), or rg(t) under a schedule of inputs.
 struct ShiftArgs {
@@ -161,15 +176,14 @@ int run_shift(const ShiftArgs& a) {
 // slip-dynamics: stationary points along the traction curve, their linearisation and stability.
 struct SlipArgs {
   VariatorArgs common;
-  double nu_min = 0.001, nu_max = 0.05;
-  int points = 50;
+  SlipRange nu;
   std::optional<double> gain;
 };
 
 int run_slip_dynamics(const SlipArgs& a) {
   const Scenario s = a.common.scenario.load();
   const std::vector<double> ratios = a.common.ratio_list(s);
-  const std::vector<double> nus = checked_range("--nu-min", a.nu_min, "--nu-max", a.nu_max, a.points, 0.0, true, 1.0);
+  const std::vector<double> nus = a.nu.values();
   const SlipDynamicsParams full = slip_dynamics_params(s, a.common.balance(s));
   SlipDynamicsParams frozen = full;  // quasi-static: the ratio held (5.7)
   frozen.shift_gain = 0.0;
@@ -200,9 +214,8 @@ int run_slip_dynamics(const SlipArgs& a) {
 struct EfficiencyArgs {
   VariatorArgs common;
   std::string versus = "slip";
-  double nu_min = 0.0005, nu_max = 0.06;
+  SlipRange nu;  // its --points also counts the margins
   std::optional<double> margin_min, margin_max;
-  int points = 60;
 };
 
 int run_efficiency(const EfficiencyArgs& a) {
@@ -214,10 +227,10 @@ int run_efficiency(const EfficiencyArgs& a) {
   const PumpParams pump = pump_params(s);
   const double wp = s.operation.primary_speed, beta = s.variator.wedge_angle;
   const double Ap = s.variator.primary.cylinder_area, As = s.variator.secondary.cylinder_area;
-  if (!(wp > 0)) bad_option("operation.primary_speed", "efficiency needs a turning variator", "value > 0 rad/s");
+  if (!(wp > 0)) throw InputError("scenario", 0, "operation.primary_speed", "efficiency needs a turning variator", "value > 0 rad/s");
 
   if (a.versus == "slip") {
-    const std::vector<double> nus = checked_range("--nu-min", a.nu_min, "--nu-max", a.nu_max, a.points, 0.0, true, 1.0);
+    const std::vector<double> nus = a.nu.values();
     CsvTable table({"ratio", "nu", "mu", "Tp", "Ts", "Tloss", "eta", "Fp", "Fs", "pump_power", "eta_system"});
     for (double rg : ratios) {
       for (double nu : nus) {
@@ -238,9 +251,9 @@ int run_efficiency(const EfficiencyArgs& a) {
   const SafetyStrategy strategy = safety_strategy(s);
   const bool factor = strategy == SafetyStrategy::factor;
   const double T = s.operation.primary_torque;
-  if (T == 0) bad_option("operation.primary_torque", "efficiency needs an input torque", "value != 0 N m");
+  if (T == 0) throw InputError("scenario", 0, "operation.primary_torque", "efficiency needs an input torque", "value != 0 N m");
   const std::vector<double> margins = checked_range("--margin-min", a.margin_min.value_or(factor ? 1.0 : 0.0), "--margin-max",
-                                                    a.margin_max.value_or(factor ? 3.0 : 100.0), a.points, factor ? 1.0 : 0.0, false, 1e6);
+                                                    a.margin_max.value_or(factor ? 3.0 : 100.0), a.nu.points, factor ? 1.0 : 0.0, false, 1e6);
   const double mu_max = sd.traction.peak_mu();
   CsvTable table({"ratio", "margin", "Tmin", "Fmin", "Fp", "Fs", "mu", "nu", "Tp", "Ts", "Tloss", "eta", "pump_power", "eta_system"});
   for (double rg : ratios) {
@@ -295,9 +308,7 @@ void add_reduced_dynamics_commands(CLI::App* reduced, std::vector<Command>& subs
   auto sl = std::make_shared<SlipArgs>();
   CLI::App* d = reduced->add_subcommand("slip-dynamics", "Stationary points, linearisation and slip stability along the traction curve (thesis 3.2, 5.4)");
   sl->common.add_to(d);
-  d->add_option("--nu-min", sl->nu_min, "Smallest slip")->capture_default_str();
-  d->add_option("--nu-max", sl->nu_max, "Largest slip")->capture_default_str();
-  d->add_option("--points", sl->points, "Number of slips")->capture_default_str();
+  sl->nu.add_to(d, 0.001, 0.05, 50);
   d->add_option("--gain", sl->gain, "Proportional slip-control gain K [N per unit slip]: adds the closed-loop eigenvalue (5.8)");
   subs.push_back({d, [sl] { return run_slip_dynamics(*sl); }});
 
@@ -305,11 +316,9 @@ void add_reduced_dynamics_commands(CLI::App* reduced, std::vector<Command>& subs
   CLI::App* e = reduced->add_subcommand("efficiency", "Variator efficiency with torque loss, slip and pump loss; safety clamping (thesis 4, 5.2)");
   ef->common.add_to(e);
   e->add_option("--versus", ef->versus, "slip (figs 4.1, 4.6) or margin (safety factor or torque, fig 5.1)")->capture_default_str();
-  e->add_option("--nu-min", ef->nu_min, "Smallest slip")->capture_default_str();
-  e->add_option("--nu-max", ef->nu_max, "Largest slip")->capture_default_str();
+  ef->nu.add_to(e, 0.0005, 0.06, 60);
   e->add_option("--margin-min", ef->margin_min, "Smallest safety margin (default 1, or 0 N m for the torque strategy)");
   e->add_option("--margin-max", ef->margin_max, "Largest safety margin (default 3, or 100 N m)");
-  e->add_option("--points", ef->points, "Number of values")->capture_default_str();
   subs.push_back({e, [ef] { return run_efficiency(*ef); }});
 }
 
