@@ -181,7 +181,9 @@ TEST(Pushbelt, SlipAngleLowersPsiForPositiveTorque) {
   for (double rg : {0.45, 1.0, 2.25}) {
     const std::vector<double> d = change(rg, [](PushbeltParams& p, double v) { p.slip_angle = v; }, 0.0, 0.08);
     for (std::size_t i = 0; i < taus.size(); ++i) {
-      if (taus[i] > 0) EXPECT_LT(d[i], 0.0) << "rg " << rg << " tau " << taus[i];
+      if (taus[i] > 0) {
+        EXPECT_LT(d[i], 0.0) << "rg " << rg << " tau " << taus[i];
+      }
     }
   }
 }

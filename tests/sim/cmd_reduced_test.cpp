@@ -122,7 +122,9 @@ TEST(ReducedCli, OutFileAndPlot) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
   EXPECT_EQ(parse(test::slurp(csv)).rows.size(), 10u);
-  if (have_matplotlib) EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  if (have_matplotlib) {
+    EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  }
 }
 
 TEST(ReducedCli, MissingPlotToolsAreAClearError) {
