@@ -10,7 +10,9 @@ function(pushbelt_test_folder folder)
       PUSHBELT_BINARY="$<TARGET_FILE:pushbelt>"
       PUSHBELT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_dependencies(test_${folder} pushbelt)
-    gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+    # ctest runs tests side by side, one per core: each test one OpenMP thread, or the teams
+    # oversubscribe the cores and spin at their barriers (tests that need threads set them).
+    gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder} ENVIRONMENT OMP_NUM_THREADS=1)
   endif()
 endfunction()
 foreach(folder contact pulleys belt sim render validation)
