@@ -41,16 +41,6 @@ bool is_set_valued(FrictionModel m) {
   return m == FrictionModel::coulomb || m == FrictionModel::coulomb_static || m == FrictionModel::stribeck;
 }
 
-double stribeck_curve(const FrictionLaw& law, double speed) {
-  const double x = speed / law.stribeck_velocity;
-  // Beyond 6 v1 the static excess is below 1e-15 of itself: skip the exponential.
-  const double x2 = x * x;
-  if (x2 > 36.0) return law.mu;
-  // Far below v1 (ring contacts creep at um/s): the series is exact to 1e-16.
-  if (x2 < 1e-5) return law.mu_static - (law.mu_static - law.mu) * x2 * (1.0 - 0.5 * x2);
-  return law.mu + (law.mu_static - law.mu) * std::exp(-x2);
-}
-
 double friction_force(const FrictionLaw& law, double v, double fn) {
   if (law.model == FrictionModel::viscous) return law.viscous_damping * v;
   if (!(fn > 0)) return 0.0;

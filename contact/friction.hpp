@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -43,7 +44,16 @@ std::optional<FrictionModel> friction_model_from_name(std::string_view name);
 std::span<const FrictionModel> all_friction_models();
 
 // Stribeck curve g(|v|) = a0 + a1 exp(-(v/v1)^2): the speed-dependent coefficient of 2.13-2.15.
-double stribeck_curve(const FrictionLaw& law, double speed);
+// Inline: every DEM contact evaluates it every step.
+inline double stribeck_curve(const FrictionLaw& law, double speed) {
+  const double x = speed / law.stribeck_velocity;
+  const double x2 = x * x;
+  // Beyond 6 v1 the static excess is below 1e-15 of itself: skip the exponential.
+  if (x2 > 36.0) return law.mu;
+  // Far below v1 (ring contacts creep at um/s): the series is exact to 1e-16.
+  if (x2 < 1e-5) return law.mu_static - (law.mu_static - law.mu) * x2 * (1.0 - 0.5 * x2);
+  return law.mu + (law.mu_static - law.mu) * std::exp(-x2);
+}
 
 // Friction force with the sign of v [N] for sliding speed v [m/s] and normal force FN >= 0 [N].
 // Zero for FN <= 0 (no contact, no friction), except the viscous law, which ignores FN.

@@ -14,8 +14,18 @@ namespace {
 // body-frame momentum turns the opposite way.
 inline void rotate_about_axis(int k, double h, const Vec3& inertia, Vec3& L, Quat& q) {
   const double angle = L(k) / inertia(k) * h;
-  // One sine and cosine of the half angle give both the quaternion and the momentum rotation.
-  const double hc = std::cos(0.5 * angle), hs = std::sin(0.5 * angle);
+  // One sine and cosine of the half angle give both the quaternion and the momentum rotation; the
+  // half angle is tiny in a step (omega dt ~ 1e-4), where the series is exact to 1e-20.
+  const double x = 0.5 * angle;
+  double hc, hs;
+  if (std::fabs(x) < 1e-3) {
+    const double x2 = x * x;
+    hs = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0));
+    hc = 1.0 - 0.5 * x2 * (1.0 - x2 / 12.0);
+  } else {
+    hc = std::cos(x);
+    hs = std::sin(x);
+  }
   const double c = 1.0 - 2.0 * hs * hs, s = 2.0 * hs * hc;
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   const double li = L(i), lj = L(j);
