@@ -32,7 +32,7 @@ struct PointContactResult {
 // v_rel: velocity of the first body relative to the second at the contact; xi: spring-slider
 // displacement (world frame), projected here onto the tangent plane and updated; reset when the
 // contact opens.
-inline PointContactResult point_contact(const PointContactLaw& c, const Eigen::Vector3d& n, double penetration,
+[[gnu::always_inline]] inline PointContactResult point_contact(const PointContactLaw& c, const Eigen::Vector3d& n, double penetration,
                                         const Eigen::Vector3d& v_rel, double dt, Eigen::Vector3d& xi) {
   PointContactResult r;
   if (!(penetration > 0)) {

@@ -73,8 +73,8 @@ SplinePoint spline_at(const SplineLayer& L, int segment, double u) {
 
 // Gauss-Newton on f(u) = (c(u) - p) . c'(u) = 0 (the curvature term r . c'' is dropped: the hint
 // is already close, so the step is tiny and the iteration converges all the same); when u leaves
-// [0, 1] the walk continues in the neighbouring segment. The returned point is the Taylor update
-// of the last evaluation, exact to the square of the last (tiny) step.
+// [0, 1] the walk continues in the neighbouring segment. The returned point and weights are the
+// Taylor update of the last evaluation, exact to the square of the last (tiny) step.
 SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, int segment, double u, int max_steps) {
   const Eigen::Vector3d* x = L.nodes;
   const int n = L.n;
@@ -83,8 +83,9 @@ SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, in
     const auto s = spline_support(j, n);
     const Factors fa = factors(L, s);
     const auto w = spline_weights(u, fa.f1, fa.f2), d1 = spline_weights_d1(u, fa.f1, fa.f2);
-    const Eigen::Vector3d c = w[0] * x[s[0]] + w[1] * x[s[1]] + w[2] * x[s[2]] + w[3] * x[s[3]];
-    const Eigen::Vector3d c1 = d1[0] * x[s[0]] + d1[1] * x[s[1]] + d1[2] * x[s[2]] + d1[3] * x[s[3]];
+    const Eigen::Vector3d &x0 = x[s[0]], &x1 = x[s[1]], &x2 = x[s[2]], &x3 = x[s[3]];
+    const Eigen::Vector3d c = w[0] * x0 + w[1] * x1 + w[2] * x2 + w[3] * x3;
+    const Eigen::Vector3d c1 = d1[0] * x0 + d1[1] * x1 + d1[2] * x2 + d1[3] * x3;
     double step = (c - p).dot(c1) / c1.squaredNorm();
     // Never more than one segment per step.
     if (step > 1.0) step = 1.0;
@@ -96,7 +97,7 @@ SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, in
       sp.segment = j;
       sp.u = u - step;
       sp.support = s;
-      sp.weights = spline_weights(sp.u, fa.f1, fa.f2);
+      for (int m = 0; m < 4; ++m) sp.weights[m] = w[m] - step * d1[m];
       sp.position = c - step * c1;
       sp.tangent = c1;  // its change over the tiny step does not matter for a direction
       return sp;
@@ -113,12 +114,6 @@ SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, in
     if (done) break;
   }
   return spline_at(L, j, u);
-}
-
-Eigen::Vector3d spline_velocity(const Eigen::Vector3d* v, const SplinePoint& sp) {
-  Eigen::Vector3d out = Eigen::Vector3d::Zero();
-  for (int m = 0; m < 4; ++m) out += sp.weights[m] * v[sp.support[m]];
-  return out;
 }
 
 }  // namespace pushbelt

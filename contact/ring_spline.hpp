@@ -55,6 +55,9 @@ SplinePoint spline_at(const SplineLayer& layer, int segment, double u);
 SplinePoint closest_on_spline(const SplineLayer& layer, const Eigen::Vector3d& p, int segment, double u, int max_steps = 8);
 
 // Velocity of the spline point: the same weights applied to the node velocities.
-Eigen::Vector3d spline_velocity(const Eigen::Vector3d* node_velocities, const SplinePoint& sp);
+inline Eigen::Vector3d spline_velocity(const Eigen::Vector3d* v, const SplinePoint& sp) {
+  return sp.weights[0] * v[sp.support[0]] + sp.weights[1] * v[sp.support[1]] + sp.weights[2] * v[sp.support[2]] +
+         sp.weights[3] * v[sp.support[3]];
+}
 
 }  // namespace pushbelt
