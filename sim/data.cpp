@@ -4,7 +4,8 @@ namespace pushbelt {
 
 const char* StageTimers::name(int i) {
   static const char* names[count] = {"kinematics", "block_sheave", "block_block", "block_ring",
-                                     "ring_ring",  "ring_axial",   "pulleys",     "integrate"};
+                                     "ring_ring",  "ring_axial",   "pulleys",     "integrate",
+                                     "sheave_deflection"};
   return i >= 0 && i < count ? names[i] : "?";
 }
 
@@ -28,6 +29,13 @@ Data make_data(const Model& m) {
   d.head_hint.assign(std::size_t(nb) * 2, SplineHint{});
   d.ring_hint.assign(nn, SplineHint{});
   d.block_pulley.assign(nb, -1);
+  if (m.pulley[primary].deformable || m.pulley[secondary].deformable) {
+    d.flank_load.assign(std::size_t(nb) * m.block.flank_points.size(), FlankLoad{});
+  }
+  for (int p = 0; p < 2; ++p) {
+    if (!m.pulley[p].deformable) continue;
+    for (int side : {+1, -1}) d.sheave_face[face_index(p, side)] = make_face_state(m.pulley[p].face_deflection[side > 0 ? 0 : 1]);
+  }
   d.block_rot.assign(nb, Mat3::Identity());
   d.block_omega.assign(nb, Vec3::Zero());
   d.segment_tension.assign(nn, 0.0);

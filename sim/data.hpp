@@ -79,6 +79,15 @@ struct SheaveReaction {
   double axial_moveable = 0;  // force on the moveable sheave along +z [N]
 };
 
+// The axial load one flank point put on a deformable sheave face this step (read by the sheave
+// deflection stage, in point order).
+struct FlankLoad {
+  int face = -1;           // face_index(pulley, side); -1: no load
+  double radius = 0;       // from the pulley axis [m]
+  double cos_t = 1, sin_t = 0;  // direction of the point about the axis
+  double axial = 0;        // pushing the face away from the belt [N]
+};
+
 // Forces and torques gathered per body (stage outputs, cleared each step).
 struct Accumulators {
   std::vector<Vec3> block_force, block_torque;  // world frame
@@ -95,17 +104,18 @@ struct Energy {
   double input_work = 0;        // motors and clamping actuators on the system [J]
   double output_work = 0;       // taken out by the load [J]
   double dissipated_block_pulley = 0, dissipated_block_block = 0, dissipated_block_ring = 0,
-         dissipated_ring_ring = 0, dissipated_ring_damping = 0, dissipated_sheave_damping = 0;
+         dissipated_ring_ring = 0, dissipated_ring_damping = 0, dissipated_sheave_damping = 0,
+         dissipated_sheave_deflection = 0;  // the relaxation (or modal damping) of deformable sheaves
   double kinetic = 0, elastic = 0;  // at the last evaluation [J]
   double initial_stored = 0;        // kinetic + elastic after assembly [J]
   double total_dissipated() const {
     return dissipated_block_pulley + dissipated_block_block + dissipated_block_ring + dissipated_ring_ring +
-           dissipated_ring_damping + dissipated_sheave_damping;
+           dissipated_ring_damping + dissipated_sheave_damping + dissipated_sheave_deflection;
   }
 };
 
 struct StageTimers {
-  static constexpr int count = 8;
+  static constexpr int count = 9;
   std::array<double, count> seconds{};
   static const char* name(int i);
 };
@@ -126,6 +136,11 @@ struct Data {
   std::vector<ContactPoint> ring_ring;   // node of layer k >= 1 on layer k-1: index of the outer node
   std::vector<SplineHint> saddle_hint, head_hint, ring_hint;
   std::vector<int> block_pulley;         // which pulley a block touches this step: -1 none
+
+  // Deformable sheaves: every flank point's load (only when a pulley is deformable) and the
+  // deflection of each face, face_index(pulley, side).
+  std::vector<FlankLoad> flank_load;
+  std::array<SheaveFaceState, 4> sheave_face;
 
   // Scratch: world positions of block features, ring segment tensions.
   std::vector<Mat3> block_rot;           // body to world

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/belt_assembly.hpp"
+#include "sim/groove.hpp"
 #include "sim/step.hpp"
 
 namespace pushbelt {
@@ -197,6 +198,7 @@ std::vector<BlockRecord> block_records(const Model& m, const Data& d) {
       r.slip_speed += c.slip_speed;
     }
     if (active) r.slip_speed /= active;
+    r.sliding_angle = sliding_angle(r.friction_tangential, r.friction_radial);
   }
   return out;
 }
@@ -204,6 +206,16 @@ std::vector<BlockRecord> block_records(const Model& m, const Data& d) {
 Distributions::Distributions(const Model& m) : bins_per_segment_(m.opt.wrap_bins) {
   bins_.resize(4 * std::size_t(bins_per_segment_));
   for (Bin& b : bins_) b.layer_tension.assign(2 * m.ring.layers, 0.0);  // sum and count per layer
+  const BeltCurve curve = pitch_curve(m);
+  for (std::size_t i = 0; i < bins_.size(); ++i) {
+    const PathSegment seg = PathSegment(i / bins_per_segment_);
+    const double f = (i % bins_per_segment_ + 0.5) / bins_per_segment_;
+    const Vec3 at = curve.at(curve.segment_start(seg) + f * curve.segment_length(seg)).position;
+    const Vec3& axis = m.pulley[seg == PathSegment::secondary_arc ? secondary : primary].axis;
+    const double r = std::hypot(at.x() - axis.x(), at.y() - axis.y());
+    bin_cos_.push_back((at.x() - axis.x()) / r);
+    bin_sin_.push_back((at.y() - axis.y()) / r);
+  }
 }
 
 int Distributions::bin_of(const Model& m, const PathPoint& p) const {
@@ -226,6 +238,18 @@ void Distributions::add(const Model& m, const Data& d) {
     b.gap += r.gap;
     b.slip_speed += r.slip_speed;
   }
+  // The groove along each wrap at the running radius the sheave position gives.
+  for (int p = 0; p < 2; ++p) {
+    const PathSegment seg = p == primary ? PathSegment::primary_arc : PathSegment::secondary_arc;
+    const double R = m.pulley[p].radius_for_c(d.pulley[p].c);
+    for (int i = 0; i < bins_per_segment_; ++i) {
+      const std::size_t k = std::size_t(seg) * bins_per_segment_ + i;
+      const GrooveSample g = groove_at(m, d, p, R, bin_cos_[k], bin_sin_[k]);
+      bins_[k].groove_width += g.width;
+      bins_[k].deflection_fixed += g.deflection_fixed;
+      bins_[k].deflection_moveable += g.deflection_moveable;
+    }
+  }
   const BeltCurve curve = pitch_curve(m);
   const int n = m.ring.nodes;
   for (int l = 0; l < m.ring.layer_count(); ++l) {
@@ -245,7 +269,7 @@ std::string Distributions::csv(const Model& m) const {
   std::ostringstream out;
   out.precision(10);
   out << "segment,bin,coordinate,s,block_samples,compression,flank_normal_force,friction_tangential,friction_radial,"
-         "radial_position,gap,slip_speed,band_tension";
+         "radial_position,gap,slip_speed,sliding_angle,groove_width,deflection_fixed,deflection_moveable,band_tension";
   for (int k = 0; k < m.ring.layers; ++k) out << ",tension_layer_" << k;
   out << "\n";
   const BeltCurve curve = pitch_curve(m);
@@ -261,7 +285,10 @@ std::string Distributions::csv(const Model& m) const {
       const double c = b.count > 0 ? b.count : 1.0;
       out << path_segment_name(ps) << "," << i << "," << coordinate << "," << s << "," << b.count << "," << b.compression / c << ","
           << b.flank_normal_force / c << "," << b.friction_tangential / c << "," << b.friction_radial / c << ","
-          << b.radial_position / c << "," << b.gap / c << "," << b.slip_speed / c;
+          << b.radial_position / c << "," << b.gap / c << "," << b.slip_speed / c << ","
+          << sliding_angle(b.friction_tangential / c, b.friction_radial / c);
+      const double ns = samples_ > 0 ? samples_ : 1.0;
+      out << "," << b.groove_width / ns << "," << b.deflection_fixed / ns << "," << b.deflection_moveable / ns;
       double band = 0;
       std::ostringstream layers;
       layers.precision(10);

@@ -2,7 +2,7 @@
 // speeds, clamping forces, the geometric ratio from the sheave positions, slip (eq 3.3), traction
 // (eq 3.1), Psi = Fp/Fs (eq 2.32), efficiency; sliding averages and the steady-state check; and
 // the distributions along the belt (block compression, flank forces, friction, radial position,
-// ring tension per layer), binned by wrap angle on each pulley and by position on each strand.
+// ring tension per layer; the sliding angle, groove width and sheave deflection), binned by wrap angle on each pulley and by position on each strand.
 #pragma once
 
 #include <array>
@@ -84,6 +84,7 @@ struct BlockRecord {
   double friction_tangential = 0;    // flank friction along the running direction, on the block [N]
   double friction_radial = 0;        // flank friction along the block's radial axis [N]
   double slip_speed = 0;             // mean over its active flank points [m/s]
+  double sliding_angle = 0;          // of its sliding on the sheaves out of the running direction (sim/groove.hpp) [rad]
 };
 std::vector<BlockRecord> block_records(const Model& m, const Data& d);
 
@@ -102,10 +103,13 @@ class Distributions {
            radial_position = 0, gap = 0, slip_speed = 0;
     double ring_count = 0, band_tension = 0;
     std::vector<double> layer_tension;  // per layer k, both packs averaged
+    // The groove at the bin's angle and the running radius of the moment (arc bins only).
+    double groove_width = 0, deflection_fixed = 0, deflection_moveable = 0;
   };
   int bin_of(const Model& m, const PathPoint& p) const;
   int bins_per_segment_;
   std::vector<Bin> bins_;  // segment * bins + bin
+  std::vector<double> bin_cos_, bin_sin_;  // direction of each arc bin's centre about its pulley axis
   int samples_ = 0;
 };
 

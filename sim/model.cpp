@@ -262,6 +262,10 @@ void choose_time_step(const Scenario& s, Model& m) {
     c.push_back({critical_step(along / r.node_mass[k], zeta_along), "ring node along its layer (axial springs, contact friction)"});
     c.push_back({critical_step(across / r.node_mass[k], zeta_contact), "ring node across its layer (layer contacts)"});
   }
+  // Modal sheave deflection on the blocks of a full groove.
+  for (int p = 0; p < 2; ++p) {
+    if (std::isfinite(m.pulley[p].sheave_critical_dt)) c.push_back({m.pulley[p].sheave_critical_dt, "sheave plate modes on the blocks"});
+  }
   // Moveable sheave against all blocks in its wrap.
   for (int p = 0; p < 2; ++p) {
     const double wrap = p == primary ? m.path.wrap_primary : m.path.wrap_secondary;
@@ -342,6 +346,7 @@ Model build_model(const Scenario& s) {
   m.opt.wrap_bins = s.simulation.wrap_bins;
   m.opt.threads = s.simulation.threads;
   m.opt.slip_target = s.operation.slip;
+  build_sheave_deflection(s, m);
   choose_time_step(s, m);
   return m;
 }

@@ -6,12 +6,14 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "belt/block_geometry.hpp"
 #include "contact/friction.hpp"
 #include "contact/point_contact.hpp"
+#include "pulleys/sheave_deflection.hpp"
 #include "pulleys/variator_geometry.hpp"
 #include "sim/scenario.hpp"
 
@@ -102,6 +104,12 @@ struct PulleyModel {
   double torque_limit = 0;
   double kp = 0, ki = 0;               // speed PI gains
 
+  // Deformable sheaves (variator.<pulley>.sheave.*, sim/model_sheaves.cpp): the response of each
+  // face, [0] the +z face and [1] the -z face; rigid cones when not deformable.
+  bool deformable = false;
+  std::array<SheaveDeflectionModel, 2> face_deflection;
+  double sheave_critical_dt = std::numeric_limits<double>::infinity();  // modal response on the blocks
+
   int moveable_side() const { return -fixed_side; }
   // Moveable face constant for a running (pitch) radius R.
   double c_for_radius(double R) const { return c_fixed - fixed_side * (pitch_width - 2.0 * R * tan_beta); }
@@ -133,6 +141,13 @@ struct Model {
   ContactModel block_pulley, block_block, block_ring, ring_ring, nose;
   Options opt;
 };
+
+// Index of a sheave face: two per pulley, the +z face first.
+inline int face_index(int pulley, int side) { return 2 * pulley + (side > 0 ? 0 : 1); }
+
+// Sets up the deformable sheaves of both pulleys from the scenario (the block and contact models
+// must be built). Throws InputError for an influence table that cannot be used.
+void build_sheave_deflection(const Scenario& s, Model& m);
 
 // Builds the Model. Throws InputError for what cannot be simulated (naming the scenario key): a
 // time step above the critical estimate, a belt that cannot be assembled.

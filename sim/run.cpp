@@ -169,6 +169,7 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.field("dissipated_block_pulley", e.dissipated_block_pulley).field("dissipated_block_block", e.dissipated_block_block);
   j.field("dissipated_block_ring", e.dissipated_block_ring).field("dissipated_ring_ring", e.dissipated_ring_ring);
   j.field("dissipated_ring_damping", e.dissipated_ring_damping).field("dissipated_sheave_damping", e.dissipated_sheave_damping);
+  j.field("dissipated_sheave_deflection", e.dissipated_sheave_deflection);
   j.field("stored_start", e.initial_stored).field("stored_end", r.last.stored);
   j.end_object();
   j.key("stage_seconds").begin_object();
@@ -182,14 +183,14 @@ std::string blocks_csv(const Model& m, const Data& d) {
   std::ostringstream out;
   out.precision(10);
   out << "index,x,y,z,segment,s,wrap_angle,radial_position,compression,gap,flank_normal_force,friction_tangential,"
-         "friction_radial,slip_speed,speed\n";
+         "friction_radial,slip_speed,speed,sliding_angle\n";
   const auto records = block_records(m, d);
   for (int b = 0; b < m.block.count; ++b) {
     const BlockRecord& r = records[b];
     out << b << "," << r.rocking_edge.x() << "," << r.rocking_edge.y() << "," << r.rocking_edge.z() << ","
         << path_segment_name(r.where.segment) << "," << r.where.s << "," << r.where.wrap_angle << "," << r.radial_position << ","
         << r.compression << "," << r.gap << "," << r.flank_normal_force << "," << r.friction_tangential << ","
-        << r.friction_radial << "," << r.slip_speed << "," << d.blocks.vel[b].norm() << "\n";
+        << r.friction_radial << "," << r.slip_speed << "," << d.blocks.vel[b].norm() << "," << r.sliding_angle << "\n";
   }
   return out.str();
 }

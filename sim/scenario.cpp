@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -308,6 +309,23 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   };
   check_pulley("variator.primary", v.primary);
   check_pulley("variator.secondary", v.secondary);
+  auto check_sheaves = [&](const std::string& p, const PulleySetParams& set) {
+    const SheaveParams& sh = set.sheave;
+    if (sh.model == "none") return;
+    if (sh.hub_radius < set.shaft_radius || sh.hub_radius >= set.sheave_outer_radius) {
+      fail(p + ".sheave.hub_radius", "the hub must lie between the shaft and the rim of the sheave",
+           number(set.shaft_radius) + " m <= value < " + number(set.sheave_outer_radius) + " m");
+    }
+    if (sh.model == "table" && sh.table.empty()) fail(p + ".sheave.table", "model 'table' needs an influence table file", "a CSV file path");
+    if (sh.response == "modal" && sh.model != "plate") {
+      fail(p + ".sheave.response", "modal response needs the plate model's modes", "quasi-static (or model: plate)");
+    }
+    if ((sh.fixed_tilt_stiffness > 0 || sh.moveable_tilt_stiffness > 0) && sh.fourier_order < 1) {
+      fail(p + ".sheave.fourier_order", "a tilt of the sheave is a first-order Fourier term", "value >= 1, or both tilt stiffnesses 0");
+    }
+  };
+  check_sheaves("variator.primary", v.primary);
+  check_sheaves("variator.secondary", v.secondary);
   if (s.operation.primary_drive == "torque" && s.operation.secondary_load == "torque") {
     fail("operation.secondary_load", "with a torque-driven primary the secondary must be speed-controlled (else nothing sets the speed)",
          "speed");
@@ -358,6 +376,15 @@ Scenario load_scenario(const std::optional<std::string>& file, const std::vector
     assign(key, it->second, s);
   }
   check_consistency(s, entries);
+  // An influence table named in a scenario file lives next to it.
+  for (const auto& [key, set] : {std::pair{"variator.primary.sheave.table", &s.variator.primary},
+                                 std::pair{"variator.secondary.sheave.table", &s.variator.secondary}}) {
+    const Entry& e = entries.at(key);
+    if (!set->sheave.table.empty() && e.file != "--set" && e.file != reference_name &&
+        std::filesystem::path(set->sheave.table).is_relative()) {
+      set->sheave.table = (std::filesystem::path(e.file).parent_path() / set->sheave.table).string();
+    }
+  }
   s.source = file ? *file : std::string(reference_name);
   return s;
 }

@@ -13,6 +13,7 @@
 
 #include "belt/block_geometry.hpp"
 #include "contact/friction.hpp"
+#include "pulleys/sheave_deflection.hpp"
 #include "pulleys/variator_geometry.hpp"
 
 namespace pushbelt {
@@ -40,6 +41,7 @@ struct PulleySetParams {
   double moveable_sheave_damping = 0;  // axial damping of the moveable sheave (hydraulics) [N s/m]
   double sheave_outer_radius = 0;      // [m]
   double shaft_radius = 0;             // [m]
+  SheaveParams sheave;                 // deformable sheaves (pulleys/sheave_deflection.hpp)
 };
 
 // Penalty contact of one pair type of the element-level simulator.

@@ -108,6 +108,46 @@ struct Table {
          [set](Scenario& s) -> double& { return set(s).sheave_outer_radius; });
     real(p + ".shaft_radius", "m", positive(), "Radius of the shaft; must stay inside the block bottoms at the smallest running radius.",
          [set](Scenario& s) -> double& { return set(s).shaft_radius; });
+    sheave(p + ".sheave", [set](Scenario& s) -> SheaveParams& { return set(s).sheave; });
+  }
+
+  // The keys of one pulley's deformable sheaves, under variator.<pulley>.sheave (docs/sheaves.md).
+  void sheave(const std::string& p, std::function<SheaveParams&(Scenario&)> sh) {
+    section(p, "Deformable sheaves of this pulley (docs/sheaves.md): the face deflects under the block loads by plate bending (dishing and Fourier modes in theta) and a tilt of the sheave on the shaft; 'none' keeps them rigid.");
+    text(p + ".model", "none|plate|table",
+         "'none' (rigid sheaves), 'plate' (annular-plate compliance from the keys below) or 'table' (influence coefficients from an FE export, see table).",
+         [sh](Scenario& s) -> std::string& { return sh(s).model; });
+    real(p + ".youngs_modulus", "Pa", positive(), "Young's modulus E of the sheave steel (plate model).",
+         [sh](Scenario& s) -> double& { return sh(s).youngs_modulus; });
+    real(p + ".poisson_ratio", "-", {0, Bound::closed, 0.5, Bound::open}, "Poisson's ratio nu of the sheave steel (plate model).",
+         [sh](Scenario& s) -> double& { return sh(s).poisson_ratio; });
+    real(p + ".density", "kg/m^3", positive(), "Density of the sheave (plate modes, modal response).",
+         [sh](Scenario& s) -> double& { return sh(s).density; });
+    real(p + ".hub_radius", "m", positive(), "Radius where the sheave disc is held by its hub (clamped edge of the plate); from shaft_radius to below sheave_outer_radius.",
+         [sh](Scenario& s) -> double& { return sh(s).hub_radius; });
+    real(p + ".hub_thickness", "m", positive(), "Axial thickness of the sheave disc at the hub (plate model; linear to rim_thickness).",
+         [sh](Scenario& s) -> double& { return sh(s).hub_thickness; });
+    real(p + ".rim_thickness", "m", positive(), "Axial thickness of the sheave disc at its outer radius (plate model).",
+         [sh](Scenario& s) -> double& { return sh(s).rim_thickness; });
+    real(p + ".fixed_tilt_stiffness", "N m/rad", non_negative(), "Tilt stiffness of the fixed sheave on its shaft (shaft bending, bearings); 0: it does not tilt.",
+         [sh](Scenario& s) -> double& { return sh(s).fixed_tilt_stiffness; });
+    real(p + ".moveable_tilt_stiffness", "N m/rad", non_negative(), "Tilt stiffness of the moveable sheave on the shaft once its clearance is taken up; 0: it does not tilt.",
+         [sh](Scenario& s) -> double& { return sh(s).moveable_tilt_stiffness; });
+    real(p + ".fixed_tilt_clearance_deg", "deg", closed_interval(0, 1), "Free tilt of the fixed sheave in its bearing clearance before the tilt spring carries.",
+         [sh](Scenario& s) -> double& { return sh(s).fixed_tilt_clearance; }, deg);
+    real(p + ".moveable_tilt_clearance_deg", "deg", closed_interval(0, 1), "Free tilt of the moveable sheave in the clearance of its sliding bush before the tilt spring carries.",
+         [sh](Scenario& s) -> double& { return sh(s).moveable_tilt_clearance; }, deg);
+    integer(p + ".fourier_order", closed_interval(0, 16), "Highest order n of the cos(n theta), sin(n theta) deflection modes (0: dishing only; the tilt needs 1).",
+            [sh](Scenario& s) -> int& { return sh(s).fourier_order; });
+    integer(p + ".radial_nodes", closed_interval(3, 64), "Radial nodes of the plate model from hub to rim (the radial shape functions).",
+            [sh](Scenario& s) -> int& { return sh(s).radial_nodes; });
+    text(p + ".table", "", "Influence table (CSV, docs/sheaves.md) for the 'table' model, relative to the scenario file; empty otherwise.",
+         [sh](Scenario& s) -> std::string& { return sh(s).table; });
+    text(p + ".response", "quasi-static|modal",
+         "'quasi-static' (the field follows the loads by a stable relaxation) or 'modal' (the fundamental plate mode of each order with its inertia; plate model only).",
+         [sh](Scenario& s) -> std::string& { return sh(s).response; });
+    real(p + ".modal_damping_ratio", "-", closed_interval(0, 2), "Damping of the fundamental plate modes as a fraction of critical (modal response).",
+         [sh](Scenario& s) -> double& { return sh(s).modal_damping_ratio; });
   }
 
   // The keys of one friction law, under friction.<pair>.

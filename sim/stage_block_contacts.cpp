@@ -9,9 +9,10 @@
 namespace pushbelt {
 namespace {
 
-// The two faces of a pulley's groove at this instant.
-SheaveFace face_of(const PulleyModel& pm, const PulleyState& ps, int side) {
+// The two faces of a pulley's groove at this instant, deformed by their fields if deformable.
+SheaveFace face_of(const PulleyModel& pm, const PulleyState& ps, int side, const SheaveField* field) {
   SheaveFace f;
+  f.field = field;
   f.axis = pm.axis;
   f.side = side;
   f.tan_beta = pm.tan_beta;
@@ -65,6 +66,8 @@ void stage_block_sheave(const Model& m, Data& d) {
   const int nb = m.block.count;
   const int np = static_cast<int>(m.block.flank_points.size());
   const double dt = m.opt.dt;
+  // Deformable sheaves need every point's axial load (none is recorded for rigid ones).
+  const bool record = !d.flank_load.empty();
 #pragma omp for schedule(static)
   for (int b = 0; b < nb; ++b) {
     const Mat3& R = d.block_rot[b];
@@ -72,12 +75,16 @@ void stage_block_sheave(const Model& m, Data& d) {
     const int pi = reachable_pulley(m, p);
     d.block_pulley[b] = pi;
     ContactPoint* cps = &d.flank[std::size_t(b) * np];
+    FlankLoad* loads = record ? &d.flank_load[std::size_t(b) * np] : nullptr;
     if (pi < 0) {
       for (int j = 0; j < np; ++j) cps[j] = ContactPoint{};
+      if (record) std::fill(loads, loads + np, FlankLoad{});
       continue;
     }
     const PulleyModel& pm = m.pulley[pi];
-    const SheaveFace faces[2] = {face_of(pm, d.pulley[pi], +1), face_of(pm, d.pulley[pi], -1)};
+    const SheaveField* plus = pm.deformable ? &d.sheave_face[face_index(pi, +1)].field : nullptr;
+    const SheaveField* minus = pm.deformable ? &d.sheave_face[face_index(pi, -1)].field : nullptr;
+    const SheaveFace faces[2] = {face_of(pm, d.pulley[pi], +1, plus), face_of(pm, d.pulley[pi], -1, minus)};
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
     SheaveReaction reaction;
     reaction.pulley = pi;
@@ -101,6 +108,7 @@ void stage_block_sheave(const Model& m, Data& d) {
       const double penetration = -sc.gap;
       if (!sc.on_face || !(penetration > 0)) {
         cp = ContactPoint{};
+        if (record) loads[j] = FlankLoad{};
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - sc.velocity;
@@ -125,6 +133,10 @@ void stage_block_sheave(const Model& m, Data& d) {
         reaction.axial_fixed -= r.force.z();
       } else {
         reaction.axial_moveable -= r.force.z();
+      }
+      if (record) {
+        const double inv_r = 1.0 / sc.radius;
+        loads[j] = {pm.deformable ? face_index(pi, side) : -1, sc.radius, arm.x() * inv_r, arm.y() * inv_r, -side * r.force.z()};
       }
     }
     d.acc.block_force[b] += force;

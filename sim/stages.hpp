@@ -25,6 +25,10 @@ void stage_ring_ring(const Model& m, Data& d);
 void stage_ring_axial(const Model& m, Data& d);
 // Shaft drives and loads, sheave actuators, reactions of the belt on the pulleys, work done.
 void stage_pulleys(const Model& m, Data& d);
+// Deformable sheaves: each face's deflection field from this step's flank loads (used next step).
+void stage_sheave_deflection(const Model& m, Data& d);
+// Elastic (and modal kinetic) energy stored in the deformable sheaves [J].
+double sheave_stored_energy(const Model& m, const Data& d);
 // Symplectic Euler for every body; free rotation of the blocks by the symmetric splitting of the
 // rigid-body Hamiltonian into its three principal parts.
 void stage_integrate(const Model& m, Data& d);

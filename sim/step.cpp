@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -76,6 +77,9 @@ void step(const Model& m, Data& d) {
     account_dissipation(m, d);
 #pragma omp master
     lap(6);
+    stage_sheave_deflection(m, d);
+#pragma omp master
+    lap(8);
     stage_integrate(m, d);
 #pragma omp master
     lap(7);
@@ -86,7 +90,7 @@ double elastic_energy(const Model& m, const Data& d) {
   double e = total_elastic(d.flank) + total_elastic(d.face) + total_elastic(d.nose) + total_elastic(d.saddle) +
              total_elastic(d.head) + total_elastic(d.ring_ring);
   for (double s : d.segment_elastic) e += s;
-  return e;
+  return e + sheave_stored_energy(m, d);
 }
 
 std::string check_health(const Model& m, const Data& d) {
@@ -106,6 +110,15 @@ std::string check_health(const Model& m, const Data& d) {
   for (int p = 0; p < 2; ++p) {
     if (!std::isfinite(d.pulley[p].omega) || !std::isfinite(d.pulley[p].c)) {
       why << (p == primary ? "primary" : "secondary") << " pulley: speed or sheave position is not finite";
+      return why.str();
+    }
+  }
+  for (int face = 0; face < 4; ++face) {
+    if (!m.pulley[face / 2].deformable) continue;
+    const SheaveFaceState& st = d.sheave_face[face];
+    if (!std::isfinite(st.stored) || !std::all_of(st.field.table.begin(), st.field.table.end(), [](double v) { return std::isfinite(v); })) {
+      why << (face < 2 ? "primary" : "secondary") << " sheave face " << (face % 2 == 0 ? "+z" : "-z")
+          << ": deflection is not finite";
       return why.str();
     }
   }

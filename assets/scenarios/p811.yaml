@@ -15,6 +15,23 @@ variator:
     moveable_sheave_damping: 5.0e4  # N s/m, hydraulic cylinder (estimate)
     sheave_outer_radius: 0.080  # m
     shaft_radius: 0.020         # m
+    sheave:                     # deformable sheaves, docs/sheaves.md (estimates for a sheave of this size)
+      model: none               # rigid; plate or table make the faces give way under the belt
+      youngs_modulus: 2.1e11    # Pa, steel
+      poisson_ratio: 0.3
+      density: 7850             # kg/m^3
+      hub_radius: 0.025         # m, where the disc is held by its hub
+      hub_thickness: 0.015      # m, disc thickness at the hub
+      rim_thickness: 0.008      # m, at the outer radius
+      fixed_tilt_stiffness: 2.0e6     # N m/rad, shaft bending and bearings
+      moveable_tilt_stiffness: 1.0e6  # N m/rad, sliding bush on the shaft
+      fixed_tilt_clearance_deg: 0.0
+      moveable_tilt_clearance_deg: 0.015  # deg, about 15 um of bush clearance over 60 mm
+      fourier_order: 3          # modes cos(n theta), sin(n theta) up to n = 3
+      radial_nodes: 17
+      table: ''                 # CSV influence table for model: table
+      response: quasi-static
+      modal_damping_ratio: 0.05
   secondary:
     min_running_radius: 0.030   # m
     max_running_radius: 0.0745  # m
@@ -24,6 +41,23 @@ variator:
     moveable_sheave_damping: 5.0e4  # N s/m, hydraulic cylinder (estimate)
     sheave_outer_radius: 0.080  # m
     shaft_radius: 0.020         # m
+    sheave:                     # deformable sheaves, docs/sheaves.md (estimates for a sheave of this size)
+      model: none               # rigid; plate or table make the faces give way under the belt
+      youngs_modulus: 2.1e11    # Pa, steel
+      poisson_ratio: 0.3
+      density: 7850             # kg/m^3
+      hub_radius: 0.025         # m, where the disc is held by its hub
+      hub_thickness: 0.015      # m, disc thickness at the hub
+      rim_thickness: 0.008      # m, at the outer radius
+      fixed_tilt_stiffness: 2.0e6     # N m/rad, shaft bending and bearings
+      moveable_tilt_stiffness: 1.0e6  # N m/rad, sliding bush on the shaft
+      fixed_tilt_clearance_deg: 0.0
+      moveable_tilt_clearance_deg: 0.015  # deg, about 15 um of bush clearance over 60 mm
+      fourier_order: 3          # modes cos(n theta), sin(n theta) up to n = 3
+      radial_nodes: 17
+      table: ''                 # CSV influence table for model: table
+      response: quasi-static
+      modal_damping_ratio: 0.05
 
 belt:
   length: 0.650                 # m, pitch length, thesis 6.1
