@@ -68,8 +68,17 @@ void stage_block_ring(const Model& m, Data& d) {
         force -= r.force;
         torque -= (s - p).cross(r.force);
       }
-      // Head underside over the outer layer: pushes the ring inward.
-      {
+      // Head underside over the outer layer: pushes the ring inward. The slot leaves the pack a
+      // clearance of a few tenths of a millimetre, so the head is mostly far from the ring: a head
+      // more than 20 um clear is looked at again only every 16th step (it cannot close 20 um in 16
+      // steps unless the ring moves radially at more than 1 m/s relative to the block).
+      if (d.head[c].penetration < -20e-6 && d.step % 16 != 0) {
+        d.acc.head[c].force.setZero();
+        d.head[c].normal_force = 0;
+        d.head[c].friction.setZero();
+        d.head[c].power = 0;
+        d.head[c].elastic = 0;
+      } else {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, m.ring.layers - 1)) * n;
         const Vec3 s = p + R * m.block.head_points[pack];
         SplineHint& h = d.head_hint[c];
