@@ -32,6 +32,7 @@ void print_summary(const Model& m, const RunReport& r, const std::string& out) {
               a.ratio_speed, 100 * a.slip);
   std::printf("  traction %.4f   efficiency %.4f   band tension %.1f N   energy balance error %.3g\n", a.traction, a.efficiency,
               a.band_tension, r.last.energy_balance_error);
+  if (r.samples == 0) std::printf("  (no sample was taken: the run stopped before the first sample interval)\n");
   std::printf("  simulated %.4f s in %.1f s wall\n", r.last.time, r.wall_time);
   if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
 }

@@ -81,6 +81,14 @@ JsonWriter& JsonWriter::value(double v) {
   return *this;
 }
 
+JsonWriter& JsonWriter::measurement(std::string_view k, double v) {
+  key(k);
+  if (std::isfinite(v)) return value(v);
+  separate();
+  out_ += "null";
+  return *this;
+}
+
 JsonWriter& JsonWriter::value(long long v) {
   separate();
   out_ += std::to_string(v);

@@ -23,6 +23,9 @@ class JsonWriter {
   JsonWriter& value(bool v);
   JsonWriter& value(std::string_view v);
   JsonWriter& value(const char* v) { return value(std::string_view(v)); }
+  // For measurements that may be undefined (a run that diverged before its first sample): a
+  // non-finite number is written as null.
+  JsonWriter& measurement(std::string_view k, double v);
   template <class T>
   JsonWriter& field(std::string_view k, const T& v) {
     key(k);

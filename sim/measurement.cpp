@@ -85,7 +85,7 @@ Sample measure(const Model& m, const Data& d) {
 
 void derive(Sample& s, double cos_beta) {
   s.ratio_speed = s.omega_p != 0 ? s.omega_s / s.omega_p : 0.0;
-  s.slip = 1.0 - s.ratio_speed / s.ratio_geometric;
+  s.slip = s.ratio_geometric > 0 ? 1.0 - s.ratio_speed / s.ratio_geometric : 0.0;
   const double fmin = std::min(s.Fp, s.Fs);
   s.traction = fmin > 0 ? s.Ts * cos_beta / (2.0 * fmin * s.Rs) : 0.0;
   s.psi = s.Fs > 0 ? s.Fp / s.Fs : 0.0;

@@ -148,13 +148,14 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.field("status", r.status);
   if (!r.diagnosis.empty()) j.field("diagnosis", r.diagnosis);
   j.field("scenario", m.scenario.source);
-  j.field("Tp", a.Tp).field("Ts", a.Ts).field("Fp", a.Fp).field("Fs", a.Fs);
-  j.field("omega_p", a.omega_p).field("omega_s", a.omega_s);
-  j.field("ratio_geometric", a.ratio_geometric).field("ratio_speed", a.ratio_speed);
-  j.field("slip", a.slip).field("traction", a.traction).field("psi", a.psi).field("efficiency", a.efficiency);
-  j.field("band_tension", a.band_tension);
-  j.field("compression_lower_strand", a.compression_lower).field("compression_upper_strand", a.compression_upper);
-  j.field("energy_balance_error", r.last.energy_balance_error);
+  // Measurements: null where a diverged run left them undefined.
+  const std::pair<const char*, double> measured[] = {
+      {"Tp", a.Tp}, {"Ts", a.Ts}, {"Fp", a.Fp}, {"Fs", a.Fs}, {"omega_p", a.omega_p}, {"omega_s", a.omega_s},
+      {"ratio_geometric", a.ratio_geometric}, {"ratio_speed", a.ratio_speed}, {"slip", a.slip}, {"traction", a.traction},
+      {"psi", a.psi}, {"efficiency", a.efficiency}, {"band_tension", a.band_tension},
+      {"compression_lower_strand", a.compression_lower}, {"compression_upper_strand", a.compression_upper},
+      {"energy_balance_error", r.last.energy_balance_error}};
+  for (const auto& [name, value] : measured) j.measurement(name, value);
   j.field("blocks", m.block.count).field("ring_layers", m.ring.layer_count()).field("ring_nodes_per_layer", m.ring.nodes);
   j.field("play", m.block.play).field("block_mass", m.block.mass);
   j.field("dt", m.opt.dt).field("critical_dt", m.opt.critical_dt).field("critical_dt_set_by", m.opt.critical_what);
@@ -169,7 +170,7 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.field("dissipated_block_pulley", e.dissipated_block_pulley).field("dissipated_block_block", e.dissipated_block_block);
   j.field("dissipated_block_ring", e.dissipated_block_ring).field("dissipated_ring_ring", e.dissipated_ring_ring);
   j.field("dissipated_ring_damping", e.dissipated_ring_damping).field("dissipated_sheave_damping", e.dissipated_sheave_damping);
-  j.field("stored_start", e.initial_stored).field("stored_end", r.last.stored);
+  j.measurement("stored_start", e.initial_stored).measurement("stored_end", r.last.stored);
   j.end_object();
   j.key("stage_seconds").begin_object();
   for (int i = 0; i < StageTimers::count; ++i) j.field(StageTimers::name(i), d.timers.seconds[i]);

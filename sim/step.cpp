@@ -127,22 +127,22 @@ std::string check_health(const Model& m, const Data& d) {
   if (double w = deepest(d.flank, i); w > block_limit) {
     why << "block " << i / np << ": flank penetration " << w * 1e6 << " um into the "
         << (d.block_pulley[i / np] == primary ? "primary" : "secondary") << " sheave exceeds " << block_limit * 1e6
-        << " um (contact.block_pulley.stiffness too low for the clamping force, or the step too large)";
+        << " um (the clamping force is too high for contact.block_pulley.stiffness, or the step too large)";
     return why.str();
   }
   if (double w = deepest(d.face, i); w > block_limit) {
     why << "block " << i / 4 << ": face penetration " << w * 1e6 << " um into block " << (i / 4 + 1) % m.block.count
-        << " exceeds " << block_limit * 1e6 << " um (contact.block_block.stiffness too low for the compression)";
+        << " exceeds " << block_limit * 1e6 << " um (the compression is too high for contact.block_block.stiffness)";
     return why.str();
   }
   if (double w = deepest(d.saddle, i); w > ring_limit) {
     why << "block " << i / 2 << ": saddle penetration " << w * 1e6 << " um into the inner ring layer exceeds "
-        << ring_limit * 1e6 << " um (contact.block_ring.stiffness too low)";
+        << ring_limit * 1e6 << " um (the ring load is too high for contact.block_ring.stiffness)";
     return why.str();
   }
   if (double w = deepest(d.ring_ring, i); w > ring_limit) {
     why << "ring layer " << i / m.ring.nodes << " node " << i % m.ring.nodes << ": penetration " << w * 1e6
-        << " um into the layer beneath exceeds " << ring_limit * 1e6 << " um (contact.ring_ring.stiffness too low)";
+        << " um into the layer beneath exceeds " << ring_limit * 1e6 << " um (the ring pressure is too high for contact.ring_ring.stiffness)";
     return why.str();
   }
   return {};

@@ -85,3 +85,23 @@ TEST(Model, RunCommandNeedsAnOutputDirectory) {
 
 }  // namespace
 }  // namespace pushbelt
+
+namespace pushbelt {
+namespace {
+
+TEST(Run, DivergingRunStopsWithADiagnosisAndKeepsItsFiles) {
+  // Three meganewtons of clamping crush the contacts at once: the run must say where and stop.
+  const std::string dir = "/tmp/pushbelt_diverged_test";
+  const auto r = test::run_pushbelt("run --quiet --out " + dir +
+                                    " --set operation.secondary_clamping_force=3e6 --set simulation.end_time=0.001");
+  EXPECT_EQ(r.status, 3) << r.err;
+  const std::string summary = test::slurp(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"diverged\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("block "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("penetration"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("nan"), std::string::npos);
+  EXPECT_FALSE(test::slurp(dir + "/timeseries.csv").empty());
+}
+
+}  // namespace
+}  // namespace pushbelt
