@@ -92,10 +92,10 @@ friction:
 contact:                        # element-level simulator penalty contacts (estimates)
   tangential: spring-slider     # elastic stick, the friction law as sliding limit
   flank_points: 3               # per flank, over its height: 6 per block
-  block_pulley:                 # per flank point: 3 points give about 1e9 N/m per flank
-    stiffness: 3.3e8
-    damping_ratio: 0.2
-    tangential_stiffness: 1.0e8
+  block_pulley:                 # per flank point: 3 give 1.5e8 N/m per flank, a steel line contact
+    stiffness: 5.0e7            # of the flank's length (E* L / 4); stiffer flanks share the load
+    damping_ratio: 0.2          # unevenly between blocks (rigid sheaves amplify um of play)
+    tangential_stiffness: 3.0e7
   block_block:                  # per face point: 4 points give about 1e9 N/m
     stiffness: 2.5e8
     damping_ratio: 0.2
