@@ -123,17 +123,21 @@ void SteadyState::add(const Sample& s) {
   if (s.time >= window_start_ + window_ && count_ > 0) {
     std::array<double, averaged_count> mean{};
     for (int i = 0; i < averaged_count; ++i) mean[i] = sum_[i] / count_;
-    if (windows_ > 0) {
+    recent_[windows_ % 3] = mean;
+    if (windows_ >= 2) {
       // Torques, forces and speeds, each against a floor so near-zero values do not block it.
       const double floors[6] = {1.0, 1.0, 100.0, 100.0, 1.0, 1.0};
       last_change_ = 0;
-      for (int i = 0; i < 6; ++i) last_change_ = std::max(last_change_, relative_change(mean[i], previous_[i], floors[i]));
+      for (int i = 0; i < 6; ++i) {
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b) last_change_ = std::max(last_change_, relative_change(recent_[a][i], recent_[b][i], floors[i]));
+        }
+      }
       if (!steady_ && last_change_ < tolerance_ && window_start_ >= earliest_) {
         steady_ = true;
         steady_since_ = s.time;
       }
     }
-    previous_ = mean;
     last_mean_ = mean;
     ++windows_;
     sum_.fill(0);

@@ -49,7 +49,8 @@ inline constexpr int averaged_count = 13;
 std::array<double, averaged_count> averaged_values(const Sample& s);
 const char* averaged_name(int i);
 
-// Window averages of the samples; steady when two consecutive windows agree.
+// Window averages of the samples; steady when the last three windows agree: a slow drift (a
+// creeping clamping force) shows over three windows where two consecutive ones hide it.
 class SteadyState {
  public:
   SteadyState(double window, double tolerance, double earliest, double cos_beta);
@@ -59,13 +60,14 @@ class SteadyState {
   // Mean of the samples since the run became steady (or of the last full window when it never did,
   // or of the samples so far when no window has closed yet).
   Sample average() const;
-  // Largest relative change between the last two windows (what the tolerance is compared with).
+  // Largest relative spread over the last three windows (what the tolerance is compared with).
   double last_change() const { return last_change_; }
 
  private:
   double window_, tolerance_, earliest_, cos_beta_;
   double window_start_ = 0;
-  std::array<double, averaged_count> sum_{}, previous_{}, steady_sum_{};
+  std::array<double, averaged_count> sum_{}, steady_sum_{};
+  std::array<std::array<double, averaged_count>, 3> recent_{};  // the last three window means
   int count_ = 0, steady_count_ = 0, windows_ = 0;
   bool steady_ = false;
   double steady_since_ = -1, last_change_ = 1;
