@@ -104,6 +104,7 @@ void assemble_belt(const Model& m, Data& d) {
     ps.angle = 0;
     ps.omega = pi == primary ? pm.speed_target : m.pulley[primary].speed_target * m.path.Rp / m.path.Rs;
     ps.c = pm.c_target;
+    ps.mean_speed = ps.omega;
     if (pm.sheave_control == SheaveControl::force) {
       const double R = pi == primary ? m.path.Rp : m.path.Rs;
       const double wrap = pi == primary ? m.path.wrap_primary : m.path.wrap_secondary;

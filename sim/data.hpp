@@ -34,6 +34,7 @@ struct PulleyState {
   double c = 0, c_rate = 0;            // moveable sheave face constant and its rate
   double drive_torque = 0;             // torque the motor applies to the shaft (+ along +z)
   double speed_error_integral = 0;     // PI state
+  double mean_speed = 0;               // slowly tracked speed the load damping works around
   double clamping_force_applied = 0;   // actuator force on the moveable sheave [N]
   // Belt reaction on this pulley (stage: sheave contacts).
   double belt_torque = 0;              // about +z [N m]

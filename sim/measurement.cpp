@@ -45,6 +45,8 @@ Sample measure(const Model& m, const Data& d) {
   const BeltPath path = measured_path(m, d);
   s.ratio_geometric = path.ratio;
   s.Rs = path.Rs;
+  s.Rp_sheave = m.pulley[primary].radius_for_c(d.pulley[primary].c);
+  s.Rs_sheave = m.pulley[secondary].radius_for_c(d.pulley[secondary].c);
   s.power_p = s.Tp * s.omega_p;
   s.power_s = s.Ts * s.omega_s;
   derive(s, m.pulley[secondary].cos_beta);

@@ -30,6 +30,7 @@ struct Sample {
   double efficiency = 0;       // output over input shaft power (0 when no power flows)
   double band_tension = 0;     // mean over the belt of the tension of all layers together [N]
   double Rs = 0;               // secondary running radius of the measured path [m]
+  double Rp_sheave = 0, Rs_sheave = 0;  // running radius where each groove is as wide as the block [m]
   double power_p = 0, power_s = 0;  // Tp omega_p and Ts omega_s [W]
   double compression_lower = 0, compression_upper = 0;  // mean block compression of each strand [N]
   double input_work = 0, output_work = 0, dissipated = 0, stored = 0;

@@ -165,6 +165,8 @@ PulleyModel make_pulley(const Scenario& s, const BeltPath& path, const BeltPath&
   const double w = 2.0 * pi * op.speed_control_bandwidth;
   p.kp = 2.0 * p.shaft_inertia * w;
   p.ki = p.shaft_inertia * w * w;
+  p.load_damping = op.load_damping;
+  p.load_damping_time = op.load_damping_time;
   return p;
 }
 

@@ -101,6 +101,8 @@ struct PulleyModel {
   double torque_target = 0;            // drive torque (primary, +drives) or load torque (secondary, +brakes)
   double torque_limit = 0;
   double kp = 0, ki = 0;               // speed PI gains
+  double load_damping = 0;             // torque control: damping around the mean speed [N m s/rad]
+  double load_damping_time = 0;        // [s]
 
   int moveable_side() const { return -fixed_side; }
   // Moveable face constant for a running (pitch) radius R.

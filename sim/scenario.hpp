@@ -105,6 +105,8 @@ struct Scenario {
     std::string primary_sheave;           // "position" (ratio held) or "force"
     std::string secondary_sheave;         // "force" or "position"
     double primary_clamping_force = 0;    // Fp when the primary sheave is force-controlled [N]
+    double load_damping = 0;              // of a torque-controlled shaft around its mean speed [N m s/rad]
+    double load_damping_time = 0;         // time constant of that mean speed [s]
   } operation;
 
   struct Simulation {

@@ -326,6 +326,11 @@ Table build_table() {
          [](Scenario& s) -> std::string& { return s.operation.secondary_sheave; });
   t.real("operation.primary_clamping_force", "N", positive(), "Primary clamping force Fp when the primary sheave is force-controlled.",
          [](Scenario& s) -> double& { return s.operation.primary_clamping_force; });
+  t.real("operation.load_damping", "N m s/rad", non_negative(),
+         "Damping of a torque-controlled shaft (a dynamometer's) against its speed deviation from the mean; 0 for an undamped load.",
+         [](Scenario& s) -> double& { return s.operation.load_damping; });
+  t.real("operation.load_damping_time", "s", positive(), "Time constant of the mean speed the load damping works around (it does not bias the mean).",
+         [](Scenario& s) -> double& { return s.operation.load_damping_time; });
 
   t.section("simulation", "Time integration of the element-level simulator.");
   t.real("simulation.end_time", "s", positive(), "Simulated time of a run.",

@@ -52,8 +52,10 @@ void update_pulleys(const Model& m, Data& d) {
       if (pi == secondary) target = (1.0 - m.opt.slip_target) * m.scenario.operation.ratio * d.pulley[primary].omega;
       ps.drive_torque = speed_control(pm, ps, target, dt);
     } else {
-      // The primary drives (+), the secondary load brakes (-).
-      ps.drive_torque = (pi == primary ? 1.0 : -1.0) * ramp * pm.torque_target;
+      // The primary drives (+), the secondary load brakes (-); a dynamometer also damps the
+      // shaft's speed deviations from their slow mean, without biasing the mean torque.
+      ps.drive_torque = (pi == primary ? 1.0 : -1.0) * ramp * pm.torque_target - pm.load_damping * (ps.omega - ps.mean_speed);
+      ps.mean_speed += dt / pm.load_damping_time * (ps.omega - ps.mean_speed);
     }
     const double shaft_power = ps.drive_torque * ps.omega;
     if (shaft_power >= 0) {

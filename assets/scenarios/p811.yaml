@@ -126,6 +126,8 @@ operation:
   primary_sheave: position      # ratio held, Fp measured (Psi = Fp / Fs)
   secondary_sheave: force       # Fs applied
   primary_clamping_force: 20000 # N, used when primary_sheave is force
+  load_damping: 2.0             # N m s/rad: a dynamometer's damping of the belt's slip oscillation
+  load_damping_time: 0.05       # s: around a mean speed tracked this slowly
 
 simulation:
   end_time: 0.1                 # s
