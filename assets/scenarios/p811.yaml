@@ -134,7 +134,7 @@ simulation:
   time_step: auto               # critical-step estimate times time_step_safety
   time_step_safety: 0.8
   ramp_time: 0.01               # s
-  average_window: 0.02          # s, about a sixth of a belt revolution at 100 rad/s
+  average_window: 0.03          # s, a quarter of a belt revolution at 100 rad/s
   steady_tolerance: 0.01          # over three windows
   stop_at_steady_state: false
   sample_interval: 1.0e-4       # s
