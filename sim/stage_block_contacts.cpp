@@ -104,18 +104,7 @@ void stage_block_sheave(const Model& m, Data& d) {
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - sc.velocity;
-      Vec3 xi = to_world(R, cp.xi);
-      const PointContactResult r = point_contact(m.block_pulley, sc.normal, penetration, v_rel, dt, xi);
-      cp.xi = to_body(R, xi);
-      cp.normal = sc.normal;
-      cp.normal_force = r.normal_force;
-      cp.friction = r.friction;
-      cp.penetration = penetration;
-      cp.slip_speed = r.slip_speed;
-      cp.power = r.power;
-      cp.elastic = r.elastic;
-      cp.active = true;
-      cp.sliding = r.sliding;
+      const PointContactResult r = body_contact(m.block_pulley, R, sc.normal, penetration, v_rel, dt, cp);
       force += r.force;
       torque += (x - p).cross(r.force);
       // The sheave feels the opposite force; its torque about the shaft and axial push.
@@ -163,18 +152,7 @@ void stage_block_block(const Model& m, Data& d) {
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - block_point_velocity(d, a, x);
-      Vec3 xi = to_world(Rb, cp.xi);
-      const PointContactResult r = point_contact(m.block_block, n, penetration, v_rel, dt, xi);
-      cp.xi = to_body(Rb, xi);
-      cp.normal = n;
-      cp.normal_force = r.normal_force;
-      cp.friction = r.friction;
-      cp.penetration = penetration;
-      cp.slip_speed = r.slip_speed;
-      cp.power = r.power;
-      cp.elastic = r.elastic;
-      cp.active = true;
-      cp.sliding = r.sliding;
+      const PointContactResult r = body_contact(m.block_block, Rb, n, penetration, v_rel, dt, cp);
       force_b += r.force;
       torque_b += (x - pb).cross(r.force);
       torque_a -= (x - pa).cross(r.force);

@@ -9,18 +9,6 @@
 namespace pushbelt {
 namespace {
 
-void record(ContactPoint& cp, const Vec3& n, double penetration, const PointContactResult& r) {
-  cp.normal = n;
-  cp.normal_force = r.normal_force;
-  cp.friction = r.friction;
-  cp.penetration = penetration;
-  cp.slip_speed = r.slip_speed;
-  cp.power = r.power;
-  cp.elastic = r.elastic;
-  cp.active = r.normal_force > 0 || penetration > 0;
-  cp.sliding = r.sliding;
-}
-
 void set_coupling(RingCoupling& c, std::size_t base, const SplinePoint& sp, const Vec3& force) {
   c.base = base;
   c.node = sp.support;
@@ -60,10 +48,7 @@ void stage_block_ring(const Model& m, Data& d) {
         h = {sp.segment, sp.u};
         const double penetration = half_t - (sp.position - s).dot(up);
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        Vec3 xi = to_world(R, d.saddle[c].xi);
-        const PointContactResult r = point_contact(m.block_ring, up, penetration, v_rel, dt, xi);
-        d.saddle[c].xi = to_body(R, xi);
-        record(d.saddle[c], up, penetration, r);
+        const PointContactResult r = body_contact(m.block_ring, R, up, penetration, v_rel, dt, d.saddle[c]);
         set_coupling(d.acc.saddle[c], base, sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
@@ -86,10 +71,7 @@ void stage_block_ring(const Model& m, Data& d) {
         h = {sp.segment, sp.u};
         const double penetration = (sp.position - s).dot(up) + half_t;
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        Vec3 xi = to_world(R, d.head[c].xi);
-        const PointContactResult r = point_contact(m.block_ring, -up, penetration, v_rel, dt, xi);
-        d.head[c].xi = to_body(R, xi);
-        record(d.head[c], -up, penetration, r);
+        const PointContactResult r = body_contact(m.block_ring, R, -up, penetration, v_rel, dt, d.head[c]);
         set_coupling(d.acc.head[c], base, sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
@@ -127,7 +109,7 @@ void stage_ring_ring(const Model& m, Data& d) {
     const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
     ContactPoint& cp = d.ring_ring[idx];
     const PointContactResult r = point_contact(m.ring_ring, normal, penetration, v_rel, dt, cp.xi);
-    record(cp, normal, penetration, r);
+    record_contact(cp, normal, penetration, r);
     set_coupling(coupling, below, sp, -r.force);
   }
 }

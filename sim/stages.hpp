@@ -37,9 +37,28 @@ inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {
   return d.blocks.vel[b] + d.block_omega[b].cross(x - d.blocks.pos[b]);
 }
 
-// Moves a contact's spring-slider displacement between world and a body frame, so it turns with
-// the body it is fixed to.
-inline Vec3 to_world(const Mat3& R, const Vec3& v) { return R * v; }
-inline Vec3 to_body(const Mat3& R, const Vec3& v) { return R.transpose() * v; }
+// Keeps the result of a contact point in its record.
+inline void record_contact(ContactPoint& cp, const Vec3& n, double penetration, const PointContactResult& r) {
+  cp.normal = n;
+  cp.normal_force = r.normal_force;
+  cp.friction = r.friction;
+  cp.penetration = penetration;
+  cp.slip_speed = r.slip_speed;
+  cp.power = r.power;
+  cp.elastic = r.elastic;
+  cp.active = r.normal_force > 0 || penetration > 0;
+  cp.sliding = r.sliding;
+}
+
+// A contact point fixed to a body of rotation R: its spring-slider displacement is kept in the
+// body frame, so it turns with the body; evaluated, recorded, and the result returned.
+inline PointContactResult body_contact(const PointContactLaw& law, const Mat3& R, const Vec3& n, double penetration,
+                                       const Vec3& v_rel, double dt, ContactPoint& cp) {
+  Vec3 xi = R * cp.xi;
+  const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi);
+  cp.xi = R.transpose() * xi;
+  record_contact(cp, n, penetration, r);
+  return r;
+}
 
 }  // namespace pushbelt
