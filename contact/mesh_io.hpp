@@ -1,0 +1,32 @@
+// Triangle meshes from and to files: OBJ, STL and glTF in through assimp, OBJ and STL out (for
+// the mesh generator). Mesh files hold coordinates in metres in the body's own frame.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "contact/mesh.hpp"
+
+namespace pushbelt {
+
+// Why a mesh file could not be used; the message says what is wrong with the file, callers add
+// which input named it.
+class MeshFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads every mesh of the file (node transforms applied), triangulated, with vertices that share a
+// position merged, so is_closed() can tell a watertight surface. Throws MeshFileError when the
+// file is missing, unreadable, not a mesh format assimp knows, or holds no triangles.
+TriangleMesh load_mesh(const std::string& path);
+
+// Merges vertices closer than `tolerance` (same grid cell of that size), drops triangles that
+// collapse, and returns how many vertices were merged away.
+int merge_duplicate_vertices(TriangleMesh& mesh, double tolerance);
+
+// Writes the mesh as OBJ (text) or binary STL, chosen by the extension (.obj, .stl). Throws
+// MeshFileError for another extension or a file that cannot be written.
+void write_mesh(const TriangleMesh& mesh, const std::string& path);
+
+}  // namespace pushbelt
