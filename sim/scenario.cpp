@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "belt/block_mesh_file.hpp"
 #include "sim/scenario_error.hpp"
 #include "sim/scenario_schema.hpp"
 
@@ -270,7 +271,8 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     fail("belt.block." + leaf, problem.substr(leaf.size() + 1), "see docs/scenario.md, belt.block");
   }
   if (s.belt.block_mesh != "parametric") {
-    fail("belt.block.mesh", "block meshes from files are not supported by this build yet", "parametric");
+    const Entry& e = entries.at("belt.block.mesh");
+    load_block_mesh_file(s.belt.block_mesh, s.belt.block, e.file, e.line);  // InputError when unusable
   }
   const double pack = s.belt.rings.layers * s.belt.rings.thickness;
   if (pack >= s.belt.block.slot_height) {
@@ -358,6 +360,7 @@ Scenario load_scenario(const std::optional<std::string>& file, const std::vector
     assign(key, it->second, s);
   }
   check_consistency(s, entries);
+  if (s.belt.block_mesh != "parametric") s.belt.block_mesh = resolve_block_mesh_path(s.belt.block_mesh, entries.at("belt.block.mesh").file);
   s.source = file ? *file : std::string(reference_name);
   return s;
 }
