@@ -51,10 +51,13 @@ std::optional<std::string> find_program(const std::string& name, const std::opti
 }
 
 // ffmpeg runs as a child process with an argument vector (no shell, so paths need no quoting).
-VideoResult assemble_video(const std::string& frames_dir, const std::string& video_path, double fps,
-                           const std::optional<std::string>& ffmpeg) {
+VideoResult assemble_video(const std::string& frames_dir, const std::string& video_path, double fps) {
+  return assemble_video_with(frames_dir, video_path, fps, find_program("ffmpeg"));
+}
+
+VideoResult assemble_video_with(const std::string& frames_dir, const std::string& video_path, double fps,
+                                const std::optional<std::string>& program) {
   VideoResult r;
-  const std::optional<std::string> program = ffmpeg ? ffmpeg : find_program("ffmpeg");
   if (!program) {
     r.message = "ffmpeg is not installed, so no video was made; the frames are in " + frames_dir +
                 " (install ffmpeg, or assemble them with any tool that reads frame_%06d.png)";

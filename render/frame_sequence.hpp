@@ -36,11 +36,14 @@ struct VideoResult {
   std::string message;  // what happened, for the user: the video's path, or why there is none
 };
 
-// Assembles frames_dir/frame_%06d.png into `video_path` (H.264 MP4 at `fps`) with the ffmpeg at
-// `ffmpeg` (find_program("ffmpeg") when not given). Without ffmpeg, or when it fails, returns
-// written = false and a message; the frames are left as they are. ffmpeg's log goes to
-// frames_dir/ffmpeg.log.
-VideoResult assemble_video(const std::string& frames_dir, const std::string& video_path, double fps,
-                           const std::optional<std::string>& ffmpeg = std::nullopt);
+// Assembles frames_dir/frame_%06d.png into `video_path` (H.264 MP4 at `fps`) with the ffmpeg
+// found on PATH. Without ffmpeg, or when it fails, returns written = false and a message; the
+// frames are left as they are. ffmpeg's log goes to frames_dir/ffmpeg.log.
+VideoResult assemble_video(const std::string& frames_dir, const std::string& video_path, double fps);
+
+// The same with the ffmpeg executable given (nullopt: there is none), for callers and tests that
+// choose it.
+VideoResult assemble_video_with(const std::string& frames_dir, const std::string& video_path, double fps,
+                                const std::optional<std::string>& ffmpeg);
 
 }  // namespace pushbelt
