@@ -88,7 +88,7 @@ Aim aim_for(const Scene& scene, CameraPreset preset) {
       aim.fov_y = 0;
       break;
     case CameraPreset::isometric:
-      aim.toward_eye = Eigen::Vector3d(-0.45, -0.55, 1.0).normalized();
+      aim.toward_eye = Eigen::Vector3d(-0.35, 0.6, 1.0).normalized();
       aim.fov_y = 0.45;
       break;
     case CameraPreset::primary_entry:
@@ -111,12 +111,12 @@ Aim aim_for(const Scene& scene, CameraPreset preset) {
         aim.fov_y = 0.55;
         aim.region = ball(target, 0.32 * p.running_radius + 0.008);
       } else {
-        // The far side of the primary wrap, seen obliquely from +z and from outside through the
-        // translucent near sheave: the blocks between the cones, the ring packs in their slots,
-        // the far cone face behind them.
+        // The far side of the primary wrap, seen from outside, from downstream and a little from
+        // +z: the blocks running between the two cones (the near one translucent), the ring
+        // packs in their slots.
         const Eigen::Vector3d radial = -ex;
         const Eigen::Vector3d target = p.axis_point + p.running_radius * radial;
-        aim.toward_eye = (0.8 * radial + 0.25 * ey + Eigen::Vector3d(0, 0, 1.0)).normalized();
+        aim.toward_eye = (1.0 * radial + 0.9 * ey + Eigen::Vector3d(0, 0, 0.5)).normalized();
         aim.up = ey;
         aim.fov_y = 0.5;
         aim.region = ball(target, 0.30 * p.running_radius + 0.006);

@@ -261,7 +261,7 @@ void draw_scene_geometry(const Scene& scene, const View& view, const RenderOptio
     }
     const Eigen::Vector3d a = pulley.axis.normalized();
     set_material(0.35, 30);
-    draw_instanced(shaded_triangles(cylinder_mesh(pulley.axis_point + (z0 - 0.006) * a, pulley.axis_point + (z1 + 0.006) * a, 0.985 * r, 64), 0.6),
+    draw_instanced(shaded_triangles(cylinder_mesh(pulley.axis_point + (z0 - 0.035) * a, pulley.axis_point + (z1 + 0.003) * a, 0.985 * r, 64), 0.6),
                    {instance(Eigen::Matrix4d::Identity(), linear_rgba(shaft_colour))});
     set_material(0.5, 50);
     for (const SheaveDrawing& s : pulley.sheaves) {

@@ -18,3 +18,5 @@ echo "== element-level run: every block and ring layer, MED, Tp = 80 N m, Fs = 2
 echo
 echo "Written: $out/scenario.yaml (resolved scenario), $out/geometry.json, $out/geometry_sweep.txt,"
 echo "         $out/run/ (summary.json, timeseries.csv, blocks.csv, rings.csv, wrap.csv)"
+"$bin" render --out "$out/reference_belt.png" --camera isometric --width 1920 --height 1080
+echo "Rendered: $out/reference_belt.png"
