@@ -111,13 +111,13 @@ Scene build_initial_belt_scene(const Scenario& s, Field field, CameraPreset came
     scene.blocks.push_back(b);
   }
 
-  // Ring layers: nodes about one block thickness apart on each layer's offset curve.
+  // Ring layers: belt.rings.nodes_per_layer nodes evenly spaced on each layer's offset curve.
   const double across = 0.5 * (s.belt.block.neck_width + s.belt.rings.width);
   for (int side : {1, -1}) {
     for (int k = 0; k < s.belt.rings.layers; ++k) {
       const double offset = s.belt.block.saddle_height + (k + 0.5) * s.belt.rings.thickness;
       const BeltCurve curve(path, d.center_distance, offset, planes.primary + side * across, planes.secondary + side * across);
-      const int n_nodes = std::max(16, int(std::lround(curve.length() / s.belt.block.thickness)));
+      const int n_nodes = std::max(16, s.belt.rings.nodes_per_layer);
       RingLayer ring;
       ring.width = s.belt.rings.width;
       ring.thickness = s.belt.rings.thickness;
