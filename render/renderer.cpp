@@ -307,9 +307,15 @@ Image render_scene(const Scene& scene, const RenderOptions& options) {
                                 " outside 1.." + std::to_string(max_image_size));
   }
   OffscreenContext& context = OffscreenContext::instance();
+  // Anti-aliasing within the driver's size limit and a memory budget of samples (colour and
+  // depth, 8 bytes each): large pictures give up multisampling first, then supersampling.
+  constexpr double sample_budget = 64e6;
   int ss = std::max(1, options.supersample);
-  while (ss > 1 && std::max(options.width, options.height) * ss > context.max_size()) --ss;
-  const int samples = std::clamp(options.msaa_samples, 0, context.max_samples());
+  int samples = std::clamp(options.msaa_samples, 0, context.max_samples());
+  const double pixels = double(options.width) * options.height;
+  auto cost = [&] { return pixels * ss * ss * std::max(1, samples); };
+  while (samples > 0 && cost() > sample_budget) samples = samples > 2 ? samples / 2 : 0;
+  while (ss > 1 && (std::max(options.width, options.height) * ss > context.max_size() || cost() > sample_budget)) --ss;
   const int w = options.width * ss, h = options.height * ss;
   RenderTarget target(w, h, samples);
   target.bind();

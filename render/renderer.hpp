@@ -15,8 +15,10 @@ inline constexpr int max_image_size = 8192;  // largest width or height [px]
 struct RenderOptions {
   int width = 1280;
   int height = 720;
-  int supersample = 2;    // drawn at this multiple of the size and averaged down (reduced when too large)
-  int msaa_samples = 4;   // multisampling on top of that (0: off; capped at what the driver offers)
+  // Anti-aliasing: drawn at `supersample` times the size and averaged down, with multisampling on
+  // top (0: off). Both are reduced for pictures too large for the driver or for 64 M samples.
+  int supersample = 2;
+  int msaa_samples = 4;
   bool flat_shading = false;  // colours exactly as the colour map gives them, no lighting (for checks)
   bool overlay = true;        // colour bar and caption
   Rgb background_top{0.975, 0.978, 0.985};
