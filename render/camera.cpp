@@ -111,15 +111,15 @@ Aim aim_for(const Scene& scene, CameraPreset preset) {
         aim.fov_y = 0.55;
         aim.region = ball(target, 0.32 * p.running_radius + 0.008);
       } else {
-        // The far side of the primary wrap, seen from outside, from downstream and a little from
-        // +z: the blocks running between the two cones (the near one translucent), the ring
-        // packs in their slots.
+        // Half way round the primary wrap, close up, seen mostly along the shafts through the
+        // translucent near sheave: the blocks fanned out on the arc (gaps open below the rocking
+        // edges), the ring layers stacked on the saddles, the far cone face behind.
         const Eigen::Vector3d radial = -ex;
-        const Eigen::Vector3d target = p.axis_point + p.running_radius * radial;
-        aim.toward_eye = (1.0 * radial + 0.9 * ey + Eigen::Vector3d(0, 0, 0.5)).normalized();
+        const Eigen::Vector3d target = p.axis_point + (p.running_radius + 0.002) * radial;
+        aim.toward_eye = (0.35 * radial + 0.12 * ey + Eigen::Vector3d(0, 0, 1.0)).normalized();
         aim.up = ey;
         aim.fov_y = 0.5;
-        aim.region = ball(target, 0.30 * p.running_radius + 0.006);
+        aim.region = ball(target, 0.2 * p.running_radius + 0.004);
       }
       break;
     }

@@ -57,7 +57,9 @@ std::vector<DrawVertex> band_triangles_from_colours(const RingLayer& ring, const
     across[i] = (ring.across - ring.across.dot(t) * t).normalized();
     radial[i] = t.cross(across[i]);
   }
-  const double hw = 0.5 * ring.width, ht = 0.5 * ring.thickness;
+  // Drawn a little thinner than they are, so the seams between stacked layers show as fine dark
+  // lines instead of one flush surface.
+  const double hw = 0.5 * ring.width, ht = 0.5 * 0.85 * ring.thickness;
   // The four faces of the band: outer, +across edge, inner, -across edge (corner signs, normal).
   struct Face {
     double r0, a0, r1, a1;  // corner 0 and corner 1 of the section, in (radial, across) half-sizes

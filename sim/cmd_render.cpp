@@ -86,6 +86,8 @@ Command add_render_command(CLI::App& parent) {
   auto o = std::make_shared<RenderCommandOptions>();
   CLI::App* app = parent.add_subcommand("render", "Picture of the belt (PNG, off-screen): blocks, ring layers and sheaves coloured by a field");
   o->scenario.add_to(app);
+  app->get_option("scenario")->description("Scenario file (YAML), or a run directory (needs the simulator's `pushbelt run` output); "
+                                           "without it the embedded P811 reference scenario");
   app->add_option("--out", o->out, "Output file (.png)")->required();
   app->add_option("--field", o->field, "Colour by: " + field_names_text() + " (default radial-position)");
   app->add_option("--camera", o->camera, "Camera preset: " + camera_preset_names_text() + " (default isometric)");
