@@ -6,6 +6,15 @@
 
 namespace pushbelt {
 
+BlockInstance block_at(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation, double value, int mesh) {
+  BlockInstance b;
+  b.mesh = mesh;
+  b.position = position;
+  b.rotation = orientation.normalized().toRotationMatrix();
+  b.value = value;
+  return b;
+}
+
 Bounds scene_bounds(const Scene& scene) {
   Bounds b;
   for (const BlockInstance& block : scene.blocks) {

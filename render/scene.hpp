@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <limits>
 #include <optional>
@@ -26,6 +27,9 @@ struct BlockInstance {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // columns: the block's x, y, z axes in the world
   double value = no_value;                                 // field value [SI]; NaN: drawn in steel
 };
+
+// A block placed by a unit quaternion, as the simulator stores orientations.
+BlockInstance block_at(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation, double value = no_value, int mesh = 0);
 
 // One ring layer: a closed loop of nodes in belt order, drawn as a band of the given width and
 // thickness centred on the node line.

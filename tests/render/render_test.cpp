@@ -177,3 +177,18 @@ TEST(Render, UniformFieldSitsAtTheBottomOfItsBar) {
 
 }  // namespace
 }  // namespace pushbelt
+
+namespace pushbelt {
+namespace {
+
+// A quarter turn about z takes the block's running direction x to world y.
+TEST(Scene, BlockPlacedByQuaternionHasThatRotation) {
+  const BlockInstance b = block_at(Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())), 4.0);
+  EXPECT_NEAR((b.rotation.col(0) - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((b.rotation.col(2) - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+  EXPECT_EQ(b.position, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(b.value, 4.0);
+}
+
+}  // namespace
+}  // namespace pushbelt
