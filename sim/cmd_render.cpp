@@ -1,6 +1,6 @@
 // `pushbelt render`: a picture of the belt as a PNG, coloured by a field, from a camera preset.
-// From a scenario it draws the assembled initial belt; run directories will give the simulated
-// state once `pushbelt run` writes them.
+// From a scenario it draws the assembled initial belt; drawing the simulated state of a run
+// directory (the output of `pushbelt run`) is to come.
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -53,8 +53,8 @@ int run_render(const RenderCommandOptions& o) {
   if (o.height < 16 || o.height > max_image_size) bad_option("--height", std::to_string(o.height) + " is out of range", size_range);
   std::error_code ec;
   if (!o.scenario.file.empty() && std::filesystem::is_directory(o.scenario.file, ec)) {
-    throw InputError(o.scenario.file, 0, "", "is a directory: run directories need the output of the simulator's `pushbelt run`, "
-                                             "which this build does not write yet",
+    throw InputError(o.scenario.file, 0, "", "is a directory: drawing the state saved in run directories (the output of "
+                                             "`pushbelt run`) is not implemented yet; its scenario.yaml renders the initial belt",
                      "a scenario file (YAML), or none for the reference belt");
   }
   check_output_path(o.out);
