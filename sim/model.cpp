@@ -315,6 +315,22 @@ Model build_model(const Scenario& s) {
                      "0 <= value < belt.length - 10 * belt.block.thickness");
   }
   m.ring = make_ring(s, m.block, m.path);
+  // A C1 spline through the ring nodes cannot follow the curvature jump where an arc meets a
+  // strand: it misses the true curve by about 0.3 l^2 / (8 R) there (l the node spacing). Beyond
+  // three quarters of a layer's thickness that miss crushes the contacts at assembly.
+  {
+    const double R = std::min(m.path.Rp, m.path.Rs);
+    const double l = s.belt.length / m.ring.nodes;
+    const double miss = 0.3 * l * l / (8.0 * R);
+    const double allowed = 0.75 * m.ring.thickness;
+    if (miss > allowed) {
+      const int needed = int(std::ceil(s.belt.length / std::sqrt(allowed * 8.0 * R / 0.3)));
+      throw InputError(s.source, 0, "belt.rings.nodes_per_layer",
+                       std::to_string(m.ring.nodes) + " nodes are too coarse for the " + num(R * 1e3) +
+                           " mm running radius: the layer's spline would miss the arc-strand junction by " + num(miss * 1e6) + " um",
+                       "value >= " + std::to_string(needed) + " at this ratio");
+    }
+  }
   m.pulley[primary] = make_pulley(s, m.path, aligned, primary);
   m.pulley[secondary] = make_pulley(s, m.path, aligned, secondary);
 

@@ -75,6 +75,26 @@ TEST(Model, BeltThatCannotBeAssembledIsRefused) {
   }
 }
 
+TEST(Model, RingTooCoarseForTheSmallRadiusIsRefusedWithTheCountThatWorks) {
+  // The spline through l-spaced nodes misses an arc-strand junction by about 0.3 l^2/(8R): at
+  // 30 nodes on a 0.7 m belt that is several layer thicknesses. The message names the count
+  // that keeps the miss under the layer thickness, and that count is accepted.
+  std::string needed;
+  try {
+    test::reference_model({{"belt.rings.nodes_per_layer", "30"}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "belt.rings.nodes_per_layer");
+    const std::string what = e.what();
+    const auto at = what.find("value >= ");
+    ASSERT_NE(at, std::string::npos) << what;
+    needed = what.substr(at + 9, what.find(' ', at + 9) - at - 9);
+  }
+  const Model m = test::reference_model({{"belt.rings.nodes_per_layer", needed}});
+  const double l = m.ring.free_length[0] / m.ring.nodes;
+  EXPECT_LT(0.3 * l * l / (8.0 * std::min(m.path.Rp, m.path.Rs)), m.ring.thickness);
+}
+
 TEST(Model, RunCommandNeedsAnOutputDirectory) {
   const auto r = test::run_pushbelt("run --set simulation.end_time=1e-5");
   EXPECT_EQ(r.status, 2);
