@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "render/belt_scene.hpp"
+#include "render/simulated_scene.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 #include "sim/cli.hpp"
@@ -52,16 +53,13 @@ int run_render(const RenderCommandOptions& o) {
   if (o.width < 16 || o.width > max_image_size) bad_option("--width", std::to_string(o.width) + " is out of range", size_range);
   if (o.height < 16 || o.height > max_image_size) bad_option("--height", std::to_string(o.height) + " is out of range", size_range);
   std::error_code ec;
-  if (!o.scenario.file.empty() && std::filesystem::is_directory(o.scenario.file, ec)) {
-    throw InputError(o.scenario.file, 0, "", "is a directory: drawing the state saved in run directories (the output of "
-                                             "`pushbelt run`) is not implemented yet; its scenario.yaml renders the initial belt",
-                     "a scenario file (YAML), or none for the reference belt");
-  }
+  const bool run_dir = !o.scenario.file.empty() && std::filesystem::is_directory(o.scenario.file, ec);
+  if (run_dir && !o.scenario.sets.empty()) bad_option("--set", "a run directory is drawn as it was saved", "no --set with a run directory");
   check_output_path(o.out);
 
-  const Scenario sc = o.scenario.load();
   const auto start = std::chrono::steady_clock::now();
-  const Scene scene = build_initial_belt_scene(sc, *field, *camera);
+  const Scene scene = run_dir ? build_run_directory_scene(o.scenario.file, *field, *camera)
+                              : build_initial_belt_scene(o.scenario.load(), *field, *camera);
   RenderOptions ro;
   ro.width = o.width;
   ro.height = o.height;
@@ -74,7 +72,7 @@ int run_render(const RenderCommandOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("Wrote %s (%dx%d, field %s, camera %s, %zu blocks, %zu ring layers) in %.2f s\n", o.out.c_str(), o.width, o.height,
               o.field.c_str(), o.camera.c_str(), scene.blocks.size(), scene.rings.size(), seconds);
-  if (*field != Field::radial_position) {
+  if (!run_dir && *field != Field::radial_position) {
     std::printf("Note: %s is zero on the assembled initial belt; it comes from the simulator's run output.\n", o.field.c_str());
   }
   return 0;

@@ -3,6 +3,11 @@
 #include <filesystem>
 #include <iostream>
 
+#include "render/camera.hpp"
+#include "render/fields.hpp"
+#include "render/frame_sequence.hpp"
+#include "render/renderer.hpp"
+#include "render/simulated_scene.hpp"
 #include "sim/belt_assembly.hpp"
 #include "sim/cli.hpp"
 #include "sim/model.hpp"
@@ -19,6 +24,34 @@ struct RunOptions {
   std::string out;
   std::optional<int> threads;
   bool quiet = false;
+  int render_every = 0;  // samples between frames
+  std::string render_field = "compression";
+  std::string render_camera = "side";
+  int render_width = 960, render_height = 540;
+  std::string video;
+};
+
+// Frames of the run: every frame with the colour range of the first, so they compare.
+struct FrameWriter {
+  Field field;
+  CameraPreset camera;
+  RenderOptions options;
+  FrameSequence frames;
+  std::optional<FieldRange> range;
+
+  void operator()(const Model& m, const Data& d) {
+    Scene scene = build_simulated_scene(m, d, field, camera);
+    if (!range) {
+      range = field_range(scene);
+      // Room for the field to grow past its first value.
+      if (range) range->hi += 0.5 * (range->hi - range->lo);
+    }
+    if (range) {
+      scene.field_min = range->lo;
+      scene.field_max = range->hi;
+    }
+    frames.write(render_scene(scene, options));
+  }
 };
 
 void print_summary(const Model& m, const RunReport& r, const std::string& out) {
@@ -43,6 +76,11 @@ int run_command(const RunOptions& o) {
     if (*o.threads < 0 || *o.threads > 256) bad_option("--threads", "out of range", "0 <= value <= 256 (0: one per core)");
     sets.push_back({"simulation.threads", std::to_string(*o.threads)});
   }
+  if (o.render_every < 0) bad_option("--render-every", "must not be negative", "value >= 1 (samples between frames), 0 for none");
+  if (!o.video.empty() && o.render_every == 0) bad_option("--video", "a video needs frames", "--render-every N with --video");
+  for (int size : {o.render_width, o.render_height}) {
+    if (size < 16 || size > 8192) bad_option("--render-size", std::to_string(size) + " px is out of range", "16 <= value <= 8192");
+  }
   const Scenario s = load_scenario(o.scenario.file_or_reference(), sets);
   if (o.out.empty()) bad_option("--out", "a run needs an output directory", "a writable directory path");
   std::error_code ec;
@@ -56,8 +94,25 @@ int run_command(const RunOptions& o) {
   cfg.out_dir = o.out;
   cfg.progress = !o.quiet;
   cfg.scenario_yaml = resolved_scenario_yaml(o.scenario.file_or_reference(), sets);
+  std::shared_ptr<FrameWriter> writer;
+  if (o.render_every > 0) {
+    const auto field = field_from_name(o.render_field);
+    if (!field) bad_option("--render-field", "unknown field '" + o.render_field + "'", field_names_text());
+    const auto camera = camera_preset_from_name(o.render_camera);
+    if (!camera) bad_option("--render-camera", "unknown camera '" + o.render_camera + "'", camera_preset_names_text());
+    RenderOptions ro;
+    ro.width = o.render_width;
+    ro.height = o.render_height;
+    writer = std::make_shared<FrameWriter>(FrameWriter{*field, *camera, ro, FrameSequence((std::filesystem::path(o.out) / "frames").string()), {}});
+    cfg.frame_every = o.render_every;
+    cfg.on_frame = [writer](const Model& mm, const Data& dd, int) { (*writer)(mm, dd); };
+  }
   const RunReport r = run_simulation(m, d, cfg);
   print_summary(m, r, o.out);
+  if (writer) {
+    std::printf("  frames: %d in %s\n", writer->frames.count(), writer->frames.directory().c_str());
+    if (!o.video.empty()) std::printf("  video: %s\n", assemble_video(writer->frames.directory(), o.video, 25.0).message.c_str());
+  }
   return r.status == "diverged" ? exit_diverged : 0;
 }
 
@@ -70,6 +125,12 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--out", o->out, "Output directory (summary.json, timeseries.csv, blocks.csv, rings.csv, wrap.csv)");
   app->add_option("--threads", o->threads, "OpenMP threads (0: one per core); results are identical for any count");
   app->add_flag("--quiet", o->quiet, "No progress bar");
+  app->add_option("--render-every", o->render_every, "Write a picture every N samples (simulation.sample_interval) to DIR/frames");
+  app->add_option("--render-field", o->render_field, "Field of the frames: " + field_names_text() + " (default compression)");
+  app->add_option("--render-camera", o->render_camera, "Camera of the frames: " + camera_preset_names_text() + " (default side)");
+  app->add_option("--render-width", o->render_width, "Frame width [px] (default 960)");
+  app->add_option("--render-height", o->render_height, "Frame height [px] (default 540)");
+  app->add_option("--video", o->video, "Assemble the frames into this MP4 with ffmpeg (when installed)");
   return {app, [o] { return run_command(*o); }};
 }
 

@@ -185,14 +185,17 @@ std::string blocks_csv(const Model& m, const Data& d) {
   std::ostringstream out;
   out.precision(10);
   out << "index,x,y,z,segment,s,wrap_angle,radial_position,compression,gap,flank_normal_force,friction_tangential,"
-         "friction_radial,slip_speed,speed\n";
+         "friction_radial,slip_speed,speed,qw,qx,qy,qz\n";
   const auto records = block_records(m, d);
   for (int b = 0; b < m.block.count; ++b) {
     const BlockRecord& r = records[b];
     out << b << "," << r.rocking_edge.x() << "," << r.rocking_edge.y() << "," << r.rocking_edge.z() << ","
         << path_segment_name(r.where.segment) << "," << r.where.s << "," << r.where.wrap_angle << "," << r.radial_position << ","
         << r.compression << "," << r.gap << "," << r.flank_normal_force << "," << r.friction_tangential << ","
-        << r.friction_radial << "," << r.slip_speed << "," << d.blocks.vel[b].norm() << "\n";
+        << r.friction_radial << "," << r.slip_speed << "," << d.blocks.vel[b].norm();
+    // Orientation of the block frame (belt/block_geometry.hpp) in the world, for pictures.
+    const Quat q(d.block_rot[b] * m.block.R_gb.transpose());
+    out << "," << q.w() << "," << q.x() << "," << q.y() << "," << q.z() << "\n";
   }
   return out.str();
 }

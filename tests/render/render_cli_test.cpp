@@ -61,7 +61,7 @@ TEST(RenderCli, BadOptionsExitWithStatusTwo) {
   expect_bad("render --out " + out + " --width 100000", "--width", "8192");
   expect_bad("render --out /nonexistent/dir/belt.png", "--out", "cannot write");
   expect_bad("render --out " + temp_path("belt.jpg"), "--out", ".png");
-  expect_bad("render " + fs::temp_directory_path().string() + " --out " + out, "run directories", "pushbelt run");
+  expect_bad("render " + fs::temp_directory_path().string() + " --out " + out, "not a run directory", "pushbelt run");
   EXPECT_FALSE(fs::exists(out));
 }
 
