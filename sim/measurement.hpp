@@ -30,6 +30,7 @@ struct Sample {
   double efficiency = 0;       // output over input shaft power (0 when no power flows)
   double band_tension = 0;     // mean over the belt of the tension of all layers together [N]
   double Rs = 0;               // secondary running radius of the measured path [m]
+  double Rp_sheave = 0, Rs_sheave = 0;  // running radius where each groove is as wide as the block [m]
   double power_p = 0, power_s = 0;  // Tp omega_p and Ts omega_s [W]
   double compression_lower = 0, compression_upper = 0;  // mean block compression of each strand [N]
   double input_work = 0, output_work = 0, dissipated = 0, stored = 0;
@@ -49,7 +50,8 @@ inline constexpr int averaged_count = 13;
 std::array<double, averaged_count> averaged_values(const Sample& s);
 const char* averaged_name(int i);
 
-// Window averages of the samples; steady when two consecutive windows agree.
+// Window averages of the samples; steady when the last three windows agree: a slow drift (a
+// creeping clamping force) shows over three windows where two consecutive ones hide it.
 class SteadyState {
  public:
   SteadyState(double window, double tolerance, double earliest, double cos_beta);
@@ -59,13 +61,14 @@ class SteadyState {
   // Mean of the samples since the run became steady (or of the last full window when it never did,
   // or of the samples so far when no window has closed yet).
   Sample average() const;
-  // Largest relative change between the last two windows (what the tolerance is compared with).
+  // Largest relative spread over the last three windows (what the tolerance is compared with).
   double last_change() const { return last_change_; }
 
  private:
   double window_, tolerance_, earliest_, cos_beta_;
   double window_start_ = 0;
-  std::array<double, averaged_count> sum_{}, previous_{}, steady_sum_{};
+  std::array<double, averaged_count> sum_{}, steady_sum_{};
+  std::array<std::array<double, averaged_count>, 3> recent_{};  // the last three window means
   int count_ = 0, steady_count_ = 0, windows_ = 0;
   bool steady_ = false;
   double steady_since_ = -1, last_change_ = 1;

@@ -103,6 +103,8 @@ struct PulleyModel {
   double torque_target = 0;            // drive torque (primary, +drives) or load torque (secondary, +brakes)
   double torque_limit = 0;
   double kp = 0, ki = 0;               // speed PI gains
+  double load_damping = 0;             // torque control: damping around the mean speed [N m s/rad]
+  double load_damping_time = 0;        // [s]
 
   // Deformable sheaves (variator.<pulley>.sheave.*, sim/model_sheaves.cpp): the response of each
   // face, [0] the +z face and [1] the -z face; rigid cones when not deformable.
