@@ -93,7 +93,7 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
     table.add({s.condition.ratio, config_label(s.condition), s.condition.Fs, s.condition.wp, s.offset, s.psi_held, s.Fp_applied,
                s.force_ratio, std::log(s.force_ratio), s.rate, s.rate_error, s.rg_start, s.rg_end, s.slip});
   }
-  const CmmFit fit = fit_cmm(all);
+  const CmmFit fit = fit_cmm(all), fit_zero = fit_cmm(with_zero_crossing_psi(all));
   const auto speed = slope_ratio(all, [](const ShiftCondition& c) { return c.Fs == 20000 && c.wp == 100; },
                                  [](const ShiftCondition& c) { return c.Fs == 20000 && c.wp == 200; });
   const auto force = slope_ratio(all, [](const ShiftCondition& c) { return c.Fs == 20000 && c.wp == 100; },
@@ -102,6 +102,7 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   JsonWriter j;
   j.begin_object();
   j.field("shifts", fit.points).field("cmm_kappa", fit.kappa).field("cmm_r2", fit.r2);
+  j.field("cmm_kappa_psi_zero_shift", fit_zero.kappa).field("cmm_r2_psi_zero_shift", fit_zero.r2);
   if (speed) j.field("speed_doubling_factor", *speed);
   if (force) j.field("clamping_force_factor_30_over_20kN", *force);
   j.key("conditions").begin_array();
@@ -119,7 +120,8 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   std::ofstream(dir / "summary.json") << j.str();
 
   std::printf("pushbelt shift-experiment: %d shifts in %s\n", fit.points, dir.string().c_str());
-  std::printf("  CMM fit (eq 2.54): kappa %.5g, R2 %.4f\n", fit.kappa, fit.r2);
+  std::printf("  CMM fit (eq 2.54), Psi of the held ratio: kappa %.5g, R2 %.4f\n", fit.kappa, fit.r2);
+  std::printf("  CMM fit, Psi where the shifts cross zero:  kappa %.5g, R2 %.4f\n", fit_zero.kappa, fit_zero.r2);
   if (speed) std::printf("  speed doubling (wp 200 over 100 rad/s): shift rate x %.3f\n", *speed);
   if (force) std::printf("  clamping force (Fs 30 over 20 kN): shift rate x %.3f\n", *force);
 
@@ -172,13 +174,13 @@ int shift_command(const ShiftOptions& o) {
   for (int i = 0; i < int(todo.size()); ++i) {
     const auto& [c, offsets] = todo[i];
     try {
-      run_shift_condition(
-          file, sets, c, plan, offsets,
-          [](const std::string& line) {
+      ShiftHooks hooks;
+      hooks.log = [](const std::string& line) {
 #pragma omp critical(shift_log)
-            std::fprintf(stderr, "  %s\n", line.c_str());
-          },
-          [&](const ShiftMeasurement& m) { write_case(case_file(dir, c, m.offset), m); });
+        std::fprintf(stderr, "  %s\n", line.c_str());
+      };
+      hooks.on_shift = [&](const ShiftMeasurement& m) { write_case(case_file(dir, c, m.offset), m); };
+      run_shift_condition(file, sets, c, plan, offsets, hooks);
     } catch (const std::exception& e) {
       failures[i] = e.what();
     }

@@ -78,8 +78,9 @@ std::string ShiftCondition::name() const {
 ShiftPlan full_shift_plan() {
   ShiftPlan p;
   const std::pair<double, double> force_speed[3] = {{20000, 100}, {30000, 100}, {20000, 200}};
-  for (const auto& [Fs, wp] : force_speed) {
-    for (double rg : {0.6, 0.8, 1.0, 1.4, 1.8}) p.conditions.push_back({rg, Fs, wp});
+  // Ratio by ratio, so an experiment cut short has all three configurations of the ratios it ran.
+  for (double rg : {1.0, 0.6, 1.8, 0.8, 1.4}) {
+    for (const auto& [Fs, wp] : force_speed) p.conditions.push_back({rg, Fs, wp});
   }
   p.offsets = {-0.3, -0.15, 0.15, 0.3};
   return p;
@@ -89,15 +90,17 @@ ShiftPlan quick_shift_plan() {
   ShiftPlan p;
   p.conditions = {{1.0, 20000, 100}, {1.0, 30000, 100}, {1.0, 20000, 200}};
   p.offsets = {-0.25, 0.25};
-  p.settle_angle = 5;
-  p.shift_angle = 2.5;
+  p.settle_travel = 0.5;
+  p.shift_travel = 0.12;
   return p;
 }
 
 ShiftConditionResult run_shift_condition(const std::optional<std::string>& scenario_file, const std::vector<Override>& overrides,
                                          const ShiftCondition& c, const ShiftPlan& plan, const std::vector<double>& offsets,
-                                         const std::function<void(const std::string&)>& log,
-                                         const std::function<void(const ShiftMeasurement&)>& on_shift) {
+                                         const ShiftHooks& hooks) {
+  auto log = [&](const std::string& line) {
+    if (hooks.log) hooks.log(line);
+  };
   std::vector<Override> held_sets = overrides;
   for (const Override& o : std::vector<Override>{{"operation.ratio", exact(c.ratio)},
                                                  {"operation.secondary_clamping_force", exact(c.Fs)},
@@ -117,9 +120,11 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
   // Run-in at the held ratio; Psi from the last third.
   ShiftConditionResult out;
   out.condition = c;
-  const double settle = plan.settle_angle / c.wp;
+  const double belt_speed = c.wp * held_model.path.Rp;
+  const double settle = plan.settle_travel / belt_speed;
   double n = 0;
   advance(held_model, d, settle, c.name() + " (held ratio)", [&](const Sample& s) {
+    if (hooks.on_held_sample) hooks.on_held_sample(held_model, d);
     if (s.time < 2.0 / 3.0 * settle) return;
     out.held.Fp += s.Fp;
     out.held.Fs += s.Fs;
@@ -135,7 +140,7 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
   log(c.name() + ": held ratio, Psi = " + exact(out.held.psi) + ", slip " + exact(out.held.slip));
 
   // Each shift from the run-in state, the primary now force-controlled.
-  const double duration = plan.shift_angle / c.wp;
+  const double duration = plan.shift_travel / belt_speed;
   for (double offset : offsets) {
     ShiftMeasurement r;
     r.condition = c;
@@ -165,7 +170,7 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
     r.rate_error = line.slope_error;
     r.slip = slip / double(t.size());
     log(c.name() + ": ln(Fp/Fs) - ln Psi = " + exact(offset) + ", d(rg)/dt = " + exact(r.rate) + " 1/s");
-    if (on_shift) on_shift(r);
+    if (hooks.on_shift) hooks.on_shift(r);
     out.shifts.push_back(r);
   }
   return out;
@@ -218,6 +223,18 @@ ShiftSlope shift_slope(const std::vector<ShiftMeasurement>& shifts) {
   }
   out.slope = sxy / sxx;
   out.intercept = my - out.slope * mx;
+  return out;
+}
+
+std::vector<ShiftMeasurement> with_zero_crossing_psi(const std::vector<ShiftMeasurement>& shifts) {
+  std::map<std::string, std::vector<ShiftMeasurement>> by_condition;
+  for (const ShiftMeasurement& s : shifts) by_condition[s.condition.name()].push_back(s);
+  std::vector<ShiftMeasurement> out = shifts;
+  for (ShiftMeasurement& s : out) {
+    const auto& group = by_condition[s.condition.name()];
+    const ShiftSlope sl = shift_slope(group);
+    if (group.size() >= 2 && sl.slope != 0) s.psi_held = sl.psi_zero_crossing();
+  }
   return out;
 }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/data.hpp"
+#include "sim/model.hpp"
 #include "sim/scenario.hpp"
 
 namespace pushbelt {
@@ -26,9 +28,12 @@ struct ShiftPlan {
   std::vector<ShiftCondition> conditions;
   std::vector<double> offsets;  // ln(Fp/Fs) - ln(Psi) of the shifts at each condition
   double primary_torque = 20;   // N m, a light load (tau well below 1)
-  // Durations as primary shaft angles [rad], so the belt runs the same distance at any speed:
-  double settle_angle = 6;      // held ratio: run-in of the spiral (about two wrap passages)
-  double shift_angle = 3;       // each shift
+  // Durations as belt travel [m] (creep goes with the blocks passing through the wraps, so the
+  // same travel at any speed and ratio):
+  // held ratio: run-in of the spiral. At rg 1 with 3 ring layers Psi still drifts from 0.99 to
+  // 1.12 between 0.25 and 0.5 m, after which a shift at Psi holds the ratio (|d(rg)/dt| 0.01 1/s).
+  double settle_travel = 0.6;
+  double shift_travel = 0.16;   // each shift
   double fit_from = 1.0 / 3.0;  // the rate is fitted over the shift after this fraction
 };
 
@@ -59,13 +64,19 @@ struct ShiftConditionResult {
   std::vector<ShiftMeasurement> shifts;  // one per offset asked
 };
 
+// What a caller may watch while a condition runs: a line per phase, each shift as soon as it is
+// measured, and every sample of the held-ratio run-in (model and state).
+struct ShiftHooks {
+  std::function<void(const std::string&)> log;
+  std::function<void(const ShiftMeasurement&)> on_shift;
+  std::function<void(const Model&, const Data&)> on_held_sample;
+};
+
 // Runs one condition from assembly: the held-ratio run-in, then each offset from that state.
-// `scenario_file` and `overrides` are the user's scenario; `log` gets a line per phase and
-// `on_shift` each shift as soon as it is measured.
+// `scenario_file` and `overrides` are the user's scenario.
 ShiftConditionResult run_shift_condition(const std::optional<std::string>& scenario_file, const std::vector<Override>& overrides,
                                          const ShiftCondition& c, const ShiftPlan& plan, const std::vector<double>& offsets,
-                                         const std::function<void(const std::string&)>& log,
-                                         const std::function<void(const ShiftMeasurement&)>& on_shift = {});
+                                         const ShiftHooks& hooks = {});
 
 // Least-squares CMM gain through the origin: rate = kappa x with x = wp (ln(Fp/Fs) - ln Psi_held)
 // (cmm_shift_rate at kappa 1), and the coefficient of determination of that fit.
@@ -82,6 +93,11 @@ struct ShiftSlope {
   double psi_zero_crossing() const;
 };
 ShiftSlope shift_slope(const std::vector<ShiftMeasurement>& shifts);
+
+// The shifts with Psi of each condition replaced by where its shifts cross zero (thesis definition
+// 5: the clamping force ratio at which the variator does not shift), for conditions with two or
+// more shifts.
+std::vector<ShiftMeasurement> with_zero_crossing_psi(const std::vector<ShiftMeasurement>& shifts);
 
 // Mean over the ratios present in both of slope(b) / slope(a), the conditions of b and a picked
 // by the predicates: the speed-doubling factor (wp 200 over 100) and the clamping-force effect
