@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "sim/step.hpp"
@@ -41,6 +42,34 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
   EXPECT_EQ(one.energy.input_work, two.energy.input_work);
   // And the run did something: the belt moved and carried load.
   EXPECT_GT(std::fabs(one.pulley[primary].belt_torque), 1.0);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+TEST(Determinism, DeformableSheavesGiveIdenticalStatesOnOneAndTwoThreads) {
+  // Both pulleys deformable, the primary force-controlled too, so the faces' fields, their loads
+  // and the sheave motion all take part.
+  const Model m = test::reference_model({{"operation.primary_torque", "120"},
+                                         {"simulation.ramp_time", "0"},
+                                         {"operation.primary_sheave", "force"},
+                                         {"operation.primary_clamping_force", "22000"},
+                                         {"variator.primary.sheave.model", "plate"},
+                                         {"variator.secondary.sheave.model", "plate"}});
+  const int steps = 400;
+  const Data one = run_steps(m, 1, steps);
+  const Data two = run_steps(m, 2, steps);
+  EXPECT_TRUE(same_bits(one.blocks.pos, two.blocks.pos));
+  EXPECT_TRUE(same_bits(one.blocks.vel, two.blocks.vel));
+  EXPECT_TRUE(same_bits(one.rings.pos, two.rings.pos));
+  for (int face = 0; face < 4; ++face) {
+    EXPECT_TRUE(same_bits(one.sheave_face[face].field.table, two.sheave_face[face].field.table)) << "face " << face;
+    EXPECT_TRUE(same_bits(one.sheave_face[face].held, two.sheave_face[face].held)) << "face " << face;
+  }
+  EXPECT_EQ(std::memcmp(&one.pulley[0], &two.pulley[0], sizeof(PulleyState)), 0);
+  EXPECT_EQ(one.energy.dissipated_sheave_deflection, two.energy.dissipated_sheave_deflection);
+  // The faces did deflect.
+  double largest = 0;
+  for (double v : one.sheave_face[0].field.table) largest = std::max(largest, std::fabs(v));
+  EXPECT_GT(largest, 1e-7);
   omp_set_num_threads(omp_get_num_procs());
 }
 
