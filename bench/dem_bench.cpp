@@ -38,6 +38,18 @@ void BM_ReferenceStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
 
+// The same belt with deformable sheaves on both pulleys (plate model, tilt, Fourier order 3):
+// against BM_ReferenceStep, the cost of the sheave deflection per step (target: under 25 % extra).
+void BM_DeformableSheavesStep(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(0)));
+  const Model m = model_with({{"variator.primary.sheave.model", "plate"}, {"variator.secondary.sheave.model", "plate"}});
+  Data d = warm_data(m);
+  for (auto _ : state) step(m, d);
+  state.counters["blocks"] = m.block.count;
+  state.counters["sheave_faces"] = 4;
+}
+BENCHMARK(BM_DeformableSheavesStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
+
 void BM_StepPerBlock(benchmark::State& state) {
   omp_set_num_threads(1);
   const int blocks = int(state.range(0));
