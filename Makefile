@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps configure build demo test bench validate validate-quick docs clean
+.PHONY: all deps configure build demo test bench validate validate-quick validate-shift docs clean
 
 all: build
 
@@ -36,6 +36,15 @@ bench: build
 	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
 	done
 	@./scripts/bench_revolution.sh $(BUILD)
+
+# Creep-mode shifting with deformable sheaves, thesis figs 2.20-2.21 (docs/sheaves.md): the full
+# shift experiment, about 35 min on one core (finished cases are kept: a rerun resumes). A rule
+# without recipe, so `validate` gains it whatever else it runs.
+VALIDATE_OUT ?= $(BUILD)/validate
+validate: validate-shift
+validate-shift: build
+	OMP_NUM_THREADS=1 $(BUILD)/pushbelt shift-experiment assets/scenarios/p811_deformable.yaml \
+	  --set belt.rings.layers=3 --set belt.rings.nodes_per_layer=70 --jobs $(JOBS) --out $(VALIDATE_OUT)/shift
 
 # Regenerates docs/scenario.md from the schema (a test checks they agree).
 docs: build
