@@ -105,6 +105,16 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   j.field("cmm_kappa_psi_zero_shift", fit_zero.kappa).field("cmm_r2_psi_zero_shift", fit_zero.r2);
   if (speed) j.field("speed_doubling_factor", *speed);
   if (force) j.field("clamping_force_factor_30_over_20kN", *force);
+  // The CMM gain per ratio (the thesis's kappa is one number; here it grows with rg).
+  std::map<double, std::vector<ShiftMeasurement>> by_ratio;
+  for (const ShiftMeasurement& s : all) by_ratio[s.condition.ratio].push_back(s);
+  j.key("cmm_by_ratio").begin_array();
+  for (const auto& [ratio, group] : by_ratio) {
+    const CmmFit held = fit_cmm(group), zero = fit_cmm(with_zero_crossing_psi(group));
+    j.begin_object().field("ratio", ratio).field("shifts", held.points).field("cmm_kappa", held.kappa).field("cmm_r2", held.r2);
+    j.field("cmm_kappa_psi_zero_shift", zero.kappa).field("cmm_r2_psi_zero_shift", zero.r2).end_object();
+  }
+  j.end_array();
   j.key("conditions").begin_array();
   std::map<std::string, std::vector<ShiftMeasurement>> by_condition;
   for (const ShiftMeasurement& s : all) by_condition[s.condition.name()].push_back(s);
@@ -124,6 +134,10 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   std::printf("  CMM fit, Psi where the shifts cross zero:  kappa %.5g, R2 %.4f\n", fit_zero.kappa, fit_zero.r2);
   if (speed) std::printf("  speed doubling (wp 200 over 100 rad/s): shift rate x %.3f\n", *speed);
   if (force) std::printf("  clamping force (Fs 30 over 20 kN): shift rate x %.3f\n", *force);
+  for (const auto& [ratio, group] : by_ratio) {
+    const CmmFit zero = fit_cmm(with_zero_crossing_psi(group));
+    std::printf("  rg %.2f: kappa %.5g, R2 %.4f (Psi where its shifts cross zero)\n", ratio, zero.kappa, zero.r2);
+  }
 
   OutputArgs csv_and_plot;
   csv_and_plot.out = (dir / "shift.csv").string();
