@@ -13,8 +13,8 @@
 // tens of um along the wrap); the band only has to carry the tension, which 3 layers do at four
 // times the strain (still elastic, and its stretch only moves the held ratio, which each test
 // measures itself). The block row, the sheaves and their compliance are the reference's. Durations are belt travel, since the spiral forms
-// as blocks pass through the wraps. Each test runs in its own process under ctest (about 70, 85
-// and 180 s on one thread), so each runs only what it checks.
+// as blocks pass through the wraps. Each test runs in its own process under ctest (about 75, 105
+// and 200 s on an idle core), so each runs only what it checks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
