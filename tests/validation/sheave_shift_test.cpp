@@ -6,15 +6,15 @@
 // than proportionally faster at a higher clamping force; and the belt's running radius follows the
 // groove width along the wrap, dr = -dw / (2 tan(beta)).
 //
-// Short versions of `pushbelt shift-experiment`: medium ratio, run-in over 0.5 m of belt travel
-// and shifts over 0.12 m (quick_shift_plan). The belt is reduced to 3 ring layers of 60 nodes per
-// pack (the reference has 12; 60 nodes satisfy the model's spline rule at rg 1): creep-mode
-// shifting is set by the block-sheave contact and the sheaves' compliance (the groove opens by
-// tens of um along the wrap); the band only has to carry the tension, which 3 layers do at four
-// times the strain (still elastic, and its stretch only moves the held ratio, which each test
-// measures itself). The block row, the sheaves and their compliance are the reference's. Durations are belt travel, since the spiral forms
-// as blocks pass through the wraps. Each test runs in its own process under ctest (about 75, 105
-// and 200 s on an idle core), so each runs only what it checks.
+// Short versions of `pushbelt shift-experiment`: medium ratio, run-in over 0.5 m of belt travel and
+// shifts over 0.12 m (quick_shift_plan). The belt is reduced to 3 ring layers of 60 nodes per pack
+// (the reference has 12; 60 nodes satisfy the model's spline rule at rg 1): creep-mode shifting is
+// set by the block-sheave contact and the sheaves' compliance (the groove opens by tens of um along
+// the wrap); the band only has to carry the tension, which 3 layers do at four times the strain
+// (still elastic, and its stretch only moves the held ratio, which each test measures itself). The
+// block row, the sheaves and their compliance are the reference's. Durations are belt travel, since
+// the spiral forms as blocks pass through the wraps. Each test runs in its own process under ctest
+// (about 75, 105 and 200 s on an idle core), so each runs only what it checks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
