@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "belt/block_mesh_file.hpp"
 #include "sim/scenario_error.hpp"
 
 namespace pushbelt {
@@ -49,7 +50,16 @@ void principal_frame(BlockModel& b) {
 BlockModel make_block(const Scenario& s) {
   BlockModel b;
   b.geom = s.belt.block;
-  b.mass_props = block_mass_properties(b.geom);
+  // A block mesh in the scenario carries the real block's mass, centre of mass and inertia (the
+  // parametric outline leaves out fillets, the nose and the hole); contacts stay parametric.
+  if (s.belt.block_mesh == "parametric") {
+    b.mass_props = block_mass_properties(b.geom);
+    b.mass_source = "parametric";
+  } else {
+    const BlockMeshFile file = load_block_mesh_file(s.belt.block_mesh, b.geom, s.source);
+    b.mass_props = file.mass;
+    b.mass_source = block_mesh_comparison_text(file);
+  }
   b.mass = b.mass_props.mass;
   b.com_geom = b.mass_props.center_of_mass;
   principal_frame(b);

@@ -30,6 +30,7 @@ using ContactModel = PointContactLaw;
 struct BlockModel {
   BlockGeometry geom;
   MassProperties mass_props;      // in the geometry frame
+  std::string mass_source;        // "parametric", or the block mesh's comparison with it
   double mass = 0;
   Vec3 principal_inertia = Vec3::Zero();
   Mat3 R_gb = Mat3::Identity();   // body axes in the geometry frame (columns)

@@ -159,7 +159,7 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
       {"energy_balance_error", r.last.energy_balance_error}};
   for (const auto& [name, value] : measured) j.measurement(name, value);
   j.field("blocks", m.block.count).field("ring_layers", m.ring.layer_count()).field("ring_nodes_per_layer", m.ring.nodes);
-  j.field("play", m.block.play).field("block_mass", m.block.mass);
+  j.field("play", m.block.play).field("block_mass", m.block.mass).field("block_mass_source", m.block.mass_source);
   j.field("dt", m.opt.dt).field("critical_dt", m.opt.critical_dt).field("critical_dt_set_by", m.opt.critical_what);
   j.key("step_limits").begin_object();
   for (const auto& [what, dt] : m.opt.step_limits) j.field(what, dt);

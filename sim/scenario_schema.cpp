@@ -247,7 +247,7 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.belt.block.nose_clearance; });
   t.real("belt.block.density", "kg/m^3", positive(), "Density of the block steel.",
          [](Scenario& s) -> double& { return s.belt.block.density; });
-  t.text("belt.block.mesh", "", "'parametric' (mass properties from the keys above) or a closed triangle mesh file (OBJ, STL, glTF) in the block frame.",
+  t.text("belt.block.mesh", "", "'parametric' (mass properties from the keys above) or a closed triangle mesh file (OBJ, STL, glTF) in the block frame, metres: the simulated block then takes its mass, centre of mass and inertia from the mesh (contacts stay on the parametric outline; summary.json block_mass_source compares the two).",
          [](Scenario& s) -> std::string& { return s.belt.block_mesh; });
   t.section("belt.rings", "The two ring packs (bands), each of nested layers.");
   t.integer("belt.rings.layers", closed_interval(1, 20), "Number of ring layers in each of the two packs.",

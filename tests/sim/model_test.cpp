@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "sim/scenario_error.hpp"
 #include "tests/support/dem_fixture.hpp"
@@ -93,6 +97,35 @@ TEST(Model, RingTooCoarseForTheSmallRadiusIsRefusedWithTheCountThatWorks) {
   const Model m = test::reference_model({{"belt.rings.nodes_per_layer", needed}});
   const double l = m.ring.free_length[0] / m.ring.nodes;
   EXPECT_LT(0.3 * l * l / (8.0 * std::min(m.path.Rp, m.path.Rs)), m.ring.thickness);
+}
+
+TEST(Model, BlockMeshGivesTheBlockItsMassAndInertia) {
+  // A box of a x b x c at density rho: mass rho a b c, principal inertias m (b^2 + c^2) / 12 and
+  // cyclic. The simulated block takes these from the mesh, not from the parametric outline.
+  const double a = 0.0018, b = 0.015, c = 0.030;
+  const std::string path = (std::filesystem::temp_directory_path() / "pushbelt_box_block.obj").string();
+  {
+    std::ofstream f(path);
+    f.precision(17);
+    for (int i = 0; i < 8; ++i) f << "v " << ((i & 1) ? 0.0 : -a) << ' ' << ((i & 2) ? b : 0.0) << ' ' << ((i & 4) ? 0.5 * c : -0.5 * c) << "\n";
+    // Outward faces of the cube with vertex index bits (x, y, z) -> 1 + x + 2y + 4z.
+    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  }
+  const Model parametric = test::reference_model();
+  const Model m = test::reference_model({{"belt.block.mesh", path}});
+  const double rho = parametric.scenario.belt.block.density;
+  const double mass = rho * a * b * c;
+  // assimp reads vertices in single precision: 1e-7 relative per coordinate.
+  EXPECT_NEAR(m.block.mass, mass, 1e-6 * mass);
+  EXPECT_GT(std::abs(m.block.mass - parametric.block.mass), 0.01 * mass);
+  std::array<double, 3> expected{mass * (b * b + c * c) / 12, mass * (a * a + c * c) / 12, mass * (a * a + b * b) / 12};
+  std::array<double, 3> got{m.block.principal_inertia.x(), m.block.principal_inertia.y(), m.block.principal_inertia.z()};
+  std::sort(expected.begin(), expected.end());
+  std::sort(got.begin(), got.end());
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], expected[i], 3e-6 * expected[i]) << i;
+  EXPECT_NE(m.block.mass_source.find("pushbelt_box_block.obj"), std::string::npos) << m.block.mass_source;
+  EXPECT_EQ(parametric.block.mass_source, "parametric");
+  std::filesystem::remove(path);
 }
 
 TEST(Model, RunCommandNeedsAnOutputDirectory) {
