@@ -20,3 +20,5 @@ echo "Written: $out/scenario.yaml (resolved scenario), $out/geometry.json, $out/
 echo "         $out/run/ (summary.json, timeseries.csv, blocks.csv, rings.csv, wrap.csv)"
 "$bin" render --out "$out/reference_belt.png" --camera isometric --width 1920 --height 1080
 echo "Rendered: $out/reference_belt.png"
+"$bin" render "$out/run" --out "$out/run_compression.png" --field compression --camera side --width 1920 --height 1080
+echo "Rendered: $out/run_compression.png (the simulated belt at the end of the run, coloured by block compression)"
