@@ -43,7 +43,9 @@ void BM_StepPerBlock(benchmark::State& state) {
   const int blocks = int(state.range(0));
   const double L = 0.650, play = 0.0002;
   const double t = (L - play) / blocks;
-  const int nodes = std::max(24, blocks / 4);
+  // Ring nodes stay at the reference 90 per layer (the least the model accepts at MED is 46), so
+  // the cost growth is the blocks'.
+  const int nodes = 90;
   const Model m = model_with({{"belt.block.thickness", std::to_string(t)},
                               {"belt.rings.nodes_per_layer", std::to_string(nodes)},
                               {"belt.block.bottom_thickness", std::to_string(t * 2.0 / 3.0)},
