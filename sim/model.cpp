@@ -83,6 +83,8 @@ BlockModel make_block(const Scenario& s) {
   return b;
 }
 
+}  // namespace
+
 // Assembly tension from the clamping force on the force-controlled pulley at zero torque: the
 // radial balance of a belt element on the arc, S / R = 2 q_N sin(beta), integrated over the wrap
 // alpha for the axial force F = q_N cos(beta) R alpha, gives S = 2 F tan(beta) / alpha.
@@ -92,6 +94,8 @@ double assembly_tension(const Scenario& s, const BeltPath& path) {
   const double wrap = secondary_force ? path.wrap_secondary : path.wrap_primary;
   return 2.0 * force * std::tan(s.variator.wedge_angle) / wrap;
 }
+
+namespace {
 
 RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path) {
   RingModel r;

@@ -138,4 +138,8 @@ struct Model {
 // time step above the critical estimate, a belt that cannot be assembled.
 Model build_model(const Scenario& s);
 
+// Tension of both ring packs together at assembly, S = 2 F tan(beta) / wrap for the clamping force
+// of the force-controlled pulley at zero torque: the state in which the belt has its play [N].
+double assembly_tension(const Scenario& s, const BeltPath& path);
+
 }  // namespace pushbelt

@@ -19,15 +19,21 @@ namespace {
 const char* timeseries_header =
     "time,Tp,Ts,Fp,Fs,omega_p,omega_s,ratio_geometric,ratio_speed,slip,traction,psi,efficiency,band_tension,"
     "compression_lower,compression_upper,drive_torque_p,drive_torque_s,input_work,output_work,dissipated,stored,"
-    "energy_balance_error\n";
+    "energy_balance_error,dissipated_block_pulley,dissipated_block_block,dissipated_block_ring,dissipated_ring_ring,"
+    "dissipated_ring_damping,dissipated_sheave_damping\n";
 
 void write_timeseries_row(std::ofstream& out, const Sample& s, const Data& d) {
-  char line[1024];
+  char line[1536];
   std::snprintf(line, sizeof line,
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
                 s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, s.slip, s.traction, s.psi,
                 s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
                 d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error);
+  out << line;
+  // The dissipation by contact type, so the loss split of any stretch of the run can be formed.
+  const Energy& e = d.energy;
+  std::snprintf(line, sizeof line, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", e.dissipated_block_pulley, e.dissipated_block_block,
+                e.dissipated_block_ring, e.dissipated_ring_ring, e.dissipated_ring_damping, e.dissipated_sheave_damping);
   out << line;
   out.flush();
 }
