@@ -28,24 +28,32 @@ std::string format_number(double v) {
   return buf;
 }
 
+}  // namespace
+
+std::string project_script(const std::string& name, const char* env_override) {
+  if (const char* env = env_override ? std::getenv(env_override) : nullptr) return env;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "scripts/" + name;
+  for (std::filesystem::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path(); dir = dir.parent_path()) {
+    const std::filesystem::path candidate = dir / "scripts" / name;
+    if (std::filesystem::exists(candidate)) return candidate.string();
+  }
+  return (exe.parent_path().parent_path() / "scripts" / name).string();
+}
+
+std::string plot_python() {
+  const char* env_python = std::getenv("PUSHBELT_PYTHON");
+  return env_python ? env_python : default_python;
+}
+
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
 
-// scripts/plot_csv.py next to the build directory of this executable, or PUSHBELT_PLOT_SCRIPT.
-std::string plot_script() {
-  if (const char* env = std::getenv("PUSHBELT_PLOT_SCRIPT")) return env;
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return "scripts/plot_csv.py";
-  for (std::filesystem::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path(); dir = dir.parent_path()) {
-    const std::filesystem::path candidate = dir / "scripts" / "plot_csv.py";
-    if (std::filesystem::exists(candidate)) return candidate.string();
-  }
-  return (exe.parent_path().parent_path() / "scripts" / "plot_csv.py").string();
-}
+namespace {
 
 std::string join(const std::vector<std::string>& v, char sep) {
   std::string out;
@@ -104,9 +112,8 @@ void OutputArgs::write(const CsvTable& table, const PlotSpec& spec) const {
     temp = csv_path = name;
     std::ofstream(temp) << text;
   }
-  const std::string script = plot_script();
-  const char* env_python = std::getenv("PUSHBELT_PYTHON");
-  const std::string python = env_python ? env_python : default_python;
+  const std::string script = project_script("plot_csv.py", "PUSHBELT_PLOT_SCRIPT");
+  const std::string python = plot_python();
   if (!std::filesystem::exists(script)) {
     if (!temp.empty()) std::remove(temp.c_str());
     throw std::runtime_error("plot: the plot script " + script + " is missing (set PUSHBELT_PLOT_SCRIPT); the CSV was written");

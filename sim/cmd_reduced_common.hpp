@@ -48,6 +48,14 @@ struct OutputArgs {
   void write(const CsvTable& table, const PlotSpec& plot) const;
 };
 
+// A script of the project's scripts/ folder, found upwards from the executable (the build
+// directory sits in the checkout), or the path in the environment variable `env_override`.
+std::string project_script(const std::string& name, const char* env_override);
+// The Python that has matplotlib: PUSHBELT_PYTHON, else /usr/bin/python3 (Debian's packages).
+std::string plot_python();
+// s in single quotes for /bin/sh.
+std::string shell_quote(const std::string& s);
+
 // "0.45,1,2.25" -> numbers; bad_option naming `option` for anything else.
 std::vector<double> parse_number_list(const std::string& option, const std::string& text);
 std::vector<std::string> split_list(const std::string& text);
