@@ -39,6 +39,7 @@ int cli_main(int argc, char** argv) {
   commands.push_back(add_scenario_command(app));
   commands.push_back(add_run_command(app));
   commands.push_back(add_reduced_command(app));
+  commands.push_back(add_validate_command(app));
 
   // CLI11 reports a misspelt command only as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {

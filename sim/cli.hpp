@@ -41,5 +41,6 @@ Command add_geometry_command(CLI::App& parent);
 Command add_scenario_command(CLI::App& parent);
 Command add_run_command(CLI::App& parent);
 Command add_reduced_command(CLI::App& parent);
+Command add_validate_command(CLI::App& parent);
 
 }  // namespace pushbelt

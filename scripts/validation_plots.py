@@ -1,0 +1,176 @@
+#!/usr/bin/python3
+"""Draws the figures of a `pushbelt validate` report from the case's CSV tables.
+
+Usage: validation_plots.py KIND CASE_DIR     (KIND: psi, distribution, traction, play, efficiency)
+
+Reads CASE_DIR/*.csv as `pushbelt validate` writes them and writes CASE_DIR/KIND.png. Run with
+/usr/bin/python3, the interpreter Debian's python3-matplotlib belongs to.
+Exit status: 0 drawn, 2 bad arguments or tables, 3 no matplotlib.
+"""
+import csv
+import os
+import sys
+
+RATIOS = ["low", "med", "od"]
+RATIO_LABEL = {"low": "LOW (rg 0.45)", "med": "MED (rg 1)", "od": "OD (rg 2.25)"}
+
+
+def fail(message, status):
+    print("validation_plots.py: " + message, file=sys.stderr)
+    sys.exit(status)
+
+
+def read(path, required=True):
+    if not os.path.exists(path):
+        if required:
+            fail("missing table " + path, 2)
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(row, key):
+    """The number in a cell, or None for an empty one (a value a model has not got)."""
+    v = row.get(key, "")
+    return float(v) if v not in ("", None) else None
+
+
+def plot_psi(plt, d):
+    curves = read(os.path.join(d, "psi_models.csv"))
+    points = read(os.path.join(d, "psi_points.csv"))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), sharey=True)
+    styles = {"pushbelt": ("-", "pushbelt model"), "pushbelt_slower": (":", "pushbelt, bands slower"), "continuous": ("--", "continuous model")}
+    for ax, r in zip(axes, RATIOS):
+        for model, (style, label) in styles.items():
+            rows = [c for c in curves if c["ratio_name"] == r and c["model"] == model]
+            ax.plot([float(c["tau"]) for c in rows], [float(c["psi"]) for c in rows], style, color="k" if model != "continuous" else "0.5", label=label)
+        pts = [p for p in points if p["ratio_name"] == r]
+        ax.errorbar([float(p["tau"]) for p in pts], [float(p["psi"]) for p in pts], yerr=[3 * float(p["psi_error"]) for p in pts],
+                    fmt="o", color="C3", capsize=3, label="element level (3 sigma)")
+        ax.set_title(RATIO_LABEL[r])
+        ax.set_xlabel("tau = Tp / Tmax")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel("Psi = Fp / Fs")
+    axes[0].legend(fontsize="small")
+    return fig
+
+
+def plot_distribution(plt, d):
+    bins = read(os.path.join(d, "distribution_bins.csv"))
+    lines = read(os.path.join(d, "distribution_models.csv"))
+    regimes = list(dict.fromkeys(b["regime"] for b in bins))
+    if not regimes:
+        fail("no element-level distributions in " + d, 2)
+    fig, axes = plt.subplots(1, len(regimes), figsize=(4.3 * len(regimes), 4.2), squeeze=False)
+    for ax, regime in zip(axes[0], regimes):
+        # The secondary's wrap follows the primary's along the angle axis, as in thesis fig 2.14.
+        offset = max(float(l["theta"]) for l in lines if l["regime"] == regime and l["pulley"] == "primary")
+        for pulley, shift in (("primary", 0.0), ("secondary", offset)):
+            ml = [l for l in lines if l["regime"] == regime and l["pulley"] == pulley]
+            mb = [b for b in bins if b["regime"] == regime and b["pulley"] == pulley]
+            first = pulley == "primary"
+            ax.plot([float(l["theta"]) + shift for l in ml], [float(l["S_centrifugal"]) for l in ml], "-", color="C0", label="S model (+m'v^2)" if first else None)
+            ax.plot([float(l["theta"]) + shift for l in ml], [float(l["Q"]) for l in ml], "-", color="C1", label="Q model" if first else None)
+            ax.plot([float(b["theta"]) + shift for b in mb], [float(b["S_dem"]) for b in mb], "o", ms=3, color="C0", label="S element level" if first else None)
+            ax.plot([float(b["theta"]) + shift for b in mb], [float(b["Q_dem"]) for b in mb], "s", ms=3, color="C1", label="Q element level" if first else None)
+        ax.axvline(offset, color="0.6", lw=0.8)
+        ax.set_title(regime.replace("_", " "))
+        ax.set_xlabel("wrap angle: primary, then secondary [rad]")
+        ax.grid(True, alpha=0.3)
+    axes[0][0].set_ylabel("force [N]")
+    axes[0][0].legend(fontsize="small")
+    return fig
+
+
+def traction_axes(plt, ax, points, label_of):
+    """Element-level traction against slip, one series per label, and the play-slip model's band."""
+    series = {}
+    for p in points:
+        series.setdefault(label_of(p), []).append(p)
+    for i, (label, pts) in enumerate(series.items()):
+        pts.sort(key=lambda p: float(p["slip"]))
+        colour = "C%d" % i
+        ax.errorbar([100 * float(p["slip"]) for p in pts], [float(p["traction"]) for p in pts],
+                    xerr=[300 * float(p["slip_error"]) for p in pts], yerr=[3 * float(p["traction_error"]) for p in pts],
+                    fmt="o-", color=colour, capsize=3, label=label)
+        for p in pts:
+            lo, hi = num(p, "slip_model_low"), num(p, "slip_model_high")
+            if lo is not None and hi is not None:
+                ax.plot([100 * lo, 100 * hi], [float(p["traction"])] * 2, "-", color=colour, lw=5, alpha=0.3)
+    ax.set_xlabel("slip nu [%]")
+    ax.set_ylabel("traction mu_eff")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+
+
+def plot_traction(plt, d):
+    points = read(os.path.join(d, "traction_points.csv"))
+    fig, ax = plt.subplots(figsize=(7, 5))
+    traction_axes(plt, ax, points, lambda p: "%s, wp %s rad/s" % (p["ratio_name"].upper(), p["primary_speed"]))
+    ax.set_title("traction curves; bars: play-slip model's slip at the same torque")
+    return fig
+
+
+def plot_play(plt, d):
+    points = read(os.path.join(d, "play_points.csv"))
+    normal = read(os.path.join(d, "normal_play_points.csv"), required=False)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    traction_axes(plt, ax, points + normal, lambda p: ("one block removed" if p["id"].startswith("play_") else "normal play"))
+    ax.set_title("MED: one block removed; bars: play-slip model")
+    return fig
+
+
+def plot_efficiency(plt, d):
+    points = read(os.path.join(d, "efficiency_points.csv"))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 4.5))
+    for i, r in enumerate(RATIOS):
+        pts = sorted((p for p in points if p["ratio_name"] == r), key=lambda p: float(p["slip"]))
+        if not pts:
+            continue
+        x = [100 * float(p["slip"]) for p in pts]
+        ax.plot(x, [float(p["eta"]) for p in pts], "o-", color="C%d" % i, label=RATIO_LABEL[r] + " element level")
+        ax.plot(x, [float(p["eta_44_scenario"]) for p in pts], "--", color="C%d" % i, label="eq 4.4, scenario's torque loss")
+        ax.plot(x, [float(p["eta_44_own_loss"]) for p in pts], ":", color="C%d" % i, label="eq 4.4, own mean torque loss")
+    ax.set_xlabel("slip nu [%]")
+    ax.set_ylabel("efficiency")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="x-small")
+    types = [k[len("loss_"):] for k in points[0].keys() if k.startswith("loss_") and k != "loss_power"] if points else []
+    labels = ["%s %.2g%%" % (p["ratio_name"].upper(), 100 * float(p["slip"])) for p in points]
+    bottom = [0.0] * len(points)
+    for j, t in enumerate(types):
+        w = [float(p["loss_" + t]) for p in points]
+        bx.bar(range(len(points)), w, bottom=bottom, color="C%d" % j, label=t.replace("_", "-"))
+        bottom = [b + v for b, v in zip(bottom, w)]
+    bx.set_xticks(range(len(points)))
+    bx.set_xticklabels(labels, rotation=45, ha="right", fontsize="small")
+    bx.set_ylabel("dissipated power [W]")
+    bx.set_title("loss split by contact type")
+    bx.legend(fontsize="x-small")
+    return fig
+
+
+PLOTS = {"psi": plot_psi, "distribution": plot_distribution, "traction": plot_traction, "play": plot_play, "efficiency": plot_efficiency}
+
+
+def main():
+    if len(sys.argv) != 3 or sys.argv[1] not in PLOTS:
+        fail("usage: validation_plots.py {%s} CASE_DIR" % ",".join(PLOTS), 2)
+    kind, d = sys.argv[1], sys.argv[2]
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        fail("matplotlib is not available for %s (%s); on Debian: apt-get install python3-matplotlib" % (sys.executable, e), 3)
+    fig = PLOTS[kind](plt, d)
+    fig.tight_layout()
+    out = os.path.join(d, kind + ".png")
+    try:
+        fig.savefig(out, dpi=110)
+    except OSError as e:
+        fail("cannot write %s: %s" % (out, e), 2)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,166 @@
+// Case 1, Psi(tau) at LOW, MED, OD (thesis figs 2.12, 2.19), and what every case shares: reading
+// a point's results, the model families that set the tolerances.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/cmd_reduced_common.hpp"
+#include "sim/reduced_scenario.hpp"
+#include "sim/validation_cases.hpp"
+#include "sim/validation_family.hpp"
+
+namespace pushbelt {
+
+namespace fs = std::filesystem;
+
+PointResult read_point_result(const Scenario& s, const OperatingPoint& p, const std::string& dir) {
+  PointResult r;
+  r.point = &p;
+  r.scenario = s;
+  r.dir = dir;
+  r.summary = read_run_summary((fs::path(dir) / "summary.json").string());
+  r.status = r.summary ? r.summary->status : "missing";
+  const fs::path ts = fs::path(dir) / "timeseries.csv";
+  if (r.summary && fs::exists(ts)) {
+    try {
+      const BeltPath path = belt_path_for_ratio(s.variator_dims(), p.ratio);
+      const CsvColumns columns = CsvColumns::read(ts.string());
+      const double from = std::max(p.ramp_time, r.summary->sim_time - p.average_length);
+      if (columns.rows() > 0) r.averages = average_time_series(columns, from, path.Rs, std::cos(s.variator.wedge_angle));
+    } catch (const std::exception&) {
+      r.averages.reset();  // an unreadable time series: the point counts as without data
+    }
+  }
+  const fs::path wrap = fs::path(dir) / "wrap.csv";
+  if (r.summary && fs::exists(wrap)) {
+    try {
+      r.wrap = CsvColumns::read(wrap.string());
+    } catch (const std::exception&) {
+      r.wrap.reset();
+    }
+  }
+  return r;
+}
+
+std::string ValidationContext::case_dir(const std::string& name) const {
+  const fs::path d = fs::path(out_dir) / name;
+  fs::create_directories(d);
+  return d.string();
+}
+
+double belt_mass_per_length(const Scenario& s, const RunSummary& summary) {
+  const auto& r = s.belt.rings;
+  const double rings = 2.0 * r.layers * r.thickness * r.width * r.density;
+  return summary.blocks * summary.block_mass / s.belt.length + rings;
+}
+
+std::string table_row(const std::vector<std::string>& cells) {
+  std::string out = "|";
+  for (const std::string& c : cells) out += " " + c + " |";
+  return out + "\n";
+}
+
+std::string status_note(const PointResult& r) {
+  if (r.status == "steady") return "steady";
+  if (r.status == "end_time") return "not steady at the cap";
+  if (r.status == "diverged") return "diverged: " + (r.summary ? r.summary->diagnosis : std::string());
+  return "no result";
+}
+
+namespace {
+
+constexpr int curve_points = 37;  // model curves over tau in [-0.9, 0.9], step 0.05
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << text;
+}
+
+}  // namespace
+
+ReportSection validate_psi(ValidationContext& c) {
+  const Scenario& s = *c.scenario;
+  const std::string dir = c.case_dir("psi");
+  const double Fs_nominal = s.operation.secondary_clamping_force;
+  CsvTable curves({"ratio_name", "ratio", "model", "tau", "psi"});
+  CsvTable points({"ratio_name", "ratio", "id", "status", "tau", "Tp", "Fs", "psi", "psi_error", "psi_pushbelt", "psi_pushbelt_slower",
+                   "psi_continuous", "tolerance", "slip", "compression_lower", "compression_upper"});
+  std::string rows;
+
+  for (const NamedRatio& r : validation_ratios()) {
+    const ModelFamily family = pushbelt_family(s, r.ratio);
+    const PsiSolver slower = pushbelt_with_band_slip(s, r.ratio, "slower");
+    const PsiSolver continuous = belt_solver(s, BeltModelKind::continuous, r.ratio);
+    const std::vector<std::pair<std::string, const PsiSolver*>> models = {
+        {"pushbelt", &family.fit}, {"pushbelt_slower", &slower}, {"continuous", &continuous}};
+    for (const auto& [name, solver] : models) {
+      const PsiCurve curve = psi_curve(*solver, Fs_nominal, linspace(-0.9, 0.9, curve_points));
+      for (const PsiPoint& p : curve.points) curves.add({r.name, r.ratio, name, p.tau, p.forces.psi});
+    }
+
+    std::vector<double> dem, pushbelt, cont, slow, ratio_to_tol;
+    for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
+      if (p->ratio != r.ratio) continue;
+      const PointResult& res = c.result(*p);
+      if (!res.usable()) {
+        rows += table_row({r.name, format_value(p->tau), "-", "-", "-", "-", "-", status_note(res)});
+        continue;
+      }
+      const RunAverages& a = *res.averages;
+      const double Tp = a.Tp.mean, Fs = a.Fs.mean;
+      const double tau = Tp / family.fit.reference_torque(Fs, Tp >= 0 ? 1 : -1);
+      const double psi_pb = psi_at(family.fit, Tp, Fs), psi_slow = psi_at(slower, Tp, Fs), psi_cont = psi_at(continuous, Tp, Fs);
+      const double tol = family_spread(family, [&](const PsiSolver& m) { return psi_at(m, Tp, Fs); }) + 3.0 * a.psi_error;
+      points.add({r.name, r.ratio, p->id, res.status, tau, Tp, Fs, a.psi, a.psi_error, cell(psi_pb), cell(psi_slow),
+                  cell(psi_cont), tol, a.slip, a.compression_lower.mean, a.compression_upper.mean});
+      rows += table_row({r.name, format_value(tau), format_value(a.psi) + " ± " + format_value(a.psi_error), format_value(psi_pb),
+                         format_value(psi_slow), format_value(psi_cont), format_value(tol), status_note(res)});
+      if (std::isfinite(psi_pb)) {
+        dem.push_back(a.psi);
+        pushbelt.push_back(psi_pb);
+        ratio_to_tol.push_back(deviation_over_tolerance(a.psi - psi_pb, tol));
+      }
+      if (std::isfinite(psi_cont)) cont.push_back(psi_cont);
+      if (std::isfinite(psi_slow)) slow.push_back(psi_slow);
+    }
+    const std::string key = "psi." + r.name;
+    const DifferenceStats pb = difference_stats(dem, pushbelt);
+    c.metrics.add({key + ".pushbelt.max_abs_diff", pb.max_abs, "-", {}, {}, "largest |Psi_dem - Psi_pushbelt| over tau"});
+    c.metrics.add({key + ".pushbelt.rms_diff", pb.rms, "-", {}, {}, "RMS of Psi_dem - Psi_pushbelt over tau"});
+    c.metrics.add(largest_deviation(key + ".pushbelt.max_dev_over_tol", ratio_to_tol,
+                                    "per point: the pushbelt model's spread over mu2 in [mu, mu_static] and gamma in [0, the largest fitted "
+                                    "gamma], plus 3 standard errors of the element-level average"));
+    if (cont.size() == dem.size()) {
+      const DifferenceStats ct = difference_stats(dem, cont);
+      c.metrics.add({key + ".continuous.max_abs_diff", ct.max_abs, "-", {}, {},
+                     "reported: the continuous model is a belt without blocks, fitted to measurements (mu 0.1, gamma 0.8)"});
+      c.metrics.add({key + ".continuous.rms_diff", ct.rms, "-", {}, {}, "reported"});
+    }
+    if (slow.size() == dem.size()) {
+      const DifferenceStats sl = difference_stats(dem, slow);
+      c.metrics.add({key + ".pushbelt_slower.rms_diff", sl.rms, "-", {}, {}, "reported: the pushbelt model with the bands slower on the slipping pulley"});
+    }
+  }
+  write_text(dir + "/psi_models.csv", curves.text());
+  write_text(dir + "/psi_points.csv", points.text());
+
+  ReportSection sec;
+  sec.heading = "1. Clamping force ratio Psi(tau) (thesis figs 2.12, 2.19)";
+  sec.plot_kind = "psi";
+  sec.plot_dir = dir;
+  sec.markdown =
+      "Ratio held (primary sheave in position), secondary clamping force " + format_value(Fs_nominal) +
+      " N, primary speed-controlled, secondary load torque Tp / rg. tau = Tp / Tmax with Tmax the pushbelt model's torque capacity at "
+      "the run's measured Fs in the direction of Tp (Coulomb friction with mu2 = friction.block_pulley.mu, eq 2.35). Each reduced model "
+      "is evaluated at the torque and clamping force the run measured. Lines: the pushbelt model (bands faster on the slipping pulley, "
+      "the default), the pushbelt model with the bands slower, the continuous belt model (thesis fit); markers: element level with 3 "
+      "standard errors.\n\n![Psi over tau](psi/psi.png)\n\n"
+      "| ratio | tau | Psi element level | pushbelt | pushbelt (slower) | continuous | tolerance | run |\n|---|---|---|---|---|---|---|---|\n" +
+      rows + "\n" + c.metrics.markdown_table("psi.") +
+      "\nTables: `psi/psi_points.csv` (element level and models at each run), `psi/psi_models.csv` (model curves).\n";
+  return sec;
+}
+
+}  // namespace pushbelt

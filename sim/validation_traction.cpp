@@ -1,0 +1,243 @@
+// Cases 3 and 4: traction curves mu_eff(nu) at LOW, MED, OD and two primary speeds (thesis figs
+// 3.1, 3.2), and the same with one block removed (fig 3.6), against the play-slip model (3.7).
+//
+// The secondary is speed-controlled to the set slip, so the element level gives the torque that
+// slip carries. The play-slip model is evaluated at that torque (and the measured Fs) for the slip
+// it predicts. Its band of legitimate answers:
+//   low end   eq 3.4-3.7 with the play of the element-level belt, which is its play at the
+//             assembly tension S0 (the rings are laid on the rigid path pretensioned to S0), so the
+//             band stretch counts from S0: delta_t = delta_o + (integral of S ds - S0 L) / AE;
+//   high end  plus what the thesis's model leaves out and the element level has: the stretch of the
+//             bands under the belt's centrifugal tension m' v^2 L / AE and the shortening of the
+//             compressed block stack, integral of Q ds / (k t) with k the stiffness of the two
+//             rocking-edge contacts of a block face;
+// over the pushbelt family (mu2, gamma, which move the inactive arc), plus 3 standard errors of the
+// measured slip. Macro-slip (the model has no inactive arc left) is compared by its speed
+// dependence only: the Stribeck law lowers friction with the sliding speed nu * omega_p * Rp.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "belt/play_slip_model.hpp"
+#include "sim/cmd_reduced_common.hpp"
+#include "sim/model.hpp"
+#include "sim/reduced_scenario.hpp"
+#include "sim/validation_cases.hpp"
+#include "sim/validation_family.hpp"
+
+namespace pushbelt {
+namespace {
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << text;
+}
+
+// Slip of eq 3.7 for a total play delta_t in the gap arc of a play-slip point.
+double slip_for_play(const PlaySlipPoint& p, double radius, double delta_t) {
+  const double length = p.gap_arc * radius;
+  return p.gap_on_primary ? delta_t / length : -delta_t / (length - delta_t);
+}
+
+// Shortening of the block stack under the compression of a force state [m].
+double block_stack_shortening(const Scenario& s, const VariatorForces& f, const BeltPath& path) {
+  const double k = 2.0 * s.contact.block_block.stiffness;  // the two rocking-edge points of a face
+  const double strands = (f.compression_a + f.compression_b) * s.variator.center_distance * std::cos(path.phi);
+  const double arcs = arc_integral(f.primary, f.primary.compression) * f.primary.radius +
+                      arc_integral(f.secondary, f.secondary.compression) * f.secondary.radius;
+  return (strands + arcs) / (k * s.belt.block.thickness);
+}
+
+struct SlipBand {
+  double low = 0, high = 0;
+  bool micro = false;   // the fitted model has an inactive arc at this torque
+  std::string regime;
+};
+
+// The play-slip model's band at (Tp, Fs) for the run `r` (see the file comment).
+SlipBand slip_band(const PointResult& r, double Tp, double Fs) {
+  const Scenario& s = r.scenario;
+  const BeltPath path = belt_path_for_ratio(s.variator_dims(), r.point->ratio);
+  const PlaySlipParams pp = play_slip_params(s);
+  const double AE = pp.ring_stiffness;
+  const double delta_o = r.summary->play;
+  const double from_s0 = assembly_tension(s, path) * s.belt.length / AE;
+  const double v = r.averages->omega_p.mean * path.Rp;
+  const double centrifugal = belt_mass_per_length(s, *r.summary) * v * v * s.belt.length / AE;
+  const ModelFamily family = pushbelt_family(s, r.point->ratio);
+  SlipBand band;
+  band.low = std::numeric_limits<double>::infinity();
+  band.high = -band.low;
+  std::vector<const PsiSolver*> models = {&family.fit};
+  for (const PsiSolver& m : family.variants) models.push_back(&m);
+  for (const PsiSolver* m : models) {
+    const std::optional<VariatorForces> f = m->solve(Tp, Fs);
+    if (!f) continue;
+    const std::optional<PlaySlipPoint> p = play_slip(pp, path, s.variator.center_distance, s.variator.wedge_angle, *f);
+    if (!p) continue;
+    if (m == &family.fit) {
+      band.micro = true;
+      band.regime = f->regime;
+    }
+    const double radius = p->gap_on_primary ? path.Rp : path.Rs;
+    const double lo = slip_for_play(*p, radius, delta_o + p->belt_lengthening - from_s0);
+    const double hi = slip_for_play(*p, radius, delta_o + p->belt_lengthening - from_s0 + centrifugal + block_stack_shortening(s, *f, path));
+    band.low = std::min({band.low, lo, hi});
+    band.high = std::max({band.high, lo, hi});
+  }
+  return band;
+}
+
+// The traction-curve table and metrics of a set of speed-controlled points.
+struct CurveResult {
+  std::string rows;
+  std::vector<double> deviation;  // |nu_dem - band centre| / (half width + 3 sigma), micro-slip points
+};
+
+CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTable& table) {
+  CurveResult out;
+  for (const PointResult* r : results) {
+    const OperatingPoint& p = *r->point;
+    if (!r->usable()) {
+      out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * p.slip), "-", "-", "-", "-", status_note(*r)});
+      continue;
+    }
+    const RunAverages& a = *r->averages;
+    const SlipBand band = slip_band(*r, a.Tp.mean, a.Fs.mean);
+    double dev = std::nan("");
+    if (band.micro && std::isfinite(band.low)) {
+      const double centre = 0.5 * (band.low + band.high), half = 0.5 * (band.high - band.low) + 3.0 * a.slip_error;
+      dev = deviation_over_tolerance(a.slip - centre, half);
+      out.deviation.push_back(dev);
+    }
+    table.add({ratio_name(p.ratio), p.primary_speed, p.id, r->status, p.slip, a.slip, a.slip_error, a.traction, a.traction_error, a.Tp.mean,
+               a.Fp.mean, a.Fs.mean, band.micro ? cell(band.low) : CsvCell(std::string()), band.micro ? cell(band.high) : CsvCell(std::string()),
+               band.micro ? band.regime : std::string("macro-slip")});
+    const std::string model = band.micro ? format_value(100 * band.low) + " .. " + format_value(100 * band.high) : std::string("macro-slip");
+    out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * a.slip) + " ± " + format_value(100 * a.slip_error),
+                           format_value(a.traction), format_value(a.Tp.mean), model, std::isfinite(dev) ? format_value(dev) : "-", status_note(*r)});
+  }
+  return out;
+}
+
+std::vector<std::string> point_columns() {
+  return {"ratio_name", "primary_speed", "id", "status", "slip_set", "slip", "slip_error", "traction", "traction_error", "Tp", "Fp", "Fs",
+          "slip_model_low", "slip_model_high", "regime"};
+}
+
+const char* curve_header =
+    "| ratio | wp [rad/s] | slip element level [%] | traction | Tp [N m] | play-slip model [%] | deviation / tolerance | run |\n"
+    "|---|---|---|---|---|---|---|---|\n";
+
+
+}  // namespace
+
+ReportSection validate_traction(ValidationContext& c) {
+  const std::string dir = c.case_dir("traction");
+  CsvTable table(point_columns());
+  std::string rows;
+  std::map<std::pair<std::string, double>, std::map<double, const PointResult*>> by_ratio_speed;  // (ratio, slip) -> speed -> result
+  for (const NamedRatio& r : validation_ratios()) {
+    std::vector<const PointResult*> results;
+    for (const OperatingPoint* p : c.plan->points_of(ValidationCase::traction)) {
+      if (p->ratio != r.ratio) continue;
+      results.push_back(&c.result(*p));
+      by_ratio_speed[{r.name, p->slip}][p->primary_speed] = &c.result(*p);
+    }
+    if (results.empty()) continue;
+    const CurveResult cr = compare_curve(results, table);
+    rows += cr.rows;
+    c.metrics.add(largest_deviation("traction." + r.name + ".micro_slip_max_dev_over_tol", cr.deviation,
+                                   "micro-slip points: the play-slip model's band (eq 3.7 from the assembly tension; plus centrifugal band "
+                                   "stretch and block stack compression; over the pushbelt family) widened by 3 standard errors of the slip"));
+  }
+
+  // Speed dependence at equal slip: the same traction in micro-slip, in macro-slip the ratio the
+  // Stribeck law gives for the sliding speeds nu omega_p Rp at the two speeds.
+  std::string speed_rows;
+  for (const auto& [key, speeds] : by_ratio_speed) {
+    if (speeds.size() < 2) continue;
+    const PointResult* slow = speeds.begin()->second;
+    const PointResult* fast = speeds.rbegin()->second;
+    if (!slow->usable() || !fast->usable()) continue;
+    const RunAverages &a = *slow->averages, &b = *fast->averages;
+    const FrictionLaw law = friction_law(slow->scenario.friction.block_pulley);
+    const BeltPath path = belt_path_for_ratio(slow->scenario.variator_dims(), slow->point->ratio);
+    const double stribeck = stribeck_curve(law, b.slip * b.omega_p.mean * path.Rp) / stribeck_curve(law, a.slip * a.omega_p.mean * path.Rp);
+    const double measured = b.traction / a.traction;
+    const double err = std::fabs(measured) * std::hypot(a.traction_error / a.traction, b.traction_error / b.traction);
+    const SlipBand band = slip_band(*slow, a.Tp.mean, a.Fs.mean);
+    const std::string regime = band.micro ? "micro" : "macro";
+    char slip[16];
+    std::snprintf(slip, sizeof slip, "%.3f", key.second);
+    const std::string name = "traction." + key.first + ".nu" + slip + ".speed_ratio";
+    c.metrics.add({name + ".measured", measured, "-", {}, {}, "mu_eff at the higher speed over mu_eff at the lower, same slip"});
+    // Macro-slip: the active arc slides at about the speed loss nu v, so the traction ratio is the
+    // Stribeck law's; the tolerance asks for at least half its departure from 1 beyond 3 sigma.
+    // Micro-slip: the thesis finds no speed effect (fig 3.2), but the element level's bands also
+    // stretch under the centrifugal tension m' v^2, which grows the play with the speed; the
+    // play-slip band of each point (above) holds that, so the ratio here is reported only.
+    const double expected = band.micro ? 1.0 : stribeck;
+    Metric m{name + ".deviation", std::fabs(measured - expected), "-", {}, {}, ""};
+    if (band.micro) {
+      m.reason = "reported: micro-slip; the speed enters through the centrifugal band stretch, checked per point by the play-slip band";
+    } else {
+      m.upper = 3.0 * err + 0.5 * std::fabs(1.0 - stribeck);
+      m.reason = "macro-slip: |measured - Stribeck ratio g(nu v2)/g(nu v1)|; tolerance 3 sigma plus half the ratio's departure from 1";
+    }
+    c.metrics.add(m);
+    speed_rows += table_row({key.first, format_value(100 * key.second), format_value(a.traction) + " @ " + format_value(slow->point->primary_speed),
+                             format_value(b.traction) + " @ " + format_value(fast->point->primary_speed), format_value(measured) + " ± " + format_value(err),
+                             regime + ": " + format_value(expected), format_value(stribeck)});
+  }
+  write_text(dir + "/traction_points.csv", table.text());
+
+  ReportSection sec;
+  sec.heading = "3. Traction curves mu_eff(nu) (thesis figs 3.1, 3.2)";
+  sec.plot_kind = "traction";
+  sec.plot_dir = dir;
+  sec.markdown =
+      "Ratio held, Fs applied, primary speed-controlled, secondary speed-controlled to the set slip nu = 1 - rs/rg; the element level gives "
+      "the torque, mu_eff = Ts cos(beta) / (2 min(Fp, Fs) Rs) (eq 3.1). The play-slip model (3.4-3.7) is evaluated at the measured "
+      "torque: the band between the thesis's model (with the play counted from the assembly tension, as the element-level belt has it) "
+      "and the same plus the compliances it leaves out (centrifugal band stretch, block stack compression), over the pushbelt family. "
+      "Macro-slip is where the model's inactive arc holds less than one block.\n\n![traction curves](traction/traction.png)\n\n" +
+      std::string(curve_header) + rows +
+      "\nSpeed dependence at equal slip:\n\n| ratio | slip [%] | mu_eff @ wp | mu_eff @ wp | ratio | expected | Stribeck ratio |\n|---|---|---|---|---|---|---|\n" +
+      speed_rows + "\n" + c.metrics.markdown_table("traction.") + "\nTable: `traction/traction_points.csv`.\n";
+  return sec;
+}
+
+ReportSection validate_play(ValidationContext& c) {
+  const std::string dir = c.case_dir("play");
+  CsvTable table(point_columns());
+  std::vector<const PointResult*> results;
+  for (const OperatingPoint* p : c.plan->points_of(ValidationCase::play)) results.push_back(&c.result(*p));
+  const CurveResult cr = compare_curve(results, table);
+  write_text(dir + "/play_points.csv", table.text());
+  // The same ratio with the normal play, where the traction case ran it, for the figure.
+  CsvTable reference(point_columns());
+  std::vector<const PointResult*> normal;
+  for (const OperatingPoint* p : c.plan->points_of(ValidationCase::traction)) {
+    if (p->ratio == 1.0 && p->primary_speed == (results.empty() ? 0.0 : results.front()->point->primary_speed)) normal.push_back(&c.result(*p));
+  }
+  compare_curve(normal, reference);
+  write_text(dir + "/normal_play_points.csv", reference.text());
+  c.metrics.add(largest_deviation("play.med.micro_slip_max_dev_over_tol", cr.deviation,
+                                 "as traction.*: the play-slip model's band with the play of one block more, 3 standard errors"));
+
+  ReportSection sec;
+  sec.heading = "4. One block removed: play and slip (thesis fig 3.6)";
+  sec.plot_kind = "play";
+  sec.plot_dir = dir;
+  sec.markdown =
+      "MED with belt.play larger by one block thickness (" + format_value(1000 * c.scenario->belt.block.thickness) +
+      " mm; the belt has one block fewer). The play collects in the inactive arc of the pulley whose incoming strand carries no "
+      "compression, so the slip grows by delta / (alpha R) (eq 3.7) at the same torque.\n\n![one block removed](play/play.png)\n\n" +
+      std::string(curve_header) + cr.rows + "\n" + c.metrics.markdown_table("play.") +
+      "\nTables: `play/play_points.csv`, `play/normal_play_points.csv` (the same ratio and speed with the normal play).\n";
+  return sec;
+}
+
+}  // namespace pushbelt
