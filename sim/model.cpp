@@ -97,6 +97,21 @@ double assembly_tension(const Scenario& s, const BeltPath& path) {
 
 namespace {
 
+// Length of the closed polygon of `nodes` points evenly spaced along a layer's curve of `length`
+// at offset h: the axial springs measure these chords, and on an arc of radius rho each chord is
+// shorter than its arc by the factor (2 rho / l) sin(l / (2 rho)). A free length taken from the
+// curve instead left every layer slack on the arcs by about l^2 / (24 rho^2), more than the
+// pretension strain of a full pack (7e-4 against 3e-4 at MED with 90 nodes of 12 layers).
+double polygon_length(double length, int nodes, const BeltPath& path, double h) {
+  const double l = length / nodes;
+  double out = length;
+  for (const auto& [R, wrap] : {std::pair{path.Rp, path.wrap_primary}, std::pair{path.Rs, path.wrap_secondary}}) {
+    const double rho = R + h;
+    out -= rho * wrap * (1.0 - 2.0 * rho / l * std::sin(l / (2.0 * rho)));
+  }
+  return out;
+}
+
 RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path) {
   RingModel r;
   const auto& in = s.belt.rings;
@@ -114,9 +129,9 @@ RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path
   for (int k = 0; k < r.layers; ++k) {
     const double h = b.geom.saddle_height + (k + 0.5) * in.thickness;
     r.offset.push_back(h);
-    // Each layer on its offset curve (length L + 2 pi h) carries the same strain at assembly;
-    // the fit clearance lengthens every layer over the one beneath.
-    const double free = (s.belt.length + 2.0 * pi * h) / (1.0 + strain) + k * in.fit_clearance;
+    // Each layer on its offset curve (length L + 2 pi h, nodes joined by chords) carries the same
+    // strain at assembly; the fit clearance lengthens every layer over the one beneath.
+    const double free = polygon_length(s.belt.length + 2.0 * pi * h, r.nodes, path, h) / (1.0 + strain) + k * in.fit_clearance;
     r.free_length.push_back(free);
     r.segment_rest.push_back(free / r.nodes);
     const double m = in.density * in.thickness * in.width * free / r.nodes;
