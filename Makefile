@@ -4,6 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 DEMO_OUT ?= out/demo
+VALIDATE_OUT ?= out/validate
 
 .PHONY: all deps configure build demo test bench validate validate-quick docs clean
 
@@ -36,6 +37,14 @@ bench: build
 	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
 	done
 	@./scripts/bench_revolution.sh $(BUILD)
+
+# The validation report (docs/validation.md): element level against the reduced models. Resumes
+# from the runs already in the output directory. validate-quick is the CI version (< 10 min, 2 cores).
+validate: build
+	$(BUILD)/pushbelt validate --out $(VALIDATE_OUT) --jobs $(JOBS)
+
+validate-quick: build
+	$(BUILD)/pushbelt validate --quick --out $(VALIDATE_OUT)-quick --jobs $(JOBS)
 
 # Regenerates docs/scenario.md from the schema (a test checks they agree).
 docs: build

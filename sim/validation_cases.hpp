@@ -74,5 +74,8 @@ double belt_mass_per_length(const Scenario& s, const RunSummary& summary);
 // One line of a Markdown table.
 std::string table_row(const std::vector<std::string>& cells);
 std::string status_note(const PointResult& r);
+// Inward radial flank friction over mu_static times the normal force, summed over a wrap: how
+// firmly the blocks are wedged in the groove (0: no radial friction, 1: the friction limit).
+double radial_friction_use(const WrapProfile& w, double mu_static);
 
 }  // namespace pushbelt

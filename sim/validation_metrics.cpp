@@ -110,10 +110,25 @@ int MetricSet::failed_count() const {
   return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return !m.passed(); }));
 }
 
+int MetricSet::unexplained_count() const {
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return !m.passed() && m.explanation.empty(); }));
+}
+
+int MetricSet::explain(const std::string& prefix, const std::string& explanation) {
+  int n = 0;
+  for (Metric& m : metrics_) {
+    if (m.key.rfind(prefix, 0) == 0 && !m.passed()) {
+      m.explanation = explanation;
+      ++n;
+    }
+  }
+  return n;
+}
+
 std::string MetricSet::json() const {
   JsonWriter j;
   j.begin_object();
-  j.field("checked", checked_count()).field("failed", failed_count());
+  j.field("checked", checked_count()).field("failed", failed_count()).field("unexplained", unexplained_count());
   j.key("metrics").begin_object();
   for (const Metric& m : metrics_) {
     j.key(m.key).begin_object();
@@ -124,6 +139,7 @@ std::string MetricSet::json() const {
     if (m.upper) j.field("upper", *m.upper);
     j.field("checked", m.checked()).field("passed", m.passed());
     if (!m.reason.empty()) j.field("reason", m.reason);
+    if (!m.explanation.empty()) j.field("explanation", m.explanation);
     j.end_object();
   }
   j.end_object();
@@ -155,7 +171,7 @@ std::string MetricSet::markdown_table(const std::string& prefix) const {
     } else if (m.lower) {
       tol = ">= " + format_value(*m.lower);
     }
-    const std::string result = !m.checked() ? "-" : m.passed() ? "pass" : "**FAIL**";
+    const std::string result = !m.checked() ? "-" : m.passed() ? "pass" : m.explained() ? "**FAIL** (explained)" : "**FAIL**";
     out += "| `" + m.key + "` | " + format_value(m.value) + " | " + m.unit + " | " + tol + " | " + result + " |\n";
   }
   return out;

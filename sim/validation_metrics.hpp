@@ -40,14 +40,20 @@ MeanWithError batch_mean(const std::vector<double>& values, int batches = 5);
 double ratio_standard_error(const MeanWithError& a, const MeanWithError& b);
 
 struct Metric {
+  Metric() = default;
+  Metric(std::string k, double v, std::string u, std::optional<double> lo, std::optional<double> hi, std::string why)
+      : key(std::move(k)), value(v), unit(std::move(u)), lower(lo), upper(hi), reason(std::move(why)) {}
+
   std::string key;        // dotted name, e.g. "psi.low.pushbelt.max_abs_diff"
   double value = 0;
   std::string unit;       // "-" for dimensionless
   std::optional<double> lower, upper;  // the check: lower <= value <= upper (either may be absent)
   std::string reason;     // why the tolerance has this size, or why the metric is not checked
+  std::string explanation;  // for a failed check whose cause is known: the modelling difference (report.md has the evidence)
 
   bool checked() const { return lower.has_value() || upper.has_value(); }
   bool passed() const;    // true for an unchecked metric
+  bool explained() const { return !passed() && !explanation.empty(); }
 };
 
 // The metrics of one validation, in the order they were added.
@@ -58,7 +64,11 @@ class MetricSet {
   const Metric* find(const std::string& key) const;
   int checked_count() const;
   int failed_count() const;
-  // metrics.json: {"metrics": {key: {value, unit, lower, upper, passed, reason}}, "checked": n, "failed": n}
+  int unexplained_count() const;  // failed checks without a known cause: these fail the validation
+  // Attaches `explanation` to every failed check whose key starts with `prefix`; returns how many.
+  int explain(const std::string& prefix, const std::string& explanation);
+  // metrics.json: {"checked": n, "failed": n, "unexplained": n, "metrics": {key: {value, unit, lower, upper,
+  // checked, passed, reason, explanation}}}
   std::string json() const;
   // A Markdown table of the metrics whose key starts with `prefix` (all for an empty prefix).
   std::string markdown_table(const std::string& prefix = "") const;

@@ -68,6 +68,15 @@ std::string status_note(const PointResult& r) {
   return "no result";
 }
 
+double radial_friction_use(const WrapProfile& w, double mu_static) {
+  double inward = 0, normal = 0;
+  for (std::size_t i = 0; i < w.theta.size(); ++i) {
+    inward -= w.friction_radial[i] * w.samples[i];
+    normal += w.flank_normal_force[i] * w.samples[i];
+  }
+  return normal > 0 ? inward / (mu_static * normal) : 0.0;
+}
+
 namespace {
 
 constexpr int curve_points = 37;  // model curves over tau in [-0.9, 0.9], step 0.05
@@ -86,7 +95,8 @@ ReportSection validate_psi(ValidationContext& c) {
   const double Fs_nominal = s.operation.secondary_clamping_force;
   CsvTable curves({"ratio_name", "ratio", "model", "tau", "psi"});
   CsvTable points({"ratio_name", "ratio", "id", "status", "tau", "Tp", "Fs", "psi", "psi_error", "psi_pushbelt", "psi_pushbelt_slower",
-                   "psi_continuous", "tolerance", "slip", "compression_lower", "compression_upper"});
+                   "psi_continuous", "tolerance", "slip", "compression_lower", "compression_upper", "radial_friction_use_primary",
+                   "radial_friction_use_secondary"});
   std::string rows;
 
   for (const NamedRatio& r : validation_ratios()) {
@@ -100,12 +110,13 @@ ReportSection validate_psi(ValidationContext& c) {
       for (const PsiPoint& p : curve.points) curves.add({r.name, r.ratio, name, p.tau, p.forces.psi});
     }
 
-    std::vector<double> dem, pushbelt, cont, slow, ratio_to_tol;
+    std::vector<double> dem, pushbelt, cont, slow, ratio_to_tol, use_p, use_s;
+    const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
     for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
       if (p->ratio != r.ratio) continue;
       const PointResult& res = c.result(*p);
       if (!res.usable()) {
-        rows += table_row({r.name, format_value(p->tau), "-", "-", "-", "-", "-", status_note(res)});
+        rows += table_row({r.name, format_value(p->tau), "-", "-", "-", "-", "-", "-", status_note(res)});
         continue;
       }
       const RunAverages& a = *res.averages;
@@ -113,10 +124,16 @@ ReportSection validate_psi(ValidationContext& c) {
       const double tau = Tp / family.fit.reference_torque(Fs, Tp >= 0 ? 1 : -1);
       const double psi_pb = psi_at(family.fit, Tp, Fs), psi_slow = psi_at(slower, Tp, Fs), psi_cont = psi_at(continuous, Tp, Fs);
       const double tol = family_spread(family, [&](const PsiSolver& m) { return psi_at(m, Tp, Fs); }) + 3.0 * a.psi_error;
+      // How much of the sheaves' static friction the blocks use radially inward: the wedging of the blocks in the groove.
+      const double wp = res.wrap ? radial_friction_use(wrap_profile(*res.wrap, "primary"), mu_s) : std::nan("");
+      const double ws = res.wrap ? radial_friction_use(wrap_profile(*res.wrap, "secondary"), mu_s) : std::nan("");
+      if (std::isfinite(wp)) use_p.push_back(wp);
+      if (std::isfinite(ws)) use_s.push_back(ws);
       points.add({r.name, r.ratio, p->id, res.status, tau, Tp, Fs, a.psi, a.psi_error, cell(psi_pb), cell(psi_slow),
-                  cell(psi_cont), tol, a.slip, a.compression_lower.mean, a.compression_upper.mean});
+                  cell(psi_cont), tol, a.slip, a.compression_lower.mean, a.compression_upper.mean, cell(wp), cell(ws)});
       rows += table_row({r.name, format_value(tau), format_value(a.psi) + " ± " + format_value(a.psi_error), format_value(psi_pb),
-                         format_value(psi_slow), format_value(psi_cont), format_value(tol), status_note(res)});
+                         format_value(psi_slow), format_value(psi_cont), format_value(tol), format_value(wp) + " / " + format_value(ws),
+                         status_note(res)});
       if (std::isfinite(psi_pb)) {
         dem.push_back(a.psi);
         pushbelt.push_back(psi_pb);
@@ -138,6 +155,15 @@ ReportSection validate_psi(ValidationContext& c) {
                      "reported: the continuous model is a belt without blocks, fitted to measurements (mu 0.1, gamma 0.8)"});
       c.metrics.add({key + ".continuous.rms_diff", ct.rms, "-", {}, {}, "reported"});
     }
+    auto mean_of = [](const std::vector<double>& v) {
+      double sum = 0;
+      for (double x : v) sum += x;
+      return v.empty() ? std::nan("") : sum / double(v.size());
+    };
+    c.metrics.add({key + ".radial_friction_use.primary", mean_of(use_p), "-", {}, {},
+                   "reported: inward radial flank friction over mu_static times the normal force on the primary wrap (the blocks' "
+                   "wedging; 0 in the reduced models, 1 at the friction limit), mean over the points"});
+    c.metrics.add({key + ".radial_friction_use.secondary", mean_of(use_s), "-", {}, {}, "reported: the same on the secondary"});
     if (slow.size() == dem.size()) {
       const DifferenceStats sl = difference_stats(dem, slow);
       c.metrics.add({key + ".pushbelt_slower.rms_diff", sl.rms, "-", {}, {}, "reported: the pushbelt model with the bands slower on the slipping pulley"});
@@ -157,7 +183,8 @@ ReportSection validate_psi(ValidationContext& c) {
       "is evaluated at the torque and clamping force the run measured. Lines: the pushbelt model (bands faster on the slipping pulley, "
       "the default), the pushbelt model with the bands slower, the continuous belt model (thesis fit); markers: element level with 3 "
       "standard errors.\n\n![Psi over tau](psi/psi.png)\n\n"
-      "| ratio | tau | Psi element level | pushbelt | pushbelt (slower) | continuous | tolerance | run |\n|---|---|---|---|---|---|---|---|\n" +
+      "| ratio | tau | Psi element level | pushbelt | pushbelt (slower) | continuous | tolerance | radial friction use p / s | run |\n"
+      "|---|---|---|---|---|---|---|---|---|\n" +
       rows + "\n" + c.metrics.markdown_table("psi.") +
       "\nTables: `psi/psi_points.csv` (element level and models at each run), `psi/psi_models.csv` (model curves).\n";
   return sec;
