@@ -42,5 +42,7 @@ Command add_scenario_command(CLI::App& parent);
 Command add_run_command(CLI::App& parent);
 Command add_reduced_command(CLI::App& parent);
 Command add_validate_command(CLI::App& parent);
+Command add_render_command(CLI::App& parent);
+Command add_mesh_command(CLI::App& parent);
 
 }  // namespace pushbelt

@@ -19,16 +19,18 @@ namespace {
 const char* timeseries_header =
     "time,Tp,Ts,Fp,Fs,omega_p,omega_s,ratio_geometric,ratio_speed,slip,traction,psi,efficiency,band_tension,"
     "compression_lower,compression_upper,drive_torque_p,drive_torque_s,input_work,output_work,dissipated,stored,"
-    "energy_balance_error,dissipated_block_pulley,dissipated_block_block,dissipated_block_ring,dissipated_ring_ring,"
-    "dissipated_ring_damping,dissipated_sheave_damping\n";
+    "energy_balance_error,Rp_sheave,Rs_sheave,dissipated_block_pulley,dissipated_block_block,dissipated_block_ring,"
+    "dissipated_ring_ring,dissipated_ring_damping,dissipated_sheave_damping\n";
 
 void write_timeseries_row(std::ofstream& out, const Sample& s, const Data& d) {
   char line[1536];
   std::snprintf(line, sizeof line,
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                "%.12g,%.12g",
                 s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, s.slip, s.traction, s.psi,
                 s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
-                d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error);
+                d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error,
+                s.Rp_sheave, s.Rs_sheave);
   out << line;
   // The dissipation by contact type, so the loss split of any stretch of the run can be formed.
   const Energy& e = d.energy;
@@ -154,13 +156,14 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.field("status", r.status);
   if (!r.diagnosis.empty()) j.field("diagnosis", r.diagnosis);
   j.field("scenario", m.scenario.source);
-  j.field("Tp", a.Tp).field("Ts", a.Ts).field("Fp", a.Fp).field("Fs", a.Fs);
-  j.field("omega_p", a.omega_p).field("omega_s", a.omega_s);
-  j.field("ratio_geometric", a.ratio_geometric).field("ratio_speed", a.ratio_speed);
-  j.field("slip", a.slip).field("traction", a.traction).field("psi", a.psi).field("efficiency", a.efficiency);
-  j.field("band_tension", a.band_tension);
-  j.field("compression_lower_strand", a.compression_lower).field("compression_upper_strand", a.compression_upper);
-  j.field("energy_balance_error", r.last.energy_balance_error);
+  // Measurements: null where a diverged run left them undefined.
+  const std::pair<const char*, double> measured[] = {
+      {"Tp", a.Tp}, {"Ts", a.Ts}, {"Fp", a.Fp}, {"Fs", a.Fs}, {"omega_p", a.omega_p}, {"omega_s", a.omega_s},
+      {"ratio_geometric", a.ratio_geometric}, {"ratio_speed", a.ratio_speed}, {"slip", a.slip}, {"traction", a.traction},
+      {"psi", a.psi}, {"efficiency", a.efficiency}, {"band_tension", a.band_tension},
+      {"compression_lower_strand", a.compression_lower}, {"compression_upper_strand", a.compression_upper},
+      {"energy_balance_error", r.last.energy_balance_error}};
+  for (const auto& [name, value] : measured) j.measurement(name, value);
   j.field("blocks", m.block.count).field("ring_layers", m.ring.layer_count()).field("ring_nodes_per_layer", m.ring.nodes);
   j.field("play", m.block.play).field("block_mass", m.block.mass);
   j.field("dt", m.opt.dt).field("critical_dt", m.opt.critical_dt).field("critical_dt_set_by", m.opt.critical_what);
@@ -175,7 +178,7 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.field("dissipated_block_pulley", e.dissipated_block_pulley).field("dissipated_block_block", e.dissipated_block_block);
   j.field("dissipated_block_ring", e.dissipated_block_ring).field("dissipated_ring_ring", e.dissipated_ring_ring);
   j.field("dissipated_ring_damping", e.dissipated_ring_damping).field("dissipated_sheave_damping", e.dissipated_sheave_damping);
-  j.field("stored_start", e.initial_stored).field("stored_end", r.last.stored);
+  j.measurement("stored_start", e.initial_stored).measurement("stored_end", r.last.stored);
   j.end_object();
   j.key("stage_seconds").begin_object();
   for (int i = 0; i < StageTimers::count; ++i) j.field(StageTimers::name(i), d.timers.seconds[i]);
@@ -188,14 +191,17 @@ std::string blocks_csv(const Model& m, const Data& d) {
   std::ostringstream out;
   out.precision(10);
   out << "index,x,y,z,segment,s,wrap_angle,radial_position,compression,gap,flank_normal_force,friction_tangential,"
-         "friction_radial,slip_speed,speed\n";
+         "friction_radial,slip_speed,speed,qw,qx,qy,qz\n";
   const auto records = block_records(m, d);
   for (int b = 0; b < m.block.count; ++b) {
     const BlockRecord& r = records[b];
     out << b << "," << r.rocking_edge.x() << "," << r.rocking_edge.y() << "," << r.rocking_edge.z() << ","
         << path_segment_name(r.where.segment) << "," << r.where.s << "," << r.where.wrap_angle << "," << r.radial_position << ","
         << r.compression << "," << r.gap << "," << r.flank_normal_force << "," << r.friction_tangential << ","
-        << r.friction_radial << "," << r.slip_speed << "," << d.blocks.vel[b].norm() << "\n";
+        << r.friction_radial << "," << r.slip_speed << "," << d.blocks.vel[b].norm();
+    // Orientation of the block frame (belt/block_geometry.hpp) in the world, for pictures.
+    const Quat q(d.block_rot[b] * m.block.R_gb.transpose());
+    out << "," << q.w() << "," << q.x() << "," << q.y() << "," << q.z() << "\n";
   }
   return out.str();
 }

@@ -9,18 +9,6 @@
 namespace pushbelt {
 namespace {
 
-void record(ContactPoint& cp, const Vec3& n, double penetration, const PointContactResult& r) {
-  cp.normal = n;
-  cp.normal_force = r.normal_force;
-  cp.friction = r.friction;
-  cp.penetration = penetration;
-  cp.slip_speed = r.slip_speed;
-  cp.power = r.power;
-  cp.elastic = r.elastic;
-  cp.active = r.normal_force > 0 || penetration > 0;
-  cp.sliding = r.sliding;
-}
-
 void set_coupling(RingCoupling& c, std::size_t base, const SplinePoint& sp, const Vec3& force) {
   c.base = base;
   c.node = sp.support;
@@ -60,16 +48,22 @@ void stage_block_ring(const Model& m, Data& d) {
         h = {sp.segment, sp.u};
         const double penetration = half_t - (sp.position - s).dot(up);
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        Vec3 xi = to_world(R, d.saddle[c].xi);
-        const PointContactResult r = point_contact(m.block_ring, up, penetration, v_rel, dt, xi);
-        d.saddle[c].xi = to_body(R, xi);
-        record(d.saddle[c], up, penetration, r);
+        const PointContactResult r = body_contact(m.block_ring, R, up, penetration, v_rel, dt, d.saddle[c]);
         set_coupling(d.acc.saddle[c], base, sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
       }
-      // Head underside over the outer layer: pushes the ring inward.
-      {
+      // Head underside over the outer layer: pushes the ring inward. The slot leaves the pack a
+      // clearance of a few tenths of a millimetre, so the head is mostly far from the ring: a head
+      // more than 20 um clear is looked at again only every 16th step (it cannot close 20 um in 16
+      // steps unless the ring moves radially at more than 1 m/s relative to the block).
+      if (d.head[c].penetration < -20e-6 && d.step % 16 != 0) {
+        d.acc.head[c].force.setZero();
+        d.head[c].normal_force = 0;
+        d.head[c].friction.setZero();
+        d.head[c].power = 0;
+        d.head[c].elastic = 0;
+      } else {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, m.ring.layers - 1)) * n;
         const Vec3 s = p + R * m.block.head_points[pack];
         SplineHint& h = d.head_hint[c];
@@ -77,10 +71,7 @@ void stage_block_ring(const Model& m, Data& d) {
         h = {sp.segment, sp.u};
         const double penetration = (sp.position - s).dot(up) + half_t;
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        Vec3 xi = to_world(R, d.head[c].xi);
-        const PointContactResult r = point_contact(m.block_ring, -up, penetration, v_rel, dt, xi);
-        d.head[c].xi = to_body(R, xi);
-        record(d.head[c], -up, penetration, r);
+        const PointContactResult r = body_contact(m.block_ring, R, -up, penetration, v_rel, dt, d.head[c]);
         set_coupling(d.acc.head[c], base, sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
@@ -118,7 +109,7 @@ void stage_ring_ring(const Model& m, Data& d) {
     const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
     ContactPoint& cp = d.ring_ring[idx];
     const PointContactResult r = point_contact(m.ring_ring, normal, penetration, v_rel, dt, cp.xi);
-    record(cp, normal, penetration, r);
+    record_contact(cp, normal, penetration, r);
     set_coupling(coupling, below, sp, -r.force);
   }
 }

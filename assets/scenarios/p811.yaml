@@ -92,10 +92,10 @@ friction:
 contact:                        # element-level simulator penalty contacts (estimates)
   tangential: spring-slider     # elastic stick, the friction law as sliding limit
   flank_points: 3               # per flank, over its height: 6 per block
-  block_pulley:                 # per flank point: 3 points give about 1e9 N/m per flank
-    stiffness: 3.3e8
-    damping_ratio: 0.2
-    tangential_stiffness: 1.0e8
+  block_pulley:                 # per flank point: 3 give 1.5e8 N/m per flank, a steel line contact
+    stiffness: 5.0e7            # of the flank's length (E* L / 4); stiffer flanks share the load
+    damping_ratio: 0.2          # unevenly between blocks (rigid sheaves amplify um of play)
+    tangential_stiffness: 3.0e7
   block_block:                  # per face point: 4 points give about 1e9 N/m
     stiffness: 2.5e8
     damping_ratio: 0.2
@@ -126,14 +126,16 @@ operation:
   primary_sheave: position      # ratio held, Fp measured (Psi = Fp / Fs)
   secondary_sheave: force       # Fs applied
   primary_clamping_force: 20000 # N, used when primary_sheave is force
+  load_damping: 2.0             # N m s/rad: a dynamometer's damping of the belt's slip oscillation
+  load_damping_time: 0.05       # s: around a mean speed tracked this slowly
 
 simulation:
   end_time: 0.1                 # s
   time_step: auto               # critical-step estimate times time_step_safety
   time_step_safety: 0.8
   ramp_time: 0.01               # s
-  average_window: 0.02          # s, about a sixth of a belt revolution at 100 rad/s
-  steady_tolerance: 0.02
+  average_window: 0.03          # s, a quarter of a belt revolution at 100 rad/s
+  steady_tolerance: 0.01          # over three windows
   stop_at_steady_state: false
   sample_interval: 1.0e-4       # s
   wrap_bins: 36

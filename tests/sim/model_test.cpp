@@ -75,12 +75,52 @@ TEST(Model, BeltThatCannotBeAssembledIsRefused) {
   }
 }
 
+TEST(Model, RingTooCoarseForTheSmallRadiusIsRefusedWithTheCountThatWorks) {
+  // The spline through l-spaced nodes misses an arc-strand junction by about 0.3 l^2/(8R): at
+  // 30 nodes on a 0.7 m belt that is several layer thicknesses. The message names the count
+  // that keeps the miss under the layer thickness, and that count is accepted.
+  std::string needed;
+  try {
+    test::reference_model({{"belt.rings.nodes_per_layer", "30"}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "belt.rings.nodes_per_layer");
+    const std::string what = e.what();
+    const auto at = what.find("value >= ");
+    ASSERT_NE(at, std::string::npos) << what;
+    needed = what.substr(at + 9, what.find(' ', at + 9) - at - 9);
+  }
+  const Model m = test::reference_model({{"belt.rings.nodes_per_layer", needed}});
+  const double l = m.ring.free_length[0] / m.ring.nodes;
+  EXPECT_LT(0.3 * l * l / (8.0 * std::min(m.path.Rp, m.path.Rs)), m.ring.thickness);
+}
+
 TEST(Model, RunCommandNeedsAnOutputDirectory) {
   const auto r = test::run_pushbelt("run --set simulation.end_time=1e-5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
   const auto t = test::run_pushbelt("run --out /tmp/pushbelt_refused --threads -1");
   EXPECT_EQ(t.status, 2);
+}
+
+}  // namespace
+}  // namespace pushbelt
+
+namespace pushbelt {
+namespace {
+
+TEST(Run, DivergingRunStopsWithADiagnosisAndKeepsItsFiles) {
+  // Three meganewtons of clamping crush the contacts at once: the run must say where and stop.
+  const std::string dir = "/tmp/pushbelt_diverged_test";
+  const auto r = test::run_pushbelt("run --quiet --out " + dir +
+                                    " --set operation.secondary_clamping_force=3e6 --set simulation.end_time=0.001");
+  EXPECT_EQ(r.status, 3) << r.err;
+  const std::string summary = test::slurp(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"diverged\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("block "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("penetration"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("nan"), std::string::npos);
+  EXPECT_FALSE(test::slurp(dir + "/timeseries.csv").empty());
 }
 
 }  // namespace
