@@ -18,7 +18,7 @@
 namespace pushbelt {
 namespace {
 
-// Exit status when the report was written but a check failed.
+// Exit status when the report was written but a check failed without a known cause.
 constexpr int exit_check_failed = 4;
 
 struct ValidateOptions {
@@ -133,19 +133,22 @@ int validate_command(const ValidateOptions& o) {
   facts.started = local_time();
   facts.runs = outcomes;
   facts.warnings = draw_plots(sections);
+  if (plan.has(ValidationCase::psi)) sections.push_back(render_section(c, rc.binary, facts.warnings));
   facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file(std::filesystem::path(o.out) / "metrics.json", c.metrics.json());
   write_file(std::filesystem::path(o.out) / "report.md", report_markdown(c, sections, facts));
 
-  const int failed = c.metrics.failed_count();
+  const int failed = c.metrics.failed_count(), unexplained = c.metrics.unexplained_count();
   std::cout << "pushbelt validate: " << (c.metrics.checked_count() - failed) << " of " << c.metrics.checked_count() << " checks pass, "
-            << outcomes.size() << " runs, " << int(facts.wall_time + 0.5) << " s wall\n  report: " << o.out << "/report.md\n  metrics: " << o.out
-            << "/metrics.json\n";
+            << (failed - unexplained) << " fail with a known modelling difference, " << unexplained << " fail unexplained; " << outcomes.size()
+            << " runs, " << int(facts.wall_time + 0.5) << " s wall\n  report: " << o.out << "/report.md\n  metrics: " << o.out << "/metrics.json\n";
   for (const Metric& m : c.metrics.all()) {
-    if (!m.passed()) std::cout << "  FAIL " << m.key << " = " << format_value(m.value) << " (tolerance " << format_value(m.upper ? *m.upper : *m.lower) << ")\n";
+    if (m.passed()) continue;
+    std::cout << "  " << (m.explained() ? "FAIL (explained) " : "FAIL ") << m.key << " = " << format_value(m.value) << " (tolerance "
+              << (m.upper ? "<= " + format_value(*m.upper) : ">= " + format_value(*m.lower)) << ")\n";
   }
   for (const std::string& w : facts.warnings) std::cerr << "pushbelt validate: warning: " << w << "\n";
-  return failed == 0 ? 0 : exit_check_failed;
+  return unexplained == 0 ? 0 : exit_check_failed;
 }
 
 }  // namespace

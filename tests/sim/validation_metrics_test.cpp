@@ -80,6 +80,28 @@ TEST(ValidationMetrics, ChecksAndTheirJson) {
   EXPECT_EQ(set.markdown_table("a.").find("b.above"), std::string::npos);
 }
 
+// A failed check with a known modelling difference stays failed, but no longer counts as
+// unexplained; a passing check never takes an explanation.
+TEST(ValidationMetrics, ExplainedFailuresAreStillFailures) {
+  MetricSet set;
+  set.add({"psi.low.x", 2.0, "-", {}, 1.0, "why"});
+  set.add({"psi.low.y", 0.5, "-", {}, 1.0, "why"});
+  set.add({"psi.od.x", 3.0, "-", {}, 1.0, "why"});
+  EXPECT_EQ(set.failed_count(), 2);
+  EXPECT_EQ(set.unexplained_count(), 2);
+  EXPECT_EQ(set.explain("psi.low.", "wedging"), 1);  // only the failed one of the two
+  EXPECT_TRUE(set.find("psi.low.x")->explained());
+  EXPECT_FALSE(set.find("psi.low.y")->explained());
+  EXPECT_TRUE(set.find("psi.low.y")->explanation.empty());
+  EXPECT_EQ(set.failed_count(), 2);
+  EXPECT_EQ(set.unexplained_count(), 1);
+  const std::string json = set.json();
+  EXPECT_NE(json.find("\"unexplained\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"explanation\": \"wedging\""), std::string::npos) << json;
+  EXPECT_NE(set.markdown_table("psi.low.").find("(explained)"), std::string::npos);
+  EXPECT_EQ(set.markdown_table("psi.od.").find("(explained)"), std::string::npos);
+}
+
 // A synthetic time series: constant forces and speeds, energies growing linearly in time.
 std::string synthetic_time_series() {
   std::ostringstream s;
