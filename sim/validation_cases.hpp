@@ -11,6 +11,7 @@
 // points divided by the point's tolerance, and passes at or below 1.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -32,6 +33,9 @@ struct PointResult {
   std::optional<RunSummary> summary;
   std::optional<RunAverages> averages;  // over the point's averaging stretch
   std::optional<CsvColumns> wrap;
+  // Least-squares slope of Fp over the averaging stretch, times one belt revolution, over the mean
+  // Fp: how far the primary clamping force still moves per revolution (NaN without data).
+  double fp_drift_per_revolution = std::nan("");
   // A run that did not diverge and has averages: the comparisons use it.
   bool usable() const { return averages.has_value() && status != "diverged" && status != "missing"; }
 };
@@ -77,5 +81,9 @@ std::string status_note(const PointResult& r);
 // Inward radial flank friction over mu_static times the normal force, summed over a wrap: how
 // firmly the blocks are wedged in the groove (0: no radial friction, 1: the friction limit).
 double radial_friction_use(const WrapProfile& w, double mu_static);
+// How much the radial friction of a wrap multiplies its sheave's axial force at a given radial load:
+// (cos b + x sin b) / (sin b - x cos b) over cot b, x the in-plane radial friction over the normal
+// force (use * mu_static / cos b), b the wedge angle. 1 without radial friction.
+double wedge_factor(double use, double mu_static, double wedge_angle);
 
 }  // namespace pushbelt

@@ -14,6 +14,28 @@ namespace pushbelt {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Least-squares slope of a column over time from `from` on, times `period`, over its mean.
+double drift_per_revolution(const CsvColumns& ts, const std::string& column, double from, double period) {
+  const std::vector<double> t = ts.numbers("time"), y = ts.numbers(column);
+  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+  for (std::size_t i = 0; i < t.size() && i < y.size(); ++i) {
+    if (t[i] < from || !std::isfinite(y[i])) continue;
+    n += 1;
+    st += t[i];
+    sy += y[i];
+    stt += t[i] * t[i];
+    sty += t[i] * y[i];
+  }
+  const double var = stt - st * st / std::max(n, 1.0);
+  if (n < 3 || var <= 0 || sy == 0) return std::nan("");
+  const double slope = (sty - st * sy / n) / var;
+  return slope * period / (sy / n);
+}
+
+}  // namespace
+
 PointResult read_point_result(const Scenario& s, const OperatingPoint& p, const std::string& dir) {
   PointResult r;
   r.point = &p;
@@ -28,6 +50,7 @@ PointResult read_point_result(const Scenario& s, const OperatingPoint& p, const 
       const CsvColumns columns = CsvColumns::read(ts.string());
       const double from = std::max(p.ramp_time, r.summary->sim_time - p.average_length);
       if (columns.rows() > 0) r.averages = average_time_series(columns, from, path.Rs, std::cos(s.variator.wedge_angle));
+      if (r.averages) r.fp_drift_per_revolution = drift_per_revolution(columns, "Fp", from, p.revolution_time);
     } catch (const std::exception&) {
       r.averages.reset();  // an unreadable time series: the point counts as without data
     }
@@ -77,6 +100,14 @@ double radial_friction_use(const WrapProfile& w, double mu_static) {
   return normal > 0 ? inward / (mu_static * normal) : 0.0;
 }
 
+double wedge_factor(double use, double mu_static, double wedge_angle) {
+  // In-plane radial friction over normal force; the measured radial friction is its component
+  // along the block's radial axis, cos(beta) of it.
+  const double x = use * mu_static / std::cos(wedge_angle);
+  const double sb = std::sin(wedge_angle), cb = std::cos(wedge_angle);
+  return (cb + x * sb) / (sb - x * cb) * (sb / cb);
+}
+
 namespace {
 
 constexpr int curve_points = 37;  // model curves over tau in [-0.9, 0.9], step 0.05
@@ -96,7 +127,7 @@ ReportSection validate_psi(ValidationContext& c) {
   CsvTable curves({"ratio_name", "ratio", "model", "tau", "psi"});
   CsvTable points({"ratio_name", "ratio", "id", "status", "tau", "Tp", "Fs", "psi", "psi_error", "psi_pushbelt", "psi_pushbelt_slower",
                    "psi_continuous", "tolerance", "slip", "compression_lower", "compression_upper", "radial_friction_use_primary",
-                   "radial_friction_use_secondary"});
+                   "radial_friction_use_secondary", "psi_pushbelt_wedged"});
   std::string rows;
 
   for (const NamedRatio& r : validation_ratios()) {
@@ -110,7 +141,7 @@ ReportSection validate_psi(ValidationContext& c) {
       for (const PsiPoint& p : curve.points) curves.add({r.name, r.ratio, name, p.tau, p.forces.psi});
     }
 
-    std::vector<double> dem, pushbelt, cont, slow, ratio_to_tol, use_p, use_s;
+    std::vector<double> dem, pushbelt, cont, slow, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
     const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
     for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
       if (p->ratio != r.ratio) continue;
@@ -129,11 +160,23 @@ ReportSection validate_psi(ValidationContext& c) {
       const double ws = res.wrap ? radial_friction_use(wrap_profile(*res.wrap, "secondary"), mu_s) : std::nan("");
       if (std::isfinite(wp)) use_p.push_back(wp);
       if (std::isfinite(ws)) use_s.push_back(ws);
+      // The pushbelt model without radial friction (mu2 = mu, gamma = 0), its axial forces scaled by
+      // the wedge factors the run measured on each pulley: what the measured wedging alone does.
+      const double beta = s.variator.wedge_angle;
+      const double psi_wedged = std::isfinite(wp) && std::isfinite(ws)
+                                    ? psi_at(family.variants.front(), Tp, Fs) * wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta)
+                                    : std::nan("");
+      if (std::isfinite(psi_wedged) && std::isfinite(psi_pb)) {
+        wedged_to_tol.push_back(deviation_over_tolerance(a.psi - psi_wedged, tol));
+        wedged.push_back(psi_wedged);
+        dem_w.push_back(a.psi);
+        pb_w.push_back(psi_pb);
+      }
       points.add({r.name, r.ratio, p->id, res.status, tau, Tp, Fs, a.psi, a.psi_error, cell(psi_pb), cell(psi_slow),
-                  cell(psi_cont), tol, a.slip, a.compression_lower.mean, a.compression_upper.mean, cell(wp), cell(ws)});
+                  cell(psi_cont), tol, a.slip, a.compression_lower.mean, a.compression_upper.mean, cell(wp), cell(ws), cell(psi_wedged)});
       rows += table_row({r.name, format_value(tau), format_value(a.psi) + " ± " + format_value(a.psi_error), format_value(psi_pb),
                          format_value(psi_slow), format_value(psi_cont), format_value(tol), format_value(wp) + " / " + format_value(ws),
-                         status_note(res)});
+                         format_value(psi_wedged), status_note(res)});
       if (std::isfinite(psi_pb)) {
         dem.push_back(a.psi);
         pushbelt.push_back(psi_pb);
@@ -164,6 +207,24 @@ ReportSection validate_psi(ValidationContext& c) {
                    "reported: inward radial flank friction over mu_static times the normal force on the primary wrap (the blocks' "
                    "wedging; 0 in the reduced models, 1 at the friction limit), mean over the points"});
     c.metrics.add({key + ".radial_friction_use.secondary", mean_of(use_s), "-", {}, {}, "reported: the same on the secondary"});
+    const Metric wedged_dev = largest_deviation(key + ".pushbelt_wedged.max_dev_over_tol", wedged_to_tol,
+                                                "reported: as pushbelt.max_dev_over_tol, against the pushbelt model without radial friction "
+                                                "whose axial forces are scaled by the wedge factors the run measured on each pulley");
+    c.metrics.add({wedged_dev.key, wedged_dev.value, wedged_dev.unit, {}, {}, wedged_dev.reason});
+    const double rms_pb = difference_stats(dem_w, pb_w).rms, rms_wedged = difference_stats(dem_w, wedged).rms;
+    c.metrics.add({key + ".pushbelt_wedged.rms_diff", rms_wedged, "-", {}, {}, "reported: RMS of Psi_dem - Psi_pushbelt_wedged over tau"});
+    // The disagreement is the wedging when the measured wedge factors remove at least half of it.
+    const Metric* checked = c.metrics.find(key + ".pushbelt.max_dev_over_tol");
+    if (checked && !checked->passed() && !dem_w.empty() && dem_w.size() == dem.size() && rms_wedged <= 0.5 * rms_pb) {
+      c.metrics.explain(key + ".pushbelt.max_dev_over_tol",
+                        "the blocks' radial friction in the groove (wedging), which the pushbelt model has only through its slip angle: "
+                        "the runs measured a radial friction use of " + format_value(mean_of(use_p)) + " (primary) and " +
+                            format_value(mean_of(use_s)) + " (secondary) of mu_static N, inward positive, mean over the points. The "
+                            "model without radial friction with its axial forces scaled by these measured wedge factors is within RMS " +
+                            format_value(rms_wedged) + " of the element level against " + format_value(rms_pb) +
+                            " for the pushbelt model (largest deviation " + format_value(wedged_dev.value) +
+                            " of the tolerance); the rest is what the wedge factor leaves out (the radial loads themselves differ).");
+    }
     if (slow.size() == dem.size()) {
       const DifferenceStats sl = difference_stats(dem, slow);
       c.metrics.add({key + ".pushbelt_slower.rms_diff", sl.rms, "-", {}, {}, "reported: the pushbelt model with the bands slower on the slipping pulley"});
@@ -183,8 +244,9 @@ ReportSection validate_psi(ValidationContext& c) {
       "is evaluated at the torque and clamping force the run measured. Lines: the pushbelt model (bands faster on the slipping pulley, "
       "the default), the pushbelt model with the bands slower, the continuous belt model (thesis fit); markers: element level with 3 "
       "standard errors.\n\n![Psi over tau](psi/psi.png)\n\n"
-      "| ratio | tau | Psi element level | pushbelt | pushbelt (slower) | continuous | tolerance | radial friction use p / s | run |\n"
-      "|---|---|---|---|---|---|---|---|---|\n" +
+      "| ratio | tau | Psi element level | pushbelt | pushbelt (slower) | continuous | tolerance | radial friction use p / s | pushbelt, "
+      "measured wedging | run |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n" +
       rows + "\n" + c.metrics.markdown_table("psi.") +
       "\nTables: `psi/psi_points.csv` (element level and models at each run), `psi/psi_models.csv` (model curves).\n";
   return sec;

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 
 #include "sim/reduced_scenario.hpp"
+#include "sim/validation_cases.hpp"
 #include "sim/validation_io.hpp"
 #include "sim/validation_plan.hpp"
 #include "sim/validation_runner.hpp"
@@ -140,6 +142,17 @@ TEST(CmdValidate, ARunIsFinishedOnlyWithACompleteSummaryOfTheSameScenario) {
   std::ofstream(dir + "/summary.json") << "{\n  \"status\": \"steady\",\n";
   EXPECT_FALSE(run_is_finished(dir, yaml));
   fs::remove_all(out);
+}
+
+// A block held in a groove of wedge angle b by friction at the angle phi (tan phi = F / N in the
+// flank plane) needs the axial force of a frictionless groove of angle b - phi: cot(b - phi) per
+// radial load instead of cot(b). Outward friction (negative use) gives cot(b + phi).
+TEST(ValidationPsi, WedgeFactorIsTheFrictionAngleAddedToTheWedge) {
+  const double b = 11.0 * std::numbers::pi / 180.0, phi = 5.0 * std::numbers::pi / 180.0, mu = 0.12;
+  const double use = std::tan(phi) * std::cos(b) / mu;  // the measured radial component is cos(b) of the in-plane friction
+  EXPECT_NEAR(wedge_factor(0.0, mu, b), 1.0, 1e-12);
+  EXPECT_NEAR(wedge_factor(use, mu, b), std::tan(b) / std::tan(b - phi), 1e-12);
+  EXPECT_NEAR(wedge_factor(-use, mu, b), std::tan(b) / std::tan(b + phi), 1e-12);
 }
 
 TEST(ValidationPlan, PointsAreSharedBetweenCasesAndTorquesFollowTau) {
