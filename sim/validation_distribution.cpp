@@ -102,6 +102,18 @@ ReportSection validate_distribution(ValidationContext& c) {
     S_tol += 3.0 * a.Fs.standard_error / a.Fs.mean;
     Q_tol += 3.0 * a.Tp.standard_error / std::max(std::fabs(a.Tp.mean), 1e-9);
 
+    // The same without radial friction (mu2 = mu, gamma = 0) at the radial load the secondary carries
+    // with the wedging the run measured: Fs over its wedge factor.
+    const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
+    const double use_s = radial_friction_use(sec, mu_s), k_s = wedge_factor(use_s, mu_s, s.variator.wedge_angle);
+    const std::optional<VariatorForces> wedged = family.variants.front().solve(a.Tp.mean, a.Fs.mean / k_s);
+    double S_dev_w = std::nan(""), Q_dev_w = std::nan("");
+    if (wedged) {
+      const Profiles pw = profiles(*wedged, prim, sec, centrifugal);
+      S_dev_w = rms_relative(pr.S_dem, pw.S_model, S_scale);
+      Q_dev_w = rms_relative(pr.Q_dem, pw.Q_model, Q_scale);
+    }
+
     const std::string regime = fit->regime;
     const bool dem_positive = a.compression_lower.mean > a.compression_upper.mean;
     const bool model_positive = regime.find("positive") != std::string::npos;
@@ -111,6 +123,48 @@ ReportSection validate_distribution(ValidationContext& c) {
                    "the pushbelt family's spread of S plus 3 standard errors of Fs; the centrifugal tension m' v^2 added to the model"});
     c.metrics.add({key + ".Q_rms_rel", Q_dev, "-", {}, {}, "RMS of Q_dem - Q_pushbelt over both wraps, relative to |Tp| / Rp"});
     c.metrics.add({key + ".Q_dev_over_tol", deviation_over_tolerance(Q_dev, Q_tol), "-", {}, 1.0, "the pushbelt family's spread of Q plus 3 standard errors of Tp"});
+    c.metrics.add({key + ".secondary_wedge_factor", k_s, "-", {}, {},
+                   "reported: the secondary's axial force per radial load over cot(beta), from its measured radial friction use " +
+                       format_value(use_s)});
+    c.metrics.add({key + ".S_rms_rel_wedged", S_dev_w, "-", {}, {}, "reported: as S_rms_rel, the model without radial friction at Fs / wedge factor"});
+    c.metrics.add({key + ".Q_rms_rel_wedged", Q_dev_w, "-", {}, {}, "reported: as Q_rms_rel, the model without radial friction at Fs / wedge factor"});
+    // The torque share of bands and blocks: Tp ~ Rp ((Q_A - Q_B) - (S_A - S_B)) (the blocks push out of
+    // the primary, the bands pull into it), so at the same torque a band tension difference other
+    // than the model's moves the compression difference by as much.
+    const StrandMeans A = strand_means(*res.wrap, "lower_strand"), B = strand_means(*res.wrap, "upper_strand");
+    const double dQ_excess = (A.compression - B.compression) - (fit->compression_a - fit->compression_b);
+    const double dS_excess = (A.band_tension - B.band_tension) - (fit->tension_a - fit->tension_b);
+    c.metrics.add({key + ".strand_dQ_excess", dQ_excess, "N", {}, {}, "reported: (Q_A - Q_B) of the element level minus the model's"});
+    c.metrics.add({key + ".strand_dS_excess", dS_excess, "N", {}, {}, "reported: (S_A - S_B) of the element level minus the model's"});
+    if (!(Q_dev_w <= 0.5 * Q_dev) && std::fabs(dQ_excess - dS_excess) <= 0.5 * std::fabs(dQ_excess)) {
+      c.metrics.explain(key + ".Q_dev_over_tol",
+                        "the bands carry a different share of the torque than the model's ring-block friction (mu1 over the pack) gives: "
+                        "the element level's strand compression difference Q_A - Q_B is " + format_value(dQ_excess) +
+                            " N off the model's and its band tension difference S_A - S_B " + format_value(dS_excess) +
+                            " N off the model's: the same amount, as the torque balance Tp ~ Rp ((Q_A - Q_B) - (S_A - S_B)) requires at the same "
+                            "torque (see the band-slip section)");
+    }
+    // What is left of S after the wedging: the strands' tension difference other than the model's
+    // spreads S by up to half of it about the mean along the wrap.
+    const double S_left_by_dS = 0.5 * std::fabs(dS_excess) / S_scale;
+    if (!(S_dev_w <= 0.5 * S_dev) && S_dev_w <= S_left_by_dS) {
+      c.metrics.explain(key + ".S_dev_over_tol",
+                        "two measured differences together: the blocks' wedging in the secondary groove (radial friction use " +
+                            format_value(use_s) + ", wedge factor " + format_value(k_s) + "; the model at Fs / " + format_value(k_s) +
+                            " leaves RMS " + format_value(S_dev_w) + " of the mean S against " + format_value(S_dev) +
+                            ") and the strands' tension difference S_A - S_B, " + format_value(dS_excess) +
+                            " N off the model's, which moves S along the wrap by up to half of that (" + format_value(S_left_by_dS) +
+                            " of the mean S)");
+    }
+    for (const auto& [name, dev, dev_w] : {std::tuple{"S", S_dev, S_dev_w}, std::tuple{"Q", Q_dev, Q_dev_w}}) {
+      if (!(dev_w <= 0.5 * dev)) continue;
+      c.metrics.explain(key + "." + name + "_dev_over_tol",
+                        std::string("the blocks' wedging in the secondary groove: its measured radial friction use ") + format_value(use_s) +
+                            " (of mu_static N, inward positive) makes the sheave's axial force per radial load " + format_value(k_s) +
+                            " times that without radial friction, so the same Fs carries a different radial load; the model at Fs / " +
+                            format_value(k_s) + " is within RMS " + format_value(dev_w) + " (relative) of the element level against " +
+                            format_value(dev) + " (see section 1)");
+    }
     c.metrics.add({key + ".compression_strand_agrees", dem_positive == model_positive ? 1.0 : 0.0, "-", 1.0, {},
                    "1 when the element level carries the compression in the strand the model's regime says"});
     rows += table_row({regime, format_value(a.Tp.mean), format_value(S_dev) + " (tol " + format_value(S_tol) + ")",
