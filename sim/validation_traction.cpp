@@ -93,14 +93,33 @@ SlipBand slip_band(const PointResult& r, double Tp, double Fs) {
 struct CurveResult {
   std::string rows;
   std::vector<double> deviation;  // |nu_dem - band centre| / (half width + 3 sigma), micro-slip points
+  std::vector<const PointResult*> deviating;  // the points whose deviation is above 1
 };
+
+// A run that did not reach the simulator's steady state and whose primary clamping force (the sheave
+// held in position) still moved by more than 1 % per revolution over the averaging stretch.
+bool still_drifting(const PointResult& r) { return r.status != "steady" && std::fabs(r.fp_drift_per_revolution) > 0.01; }
+
+// The explanation of a failed micro-slip check when every deviating point is still drifting; empty otherwise.
+std::string drift_explanation(const CurveResult& cr) {
+  if (cr.deviating.empty()) return {};
+  std::string drifts;
+  for (const PointResult* r : cr.deviating) {
+    if (!still_drifting(*r)) return {};
+    drifts += (drifts.empty() ? "" : ", ") + r->point->id + " " + format_value(100 * r->fp_drift_per_revolution) + " %";
+  }
+  return "not a steady state: the deviating runs ended at their cap with the primary clamping force still moving (Fp per revolution: " +
+         drifts + "; the primary sheave is held in position, so Fp follows the blocks' wedging in the groove, which builds up over the "
+         "first revolutions, see section 1). The torque at the set slip moves with it; the play-slip model describes the steady state. "
+         "Whether the settled state agrees is open until longer runs (the full plan) settle.";
+}
 
 CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTable& table) {
   CurveResult out;
   for (const PointResult* r : results) {
     const OperatingPoint& p = *r->point;
     if (!r->usable()) {
-      out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * p.slip), "-", "-", "-", "-", status_note(*r)});
+      out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * p.slip), "-", "-", "-", "-", "-", status_note(*r)});
       continue;
     }
     const RunAverages& a = *r->averages;
@@ -110,13 +129,15 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
       const double centre = 0.5 * (band.low + band.high), half = 0.5 * (band.high - band.low) + 3.0 * a.slip_error;
       dev = deviation_over_tolerance(a.slip - centre, half);
       out.deviation.push_back(dev);
+      if (dev > 1.0) out.deviating.push_back(r);
     }
     table.add({ratio_name(p.ratio), p.primary_speed, p.id, r->status, p.slip, a.slip, a.slip_error, a.traction, a.traction_error, a.Tp.mean,
                a.Fp.mean, a.Fs.mean, band.micro ? cell(band.low) : CsvCell(std::string()), band.micro ? cell(band.high) : CsvCell(std::string()),
                band.micro ? band.regime : std::string("macro-slip")});
     const std::string model = band.micro ? format_value(100 * band.low) + " .. " + format_value(100 * band.high) : std::string("macro-slip");
     out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * a.slip) + " ± " + format_value(100 * a.slip_error),
-                           format_value(a.traction), format_value(a.Tp.mean), model, std::isfinite(dev) ? format_value(dev) : "-", status_note(*r)});
+                           format_value(a.traction), format_value(a.Tp.mean), model, std::isfinite(dev) ? format_value(dev) : "-",
+                           format_value(100 * r->fp_drift_per_revolution), status_note(*r)});
   }
   return out;
 }
@@ -127,8 +148,8 @@ std::vector<std::string> point_columns() {
 }
 
 const char* curve_header =
-    "| ratio | wp [rad/s] | slip element level [%] | traction | Tp [N m] | play-slip model [%] | deviation / tolerance | run |\n"
-    "|---|---|---|---|---|---|---|---|\n";
+    "| ratio | wp [rad/s] | slip element level [%] | traction | Tp [N m] | play-slip model [%] | deviation / tolerance | Fp drift [%/rev] | run |\n"
+    "|---|---|---|---|---|---|---|---|---|\n";
 
 
 }  // namespace
@@ -151,6 +172,7 @@ ReportSection validate_traction(ValidationContext& c) {
     c.metrics.add(largest_deviation("traction." + r.name + ".micro_slip_max_dev_over_tol", cr.deviation,
                                    "micro-slip points: the play-slip model's band (eq 3.7 from the assembly tension; plus centrifugal band "
                                    "stretch and block stack compression; over the pushbelt family) widened by 3 standard errors of the slip"));
+    if (const std::string why = drift_explanation(cr); !why.empty()) c.metrics.explain("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
   }
 
   // Speed dependence at equal slip: the same traction in micro-slip, in macro-slip the ratio the
@@ -226,6 +248,7 @@ ReportSection validate_play(ValidationContext& c) {
   write_text(dir + "/normal_play_points.csv", reference.text());
   c.metrics.add(largest_deviation("play.med.micro_slip_max_dev_over_tol", cr.deviation,
                                  "as traction.*: the play-slip model's band with the play of one block more, 3 standard errors"));
+  if (const std::string why = drift_explanation(cr); !why.empty()) c.metrics.explain("play.med.micro_slip_max_dev_over_tol", why);
 
   ReportSection sec;
   sec.heading = "4. One block removed: play and slip (thesis fig 3.6)";
