@@ -1,5 +1,6 @@
 #include "sim/validation_report.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -57,14 +58,46 @@ const char* model_reading =
 
 ReportSection shifting_section() {
   ReportSection s;
-  s.heading = "6. Shifting (thesis figs 2.20, 2.21): pending";
+  s.heading = "6. Shifting (thesis figs 2.20, 2.21): not run in this version";
   s.markdown =
-      "Shift rate against ln(Fp/Fs) at two speeds, with the Ide, Shafai and CMM fits, needs the deformable sheaves: creep-mode "
-      "shifting exists only because the sheaves deflect (Carbone 2005; rigid sheaves show no creep mode), and this build of the "
-      "element-level simulator has rigid cones (pulleys/sheave_surface.hpp is the seam) and no shift-experiment command. This "
-      "section is pending until that work is in; it has no numbers. The reduced shift laws themselves are `pushbelt reduced shift` "
-      "(docs/reduced_models.md).\n";
+      "**Not run in this version.** Shift rate against ln(Fp/Fs) at two speeds, with the Ide, Shafai and CMM fits, needs the "
+      "deformable sheaves: creep-mode shifting exists only because the sheaves deflect (Carbone 2005; rigid sheaves show no creep "
+      "mode), and this build of the element-level simulator has rigid cones and no shift experiment. When the deformable sheaves "
+      "and their shift experiment are in, this section comes from `make validate` of the shift experiment; until then it has no "
+      "numbers and no checks. The reduced shift laws themselves are `pushbelt reduced shift` (docs/reduced_models.md).\n";
   return s;
+}
+
+ReportSection render_section(const ValidationContext& c, const std::string& binary, std::vector<std::string>& problems) {
+  ReportSection sec;
+  sec.heading = "Renders of element-level runs";
+  sec.markdown =
+      "The simulated state at the end of a run (`pushbelt render RUN_DIR --field compression`): blocks coloured by their compression to "
+      "the next block, ring layers drawn round them. Positive torque: the lower strand pushes (the pushing-belt regime of the thesis); "
+      "the upper strand is slack.\n\n";
+  const std::string dir = c.case_dir("renders");
+  int drawn = 0;
+  for (const char* ratio : {"med", "low"}) {
+    // The psi run at this ratio with tau nearest +0.5 that gave a result.
+    const OperatingPoint* best = nullptr;
+    for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
+      if (ratio_name(p->ratio) != ratio || p->tau <= 0 || !c.result(*p).usable()) continue;
+      if (!best || std::fabs(p->tau - 0.5) < std::fabs(best->tau - 0.5)) best = p;
+    }
+    if (!best) continue;
+    const std::string png = (std::filesystem::path(dir) / (best->id + "_compression.png")).string();
+    const std::string cmd = shell_quote(binary) + " render " + shell_quote(c.result(*best).dir) + " --out " + shell_quote(png) +
+                            " --field compression --camera side --width 1200 --height 700 > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(png)) {
+      problems.push_back("the render of " + best->id + " failed (" + binary + " render)");
+      continue;
+    }
+    sec.markdown += "![" + best->id + ": block compression](renders/" + best->id + "_compression.png)\n\n`" + best->id + "` (rg " +
+                    format_value(best->ratio) + ", tau " + format_value(best->tau) + ", " + status_note(c.result(*best)) + ")\n\n";
+    ++drawn;
+  }
+  if (drawn == 0) sec.markdown += "No run of the Psi case gave a result to render.\n";
+  return sec;
 }
 
 std::vector<std::string> draw_plots(const std::vector<ReportSection>& sections) {
@@ -88,7 +121,9 @@ std::string report_markdown(const ValidationContext& c, const std::vector<Report
                                                               : "full plan") +
          "; started " + f.started + ", " + format_value(f.wall_time) + " s wall time with " + std::to_string(f.jobs) + " run(s) at a time; " +
          std::to_string(f.runs.size()) + " element-level runs (" + std::to_string(reused) + " finished before).\n\n";
-  out += "**Checks: " + std::to_string(m.checked_count() - m.failed_count()) + " of " + std::to_string(m.checked_count()) + " pass.** " +
+  out += "**Checks: " + std::to_string(m.checked_count() - m.failed_count()) + " of " + std::to_string(m.checked_count()) + " pass; " +
+         std::to_string(m.failed_count() - m.unexplained_count()) + " fail with a known modelling difference (explained below), " +
+         std::to_string(m.unexplained_count()) + " fail unexplained.** " +
          "All numbers are in `metrics.json`; the physics of the element level is in docs/element_model.md, the reduced models in "
          "docs/reduced_models.md, this report's method in docs/validation.md.\n\n";
   for (const std::string& w : f.warnings) out += "> warning: " + w + "\n";
@@ -99,9 +134,18 @@ std::string report_markdown(const ValidationContext& c, const std::vector<Report
   for (const Metric& x : m.all()) {
     if (!x.checked()) continue;
     const std::string tol = x.upper ? "<= " + format_value(*x.upper) : ">= " + format_value(*x.lower);
-    checked += table_row({"`" + x.key + "`", format_value(x.value), tol, x.passed() ? "pass" : "**FAIL**"});
+    checked += table_row({"`" + x.key + "`", format_value(x.value), tol, x.passed() ? "pass" : x.explained() ? "**FAIL** (explained below)" : "**FAIL**"});
   }
   out += checked + "\n" + model_reading + "\n";
+  if (m.failed_count() > 0) {
+    out += "## Disagreements beyond tolerance\n\n";
+    for (const Metric& x : m.all()) {
+      if (x.passed()) continue;
+      out += "- `" + x.key + "` = " + format_value(x.value) + ": " +
+             (x.explained() ? x.explanation : std::string("**not explained**: a failed check without a known cause (a bug until shown otherwise).")) + "\n";
+    }
+    out += "\n";
+  }
 
   for (const ReportSection& s : sections) out += "## " + s.heading + "\n\n" + s.markdown + "\n";
 

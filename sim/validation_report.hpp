@@ -15,6 +15,10 @@ namespace pushbelt {
 // deformable sheaves (a shift experiment); until they are in, the report says so, with no numbers.
 ReportSection shifting_section();
 
+// Renders of the simulated state at the end of a few Psi runs (MED and LOW near tau 0.5), drawn by
+// `binary render RUN_DIR` into DIR/renders/; a failed render is a problem (a warning), not a failure.
+ReportSection render_section(const ValidationContext& c, const std::string& binary, std::vector<std::string>& problems);
+
 // Draws the plot of every section that has one; returns the problems (a missing matplotlib is a
 // warning in the report, not a failed validation).
 std::vector<std::string> draw_plots(const std::vector<ReportSection>& sections);
