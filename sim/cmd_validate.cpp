@@ -28,6 +28,7 @@ struct ValidateOptions {
   std::optional<int> jobs;
   std::string cases;
   bool list = false;
+  bool report_only = false;
 };
 
 // --list: the plan's runs, what each sets and how much motion it simulates at most.
@@ -94,6 +95,7 @@ int validate_command(const ValidateOptions& o) {
   rc.user_sets = user_sets;
   rc.runs_dir = (std::filesystem::path(o.out) / "runs").string();
   rc.jobs = jobs;
+  rc.run_missing = !o.report_only;
   std::vector<RunRequest> requests;
   for (const OperatingPoint& p : plan.points) requests.push_back({p.id, joined(plan.common, p.sets), p.end_time});
   const std::vector<RunOutcome> outcomes = run_points(rc, requests, std::cerr);
@@ -111,6 +113,14 @@ int validate_command(const ValidateOptions& o) {
   c.out_dir = o.out;
   for (const RunOutcome& r : outcomes) {
     const OperatingPoint& p = *plan.find(r.id);
+    if (r.status == "not run") {
+      PointResult missing;
+      missing.point = &p;
+      missing.dir = r.dir;
+      missing.status = r.status;
+      c.results.emplace(r.id, missing);
+      continue;
+    }
     const Scenario ps = load_scenario(file, joined(user_sets, joined(plan.common, p.sets)));
     c.results.emplace(r.id, read_point_result(ps, p, r.dir));
   }
@@ -161,6 +171,8 @@ Command add_validate_command(CLI::App& parent) {
   app->add_flag("--quick", o->quick, "The reduced plan for CI: fewer points, shorter runs, 3 ring layers of 60 nodes per pack");
   app->add_option("--jobs", o->jobs, "Element-level runs at a time, one thread each (default: one per core)");
   app->add_flag("--list", o->list, "Print the plan's runs and exit");
+  app->add_flag("--report-only", o->report_only,
+                "Write the report from the runs finished so far; the others are listed as not run (a partial report of a long plan)");
   app->add_option("--cases", o->cases, "Comma-separated cases: psi, distribution, traction, play, efficiency, shifting (default: all)");
   return {app, [o] { return validate_command(*o); }};
 }

@@ -88,6 +88,7 @@ std::string status_note(const PointResult& r) {
   if (r.status == "steady") return "steady";
   if (r.status == "end_time") return "not steady at the cap";
   if (r.status == "diverged") return "diverged: " + (r.summary ? r.summary->diagnosis : std::string());
+  if (r.status == "not run") return "not run (--report-only)";
   return "no result";
 }
 

@@ -142,8 +142,12 @@ std::vector<RunOutcome> run_points(const RunnerConfig& c, const std::vector<RunR
   }
   const std::size_t reused = requests.size() - todo.size();
   log << "validate: " << requests.size() << " element-level runs, " << reused << " finished before, " << todo.size() << " to run, "
-      << c.jobs << " at a time\n";
+      << (c.run_missing ? std::to_string(c.jobs) + " at a time\n" : std::string("none run (--report-only)\n"));
   log.flush();
+  if (!c.run_missing) {
+    for (std::size_t i : todo) out[i].status = "not run";
+    todo.clear();
+  }
   // Longest first, so the last ones to finish are short.
   std::stable_sort(todo.begin(), todo.end(), [&](std::size_t a, std::size_t b) { return requests[a].cost > requests[b].cost; });
 

@@ -26,6 +26,7 @@ struct RunnerConfig {
   std::vector<Override> user_sets;          // the researcher's --set overrides
   std::string runs_dir;                     // one directory per point below it
   int jobs = 1;                             // processes at a time
+  bool run_missing = true;                  // false (--report-only): unfinished points are left out, not run
 };
 
 struct RunOutcome {
@@ -33,7 +34,7 @@ struct RunOutcome {
   std::string dir;
   bool reused = false;   // finished before, not run again
   int exit_code = 0;     // of the process (0 done, 3 diverged; 2 bad input)
-  std::string status;    // summary.json status, empty when there is none
+  std::string status;    // summary.json status, empty when there is none; "not run" (--report-only)
   double wall_time = 0;  // of this invocation [s] (0 when reused)
 };
 

@@ -129,6 +129,23 @@ TEST(CmdValidate, ResumesFromFinishedRunsAndComparesThem) {
   }
 }
 
+// --report-only writes the report of what has finished and starts nothing: here nothing has, so
+// every run is listed as not run and no comparison has a number.
+TEST(CmdValidate, ReportOnlyRunsNothing) {
+  const std::string out = "/tmp/pushbelt_validate_report_only_" + std::to_string(::getpid());
+  setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
+  const auto r = run_pushbelt("validate --quick --cases psi --report-only --out " + out);
+  unsetenv("PUSHBELT_VALIDATION_PLOT_SCRIPT");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("9 to run, none run (--report-only)"), std::string::npos) << r.err;
+  std::ifstream in(out + "/report.md");
+  std::stringstream report;
+  report << in.rdbuf();
+  EXPECT_NE(report.str().find("not run (--report-only)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/runs/psi_med_tau+0.50/summary.json"));
+  fs::remove_all(out);
+}
+
 TEST(CmdValidate, ARunIsFinishedOnlyWithACompleteSummaryOfTheSameScenario) {
   const QuickPsi q;
   const std::string out = "/tmp/pushbelt_validate_resume_" + std::to_string(::getpid());
