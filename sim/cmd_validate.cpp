@@ -79,6 +79,7 @@ std::vector<Override> joined(const std::vector<Override>& a, const std::vector<O
 
 int validate_command(const ValidateOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  const std::string started = local_time();
   const int jobs = o.jobs.value_or(std::max(1, omp_get_num_procs()));
   if (jobs < 1 || jobs > 256) bad_option("--jobs", std::to_string(jobs) + " is out of range", "1 <= value <= 256");
   const std::vector<ValidationCase> cases = o.cases.empty() ? all_validation_cases() : parse_validation_cases(o.cases);
@@ -140,7 +141,7 @@ int validate_command(const ValidateOptions& o) {
   facts.scenario_source = base.source;
   facts.quick = o.quick;
   facts.jobs = jobs;
-  facts.started = local_time();
+  facts.started = started;
   facts.runs = outcomes;
   facts.warnings = draw_plots(sections);
   if (plan.has(ValidationCase::psi)) sections.push_back(render_section(c, rc.binary, facts.warnings));
