@@ -187,6 +187,10 @@ ReportSection validate_psi(ValidationContext& c) {
       if (std::isfinite(psi_slow)) slow.push_back(psi_slow);
     }
     const std::string key = "psi." + r.name;
+    if (dem.empty()) {  // no usable run at this ratio: no numbers (never a difference of 0)
+      c.metrics.add(largest_deviation(key + ".pushbelt.max_dev_over_tol", {}, ""));
+      continue;
+    }
     const DifferenceStats pb = difference_stats(dem, pushbelt);
     c.metrics.add({key + ".pushbelt.max_abs_diff", pb.max_abs, "-", {}, {}, "largest |Psi_dem - Psi_pushbelt| over tau"});
     c.metrics.add({key + ".pushbelt.rms_diff", pb.rms, "-", {}, {}, "RMS of Psi_dem - Psi_pushbelt over tau"});
