@@ -4,6 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 DEMO_OUT ?= out/demo
+VALIDATE_OUT ?= out/validate
 
 .PHONY: all deps configure build demo test bench validate validate-quick validate-shift docs clean
 
@@ -37,10 +38,17 @@ bench: build
 	done
 	@./scripts/bench_revolution.sh $(BUILD)
 
+# The validation report (docs/validation.md): element level against the reduced models. Resumes
+# from the runs already in the output directory. validate-quick is the CI version (< 10 min, 2 cores).
+validate: build
+	$(BUILD)/pushbelt validate --out $(VALIDATE_OUT) --jobs $(JOBS)
+
+validate-quick: build
+	$(BUILD)/pushbelt validate --quick --out $(VALIDATE_OUT)-quick --jobs $(JOBS)
+
 # Creep-mode shifting with deformable sheaves, thesis figs 2.20-2.21 (docs/sheaves.md): the full
 # shift experiment, about 35 min on one core (finished cases are kept: a rerun resumes). A rule
 # without recipe, so `validate` gains it whatever else it runs.
-VALIDATE_OUT ?= $(BUILD)/validate
 validate: validate-shift
 validate-shift: build
 	OMP_NUM_THREADS=1 $(BUILD)/pushbelt shift-experiment assets/scenarios/p811_deformable.yaml \

@@ -156,4 +156,8 @@ void build_sheave_deflection(const Scenario& s, Model& m);
 // time step above the critical estimate, a belt that cannot be assembled.
 Model build_model(const Scenario& s);
 
+// Tension of both ring packs together at assembly, S = 2 F tan(beta) / wrap for the clamping force
+// of the force-controlled pulley at zero torque: the state in which the belt has its play [N].
+double assembly_tension(const Scenario& s, const BeltPath& path);
+
 }  // namespace pushbelt
