@@ -5,7 +5,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -13,12 +12,6 @@
 
 namespace pushbelt {
 namespace {
-
-std::string fixed(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
 
 ReportSection not_run(const std::string& why) {
   ReportSection s;
@@ -56,8 +49,8 @@ ReportSection validate_shifting(ValidationContext& c) {
   for (const auto& r : root["cmm_by_ratio"]) {
     const double rr2 = r["cmm_r2_psi_zero_shift"].as<double>();
     r2_min = std::min(r2_min, rr2);
-    rows += "| " + fixed(r["ratio"].as<double>(), 2) + " | " + std::to_string(r["shifts"].as<int>()) + " | " +
-            fixed(r["cmm_kappa_psi_zero_shift"].as<double>(), 4) + " | " + fixed(rr2, 3) + " |\n";
+    rows += "| " + format_value(r["ratio"].as<double>()) + " | " + std::to_string(r["shifts"].as<int>()) + " | " +
+            format_value(r["cmm_kappa_psi_zero_shift"].as<double>()) + " | " + format_value(rr2) + " |\n";
   }
 
   // The CMM law d(rg)/dt = kappa wp ln(Fp / (Psi Fs)) is proportional to wp: doubling the speed
@@ -83,10 +76,10 @@ ReportSection validate_shifting(ValidationContext& c) {
       "From the shift experiment in `shift/` (`pushbelt shift-experiment`, docs/sheaves.md): the belt runs in at a held ratio, "
       "then both clamping forces are applied with the ratio free, at force ratios around the held Psi, and the shift rate is "
       "measured. " + std::to_string(root["shifts"].as<int>()) + " shifts. The CMM law (eq 2.54) fitted with the Psi at which "
-      "the belt does not shift: one gain over all ratios kappa = " + fixed(kappa, 4) + " (R2 " + fixed(r2, 3) +
+      "the belt does not shift: one gain over all ratios kappa = " + format_value(kappa) + " (R2 " + format_value(r2) +
       "); per ratio:\n\n" + rows +
-      "\nDoubling the primary speed multiplies the rate by " + fixed(speed, 2) + " (fig 2.20c: about 2); Fs from 20 to 30 kN by " +
-      (std::isfinite(force) ? fixed(force, 2) : std::string("(not measured)")) +
+      "\nDoubling the primary speed multiplies the rate by " + format_value(speed) + " (fig 2.20c: about 2); Fs from 20 to 30 kN by " +
+      format_value(force) +
       " (fig 2.20b: less than proportional, 1.5). The Ide and Shafai laws (eqs 2.50-2.53) are not fitted to these runs in this "
       "version; `pushbelt reduced shift` integrates them.\n\n"
       "![shift rate against ln(Fp/Fs)](shift/shift_rate_vs_ln_force_ratio.png)\n\n" +

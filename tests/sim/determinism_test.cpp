@@ -25,16 +25,21 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
+// The bodies' states of two runs, bit for bit.
+void expect_same_bodies(const Data& one, const Data& two) {
+  EXPECT_TRUE(same_bits(one.blocks.pos, two.blocks.pos));
+  EXPECT_TRUE(same_bits(one.blocks.vel, two.blocks.vel));
+  EXPECT_TRUE(same_bits(one.rings.pos, two.rings.pos));
+}
+
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
   // Loaded, so friction, compression and the ring contacts are all at work.
   const Model m = test::reference_model({{"operation.primary_torque", "120"}, {"simulation.ramp_time", "0"}});
   const int steps = 400;
   const Data one = run_steps(m, 1, steps);
   const Data two = run_steps(m, 2, steps);
-  EXPECT_TRUE(same_bits(one.blocks.pos, two.blocks.pos));
-  EXPECT_TRUE(same_bits(one.blocks.vel, two.blocks.vel));
+  expect_same_bodies(one, two);
   EXPECT_TRUE(same_bits(one.blocks.omega_body, two.blocks.omega_body));
-  EXPECT_TRUE(same_bits(one.rings.pos, two.rings.pos));
   EXPECT_TRUE(same_bits(one.rings.vel, two.rings.vel));
   EXPECT_EQ(std::memcmp(&one.pulley[0], &two.pulley[0], sizeof(PulleyState)), 0);
   EXPECT_EQ(std::memcmp(&one.pulley[1], &two.pulley[1], sizeof(PulleyState)), 0);
@@ -57,9 +62,7 @@ TEST(Determinism, DeformableSheavesGiveIdenticalStatesOnOneAndTwoThreads) {
   const int steps = 400;
   const Data one = run_steps(m, 1, steps);
   const Data two = run_steps(m, 2, steps);
-  EXPECT_TRUE(same_bits(one.blocks.pos, two.blocks.pos));
-  EXPECT_TRUE(same_bits(one.blocks.vel, two.blocks.vel));
-  EXPECT_TRUE(same_bits(one.rings.pos, two.rings.pos));
+  expect_same_bodies(one, two);
   for (int face = 0; face < 4; ++face) {
     EXPECT_TRUE(same_bits(one.sheave_face[face].field.table, two.sheave_face[face].field.table)) << "face " << face;
     EXPECT_TRUE(same_bits(one.sheave_face[face].held, two.sheave_face[face].held)) << "face " << face;
