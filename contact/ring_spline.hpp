@@ -16,19 +16,23 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 
 namespace pushbelt {
 
 // The four nodes that shape segment j (from node j to node j+1), as indices into the layer.
-std::array<int, 4> spline_support(int segment, int nodes);
+inline std::array<int, 4> spline_support(int segment, int nodes);
 
 // Arc-correcting tangent factor at a node from its two neighbours (1 on a straight line).
 double tangent_scale(const Eigen::Vector3d& before, const Eigen::Vector3d& at, const Eigen::Vector3d& after);
+// The same from the unit directions of the chord into the node and the chord out of it (the DEM
+// has them from its axial springs, so no square root is taken twice).
+double tangent_scale_of_directions(const Eigen::Vector3d& into, const Eigen::Vector3d& out_of);
 
 // Basis weights at u in [0, 1] for nodes j-1, j, j+1, j+2 with tangent factors f1 (node j) and f2
 // (node j+1), and their first and second derivatives in u. With f1 = f2 = 1: Catmull-Rom.
-std::array<double, 4> spline_weights(double u, double f1 = 1.0, double f2 = 1.0);
-std::array<double, 4> spline_weights_d1(double u, double f1 = 1.0, double f2 = 1.0);
+inline std::array<double, 4> spline_weights(double u, double f1 = 1.0, double f2 = 1.0);
+inline std::array<double, 4> spline_weights_d1(double u, double f1 = 1.0, double f2 = 1.0);
 std::array<double, 4> spline_weights_d2(double u, double f1 = 1.0, double f2 = 1.0);
 
 struct SplinePoint {
@@ -52,12 +56,90 @@ SplinePoint spline_at(const SplineLayer& layer, int segment, double u);
 
 // The point of the layer closest to p, starting the walk at (segment, u). At most `max_steps`
 // Newton steps; the result always lies on the spline.
-SplinePoint closest_on_spline(const SplineLayer& layer, const Eigen::Vector3d& p, int segment, double u, int max_steps = 8);
+inline SplinePoint closest_on_spline(const SplineLayer& layer, const Eigen::Vector3d& p, int segment, double u, int max_steps = 8);
 
 // Velocity of the spline point: the same weights applied to the node velocities.
 inline Eigen::Vector3d spline_velocity(const Eigen::Vector3d* v, const SplinePoint& sp) {
   return sp.weights[0] * v[sp.support[0]] + sp.weights[1] * v[sp.support[1]] + sp.weights[2] * v[sp.support[2]] +
          sp.weights[3] * v[sp.support[3]];
+}
+
+// Definitions inline: every ring contact of every step walks its spline.
+inline std::array<int, 4> spline_support(int j, int n) {
+  if (j >= 1 && j + 2 < n) return {j - 1, j, j + 1, j + 2};  // away from the seam of the loop
+  auto wrap = [n](int i) { return ((i % n) + n) % n; };
+  return {wrap(j - 1), wrap(j), wrap(j + 1), wrap(j + 2)};
+}
+
+// Hermite form: c(u) = h00 P1 + h01 P2 + h10 m1 + h11 m2 with m1 = f1 (P2 - P0) / 2 and
+// m2 = f2 (P3 - P1) / 2, written as weights on P0..P3.
+inline std::array<double, 4> spline_weights(double u, double f1, double f2) {
+  const double u2 = u * u, u3 = u2 * u;
+  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+  return {-0.5 * f1 * h10, h00 - 0.5 * f2 * h11, h01 + 0.5 * f1 * h10, 0.5 * f2 * h11};
+}
+
+inline std::array<double, 4> spline_weights_d1(double u, double f1, double f2) {
+  const double u2 = u * u;
+  const double h00 = 6 * u2 - 6 * u, h10 = 3 * u2 - 4 * u + 1, h01 = -6 * u2 + 6 * u, h11 = 3 * u2 - 2 * u;
+  return {-0.5 * f1 * h10, h00 - 0.5 * f2 * h11, h01 + 0.5 * f1 * h10, 0.5 * f2 * h11};
+}
+
+namespace spline_detail {
+
+struct Factors {
+  double f1 = 1, f2 = 1;
+};
+inline Factors factors(const SplineLayer& L, const std::array<int, 4>& s) {
+  if (!L.scale) return {};
+  return {L.scale[s[1]], L.scale[s[2]]};
+}
+
+}  // namespace spline_detail
+
+// Gauss-Newton on f(u) = (c(u) - p) . c'(u) = 0 (the curvature term r . c'' is dropped: the hint
+// is already close, so the step is tiny and the iteration converges all the same); when u leaves
+// [0, 1] the walk continues in the neighbouring segment. The returned point and weights are the
+// Taylor update of the last evaluation, exact to the square of the last (tiny) step.
+inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, int segment, double u, int max_steps) {
+  const Eigen::Vector3d* x = L.nodes;
+  const int n = L.n;
+  int j = ((segment % n) + n) % n;
+  for (int it = 0; it < max_steps; ++it) {
+    const auto s = spline_support(j, n);
+    const spline_detail::Factors fa = spline_detail::factors(L, s);
+    const auto w = spline_weights(u, fa.f1, fa.f2), d1 = spline_weights_d1(u, fa.f1, fa.f2);
+    const Eigen::Vector3d &x0 = x[s[0]], &x1 = x[s[1]], &x2 = x[s[2]], &x3 = x[s[3]];
+    const Eigen::Vector3d c = w[0] * x0 + w[1] * x1 + w[2] * x2 + w[3] * x3;
+    const Eigen::Vector3d c1 = d1[0] * x0 + d1[1] * x1 + d1[2] * x2 + d1[3] * x3;
+    double step = (c - p).dot(c1) / c1.squaredNorm();
+    // Never more than one segment per step.
+    if (step > 1.0) step = 1.0;
+    if (step < -1.0) step = -1.0;
+    // |step| < 1e-4 leaves a position error of order step^2 times the segment: below 1e-10 m.
+    const bool done = std::fabs(step) < 1e-4;
+    if ((done || it + 1 == max_steps) && u - step >= 0.0 && u - step <= 1.0) {
+      SplinePoint sp;
+      sp.segment = j;
+      sp.u = u - step;
+      sp.support = s;
+      for (int m = 0; m < 4; ++m) sp.weights[m] = w[m] - step * d1[m];
+      sp.position = c - step * c1;
+      sp.tangent = c1;  // its change over the tiny step does not matter for a direction
+      return sp;
+    }
+    u -= step;
+    while (u > 1.0) {
+      u -= 1.0;
+      j = (j + 1) % n;
+    }
+    while (u < 0.0) {
+      u += 1.0;
+      j = (j + n - 1) % n;
+    }
+    if (done) break;
+  }
+  return spline_at(L, j, u);
 }
 
 }  // namespace pushbelt

@@ -60,6 +60,18 @@ TEST(RingSpline, ArcCorrectedTangentsFollowTheCircle) {
   EXPECT_DOUBLE_EQ(tangent_scale(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)), 1.0);
 }
 
+// The factor from the chords' unit directions is 4 tan(theta/4) / sin(theta) for the turn angle
+// theta between them, on both sides of the small-angle series, and agrees with the node form.
+TEST(RingSpline, TangentFactorFromDirectionsIsTheArcFactor) {
+  for (double theta : {1e-6, 5e-5, 2e-4, 0.01, 0.1, 0.5, 1.0, 2.0}) {
+    const Vec3 into(1, 0, 0), out_of(std::cos(theta), std::sin(theta), 0);
+    const double arc = 4.0 * std::tan(0.25 * theta) / std::sin(theta);
+    EXPECT_NEAR(tangent_scale_of_directions(into, out_of), arc, 1e-12 * arc) << theta;
+    const Vec3 before(-2.0, 0, 0), at(0, 0, 0), after = 3.0 * out_of;
+    EXPECT_NEAR(tangent_scale(before, at, after), arc, 1e-12 * arc) << theta;
+  }
+}
+
 TEST(RingSpline, ClosestPointWalksAcrossSegmentsAndTheSeam) {
   const int n = 120;
   const double R = 0.05;
