@@ -4,7 +4,7 @@ namespace pushbelt {
 
 const char* StageTimers::name(int i) {
   static const char* names[count] = {"kinematics", "block_sheave", "block_block", "block_ring",
-                                     "ring_ring",  "ring_axial",   "pulleys",     "integrate",
+                                     "ring_ring",  "ring_gather",  "pulleys",     "integrate",
                                      "sheave_deflection"};
   return i >= 0 && i < count ? names[i] : "?";
 }
@@ -54,6 +54,10 @@ Data make_data(const Model& m) {
   d.acc.pair_force.assign(nb, Vec3::Zero());
   d.acc.pair_torque_front.assign(nb, Vec3::Zero());
   d.acc.pair_torque_back.assign(nb, Vec3::Zero());
+  d.power.flank.assign(nb, 0.0);
+  d.power.pair.assign(nb, 0.0);
+  d.power.block_ring.assign(nb, 0.0);
+  d.power.ring_ring.assign(nn, 0.0);
   return d;
 }
 

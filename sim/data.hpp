@@ -100,6 +100,15 @@ struct Accumulators {
   std::vector<SheaveReaction> sheave;             // per block
 };
 
+// Dissipation rate of each body's contacts this step [W], summed by the body's own thread, so the
+// energy bookkeeping adds a few hundred numbers in a fixed order instead of reading every contact.
+struct ContactPowers {
+  std::vector<double> flank;       // block b's flank points
+  std::vector<double> pair;        // front faces and nose of pair b (block b with b+1)
+  std::vector<double> block_ring;  // saddles and heads of block b
+  std::vector<double> ring_ring;   // node of layer k >= 1 on the layer beneath (0 for k = 0)
+};
+
 // Energy bookkeeping: works in and out, dissipation by where it happens, and stored energy.
 struct Energy {
   double input_work = 0;        // motors and clamping actuators on the system [J]
@@ -153,6 +162,7 @@ struct Data {
   std::vector<double> segment_power;     // damping dissipation of the segment [W]
   std::vector<double> segment_elastic;   // elastic energy of the segment [J]
   Accumulators acc;
+  ContactPowers power;
 
   Energy energy;
   StageTimers timers;

@@ -43,7 +43,7 @@ void stage_integrate(const Model& m, Data& d) {
   const int nb = m.block.count;
   const double inv_mass = 1.0 / m.block.mass;
   const Vec3& I = m.block.principal_inertia;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     d.blocks.vel[b] += dt * inv_mass * d.acc.block_force[b];
     d.blocks.pos[b] += dt * d.blocks.vel[b];
@@ -63,7 +63,7 @@ void stage_integrate(const Model& m, Data& d) {
 
   const int n = m.ring.nodes;
   const int total = m.ring.node_count();
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int idx = 0; idx < total; ++idx) {
     const double inv = 1.0 / m.ring.node_mass[(idx / n) % m.ring.layers];
     d.rings.vel[idx] += dt * inv * d.acc.node_force[idx];

@@ -41,24 +41,17 @@ int reachable_pulley(const Model& m, const Vec3& p) {
 
 }  // namespace
 
+// Every block's loop below has the same static schedule, so block b is on the same thread in
+// each and the loops need no barrier between them (OpenMP assigns the iterations of equal static
+// loops alike); a loop that reads another block's results ends in one.
 void stage_clear(const Model& m, Data& d) {
   const int nb = m.block.count;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     d.acc.block_force[b].setZero();
     d.acc.block_torque[b].setZero();
     d.acc.sheave[b] = SheaveReaction{};
     d.block_omega[b] = d.block_rot[b] * d.blocks.omega_body[b];
-  }
-  // The ring layers' shape for this step's contacts: each node's tangent factor.
-  const int nn = m.ring.node_count();
-  const int n = m.ring.nodes;
-#pragma omp for schedule(static)
-  for (int idx = 0; idx < nn; ++idx) {
-    d.acc.node_force[idx].setZero();
-    const std::size_t base = std::size_t(idx / n) * n;
-    const int i = idx % n;
-    d.ring_scale[idx] = tangent_scale(d.rings.pos[base + (i + n - 1) % n], d.rings.pos[idx], d.rings.pos[base + (i + 1) % n]);
   }
 }
 
@@ -68,7 +61,7 @@ void stage_block_sheave(const Model& m, Data& d) {
   const double dt = m.opt.dt;
   // Deformable sheaves need every point's axial load (none is recorded for rigid ones).
   const bool record = !d.flank_load.empty();
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     const Mat3& R = d.block_rot[b];
     const Vec3& p = d.blocks.pos[b];
@@ -79,6 +72,7 @@ void stage_block_sheave(const Model& m, Data& d) {
     if (pi < 0) {
       for (int j = 0; j < np; ++j) cps[j] = ContactPoint{};
       if (record) std::fill(loads, loads + np, FlankLoad{});
+      d.power.flank[b] = 0;
       continue;
     }
     const PulleyModel& pm = m.pulley[pi];
@@ -86,6 +80,7 @@ void stage_block_sheave(const Model& m, Data& d) {
     const SheaveField* minus = pm.deformable ? &d.sheave_face[face_index(pi, -1)].field : nullptr;
     const SheaveFace faces[2] = {face_of(pm, d.pulley[pi], +1, plus), face_of(pm, d.pulley[pi], -1, minus)};
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    double power = 0;
     SheaveReaction reaction;
     reaction.pulley = pi;
     for (int j = 0; j < np; ++j) {
@@ -115,6 +110,7 @@ void stage_block_sheave(const Model& m, Data& d) {
       const PointContactResult r = body_contact(m.block_pulley, R, sc.normal, penetration, v_rel, dt, cp);
       force += r.force;
       torque += (x - p).cross(r.force);
+      power += r.power;
       // The sheave feels the opposite force; its torque about the shaft and axial push.
       const Vec3 arm = x - pm.axis;
       reaction.torque -= arm.x() * r.force.y() - arm.y() * r.force.x();
@@ -131,6 +127,7 @@ void stage_block_sheave(const Model& m, Data& d) {
     d.acc.block_force[b] += force;
     d.acc.block_torque[b] += torque;
     d.acc.sheave[b] = reaction;
+    d.power.flank[b] = power;
   }
 }
 
@@ -147,6 +144,7 @@ void stage_block_block(const Model& m, Data& d) {
     const Vec3& pb = d.blocks.pos[b];
     const Vec3& pa = d.blocks.pos[a];
     Vec3 force_b = Vec3::Zero(), torque_b = Vec3::Zero(), torque_a = Vec3::Zero();
+    double power = 0;
 
     // Front-face points of b against the back-face plane of a; the contact pushes b backwards.
     const Vec3 n = -(Ra * m.block.running_axis);
@@ -168,6 +166,7 @@ void stage_block_block(const Model& m, Data& d) {
       force_b += r.force;
       torque_b += (x - pb).cross(r.force);
       torque_a -= (x - pa).cross(r.force);
+      power += r.power;
     }
 
     // Nose of b in the hole of a: beyond the radial clearance the hole wall pushes it back.
@@ -194,13 +193,15 @@ void stage_block_block(const Model& m, Data& d) {
       nc.power = r.dissipation;
       nc.elastic = r.elastic_energy;
       nc.active = true;
+      power += r.dissipation;
     }
+    d.power.pair[b] = power;
     d.acc.pair_force[b] = force_b;
     d.acc.pair_torque_front[b] = torque_b;
     d.acc.pair_torque_back[b] = torque_a;
   }
   // Every block gathers its pair with the block ahead (as the rear one) and behind (as the front).
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     const int behind = (b + nb - 1) % nb;
     d.acc.block_force[b] += d.acc.pair_force[b] - d.acc.pair_force[behind];

@@ -78,9 +78,7 @@ void update_pulleys(const Model& m, Data& d) {
 
 }  // namespace
 
-void stage_pulleys(const Model& m, Data& d) {
-#pragma omp single
-  update_pulleys(m, d);
-}
+// Serial: call it from one thread (step.cpp runs it in an `omp single`).
+void stage_pulleys(const Model& m, Data& d) { update_pulleys(m, d); }
 
 }  // namespace pushbelt

@@ -1,5 +1,5 @@
-// The ring packs: blocks on the inner layer and under the outer layer, layer on layer, and the
-// axial elasticity of every layer; then each ring node gathers its forces.
+// The ring packs: the shape and axial elasticity of every layer, blocks on the inner layer and
+// under the outer layer, layer on layer; then each layer gathers the forces on its nodes.
 #include <cmath>
 
 #include "belt/ring_layer.hpp"
@@ -16,27 +16,59 @@ void set_coupling(RingCoupling& c, std::size_t base, const SplinePoint& sp, cons
   c.force = force;
 }
 
-// Adds the spline-point forces to their nodes, in contact order: the same sums for any thread
-// count.
-void scatter(const std::vector<RingCoupling>& couplings, std::vector<Vec3>& node_force) {
-  for (const RingCoupling& c : couplings) {
-    for (int k = 0; k < 4; ++k) node_force[c.base + c.node[k]] += c.weight[k] * c.force;
+// Adds the spline-point forces of the couplings [first, last) that act on one layer (base: its
+// first node) to its nodes, in coupling order: a node gets its sums in the same order whichever
+// thread gathers its layer.
+void scatter_onto_layer(const RingCoupling* first, const RingCoupling* last, std::ptrdiff_t stride, std::size_t base,
+                        std::vector<Vec3>& node_force) {
+  for (const RingCoupling* c = first; c < last; c += stride) {
+    if (c->base != base) continue;
+    for (int k = 0; k < 4; ++k) node_force[base + c->node[k]] += c->weight[k] * c->force;
   }
 }
 
 }  // namespace
+
+void stage_ring_geometry(const Model& m, Data& d) {
+  const int n = m.ring.nodes;
+  const int layers = m.ring.layers;
+  const int total = m.ring.node_count();
+  const double EA = m.ring.EA;
+  // The axial spring and damper of every segment (node i to i + 1) ...
+#pragma omp for schedule(static)
+  for (int idx = 0; idx < total; ++idx) {
+    const int l = idx / n;
+    const int i = idx % n;
+    const std::size_t next = std::size_t(l) * n + (i + 1) % n;
+    const SegmentForce f = segment_force(EA, m.ring.segment_rest[l % layers], m.ring.axial_damping[l % layers], d.rings.pos[idx],
+                                         d.rings.pos[next], d.rings.vel[idx], d.rings.vel[next]);
+    d.segment_dir[idx] = f.direction;
+    d.segment_rate[idx] = f.rate;
+    d.segment_tension[idx] = f.tension;
+    d.segment_power[idx] = f.power;
+    d.segment_elastic[idx] = f.elastic;
+  }
+  // ... and, from the directions of its two segments, each node's tangent factor for the contacts.
+#pragma omp for schedule(static) nowait
+  for (int idx = 0; idx < total; ++idx) {
+    const int i = idx % n;
+    const std::size_t prev = std::size_t(idx / n) * n + (i + n - 1) % n;
+    d.ring_scale[idx] = tangent_scale_of_directions(d.segment_dir[prev], d.segment_dir[idx]);
+  }
+}
 
 void stage_block_ring(const Model& m, Data& d) {
   const int nb = m.block.count;
   const int n = m.ring.nodes;
   const double half_t = 0.5 * m.ring.thickness;
   const double dt = m.opt.dt;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     const Mat3& R = d.block_rot[b];
     const Vec3& p = d.blocks.pos[b];
     const Vec3 up = R * m.block.radial_axis;  // the saddle normal, outward
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    double power = 0;
     for (int pack = 0; pack < 2; ++pack) {
       const int c = b * 2 + pack;
       // Saddle under the inner layer: pushes the ring outward.
@@ -52,6 +84,7 @@ void stage_block_ring(const Model& m, Data& d) {
         set_coupling(d.acc.saddle[c], base, sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
+        power += r.power;
       }
       // Head underside over the outer layer: pushes the ring inward. The slot leaves the pack a
       // clearance of a few tenths of a millimetre, so the head is mostly far from the ring: a head
@@ -75,10 +108,12 @@ void stage_block_ring(const Model& m, Data& d) {
         set_coupling(d.acc.head[c], base, sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
+        power += r.power;
       }
     }
     d.acc.block_force[b] += force;
     d.acc.block_torque[b] += torque;
+    d.power.block_ring[b] = power;
   }
 }
 
@@ -95,6 +130,7 @@ void stage_ring_ring(const Model& m, Data& d) {
     RingCoupling& coupling = d.acc.layer[idx];
     if (k == 0) {
       coupling.force.setZero();
+      d.power.ring_ring[idx] = 0;
       continue;
     }
     const std::size_t below = std::size_t(l - 1) * n;
@@ -111,44 +147,39 @@ void stage_ring_ring(const Model& m, Data& d) {
     const PointContactResult r = point_contact(m.ring_ring, normal, penetration, v_rel, dt, cp.xi);
     record_contact(cp, normal, penetration, r);
     set_coupling(coupling, below, sp, -r.force);
+    d.power.ring_ring[idx] = r.power;
   }
 }
 
-void stage_ring_axial(const Model& m, Data& d) {
+// One layer per iteration: its nodes' contact forces in a fixed order (saddles, heads, then the
+// layer above, as the couplings are laid out), then each node's own contact with the layer
+// beneath and the tensions of its two segments.
+void stage_ring_gather(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
-  const int total = m.ring.node_count();
-  const double EA = m.ring.EA;
+  const int all_layers = 2 * layers;
+  const RingCoupling* saddle = d.acc.saddle.data();
+  const RingCoupling* head = d.acc.head.data();
+  const std::size_t per_pack = d.acc.saddle.size();
 #pragma omp for schedule(static)
-  for (int idx = 0; idx < total; ++idx) {
-    const int l = idx / n;
-    const int k = l % layers;
-    const int i = idx % n;
-    const std::size_t next = std::size_t(l) * n + (i + 1) % n;
-    const SegmentForce f = segment_force(EA, m.ring.segment_rest[k], m.ring.axial_damping[k], d.rings.pos[idx], d.rings.pos[next],
-                                         d.rings.vel[idx], d.rings.vel[next]);
-    d.segment_dir[idx] = f.direction;
-    d.segment_rate[idx] = f.rate;
-    d.segment_tension[idx] = f.tension;
-    d.segment_power[idx] = f.power;
-    d.segment_elastic[idx] = f.elastic;
-  }
-  // Contact forces on the nodes, in a fixed order: saddles, heads, then layer on layer.
-#pragma omp single
-  {
-    scatter(d.acc.saddle, d.acc.node_force);
-    scatter(d.acc.head, d.acc.node_force);
-    scatter(d.acc.layer, d.acc.node_force);
-  }
-  // Each node: its own ring-ring contact force, and the tensions of its two segments.
-#pragma omp for schedule(static)
-  for (int idx = 0; idx < total; ++idx) {
-    const int l = idx / n;
-    const int i = idx % n;
-    const std::size_t prev = std::size_t(l) * n + (i + n - 1) % n;
-    Vec3 f = d.segment_tension[idx] * d.segment_dir[idx] - d.segment_tension[prev] * d.segment_dir[prev];
-    if (l % m.ring.layers != 0) f += d.ring_ring[idx].normal * d.ring_ring[idx].normal_force + d.ring_ring[idx].friction;
-    d.acc.node_force[idx] += f;
+  for (int l = 0; l < all_layers; ++l) {
+    const int pack = l / layers, k = l % layers;
+    const std::size_t base = std::size_t(l) * n;
+    std::fill(d.acc.node_force.begin() + base, d.acc.node_force.begin() + base + n, Vec3::Zero());
+    // Couplings b * 2 + pack: the pack's saddles touch its inner layer, its heads the outer one.
+    if (k == 0) scatter_onto_layer(saddle + pack, saddle + per_pack, 2, base, d.acc.node_force);
+    if (k == layers - 1) scatter_onto_layer(head + pack, head + per_pack, 2, base, d.acc.node_force);
+    if (k + 1 < layers) {
+      const RingCoupling* above = &d.acc.layer[base + n];
+      scatter_onto_layer(above, above + n, 1, base, d.acc.node_force);
+    }
+    for (int i = 0; i < n; ++i) {
+      const std::size_t idx = base + i;
+      const std::size_t prev = base + (i + n - 1) % n;
+      Vec3 f = d.segment_tension[idx] * d.segment_dir[idx] - d.segment_tension[prev] * d.segment_dir[prev];
+      if (k != 0) f += d.ring_ring[idx].normal * d.ring_ring[idx].normal_force + d.ring_ring[idx].friction;
+      d.acc.node_force[idx] += f;
+    }
   }
 }
 

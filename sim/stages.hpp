@@ -11,8 +11,10 @@
 
 namespace pushbelt {
 
-// Clears the accumulators of the step.
+// Clears the blocks' accumulators of the step and turns their angular velocities into the world.
 void stage_clear(const Model& m, Data& d);
+// Every ring segment's axial spring and damper, and every node's tangent factor from them.
+void stage_ring_geometry(const Model& m, Data& d);
 // Block flanks against the sheave faces; reactions per block on its pulley.
 void stage_block_sheave(const Model& m, Data& d);
 // Front face of each block against the back face of the next, and the nose in the next hole.
@@ -21,8 +23,8 @@ void stage_block_block(const Model& m, Data& d);
 void stage_block_ring(const Model& m, Data& d);
 // Every ring node of layer k >= 1 on layer k - 1.
 void stage_ring_ring(const Model& m, Data& d);
-// Axial elasticity and damping of every ring segment, and the gather of all ring-node forces.
-void stage_ring_axial(const Model& m, Data& d);
+// Every ring node gathers its forces: contact couplings, its own layer contact, segment tensions.
+void stage_ring_gather(const Model& m, Data& d);
 // Shaft drives and loads, sheave actuators, reactions of the belt on the pulleys, work done.
 void stage_pulleys(const Model& m, Data& d);
 // Deformable sheaves: each face's deflection field from this step's flank loads (used next step).

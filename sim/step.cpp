@@ -13,24 +13,23 @@
 namespace pushbelt {
 namespace {
 
-// Dissipation rate of every contact of one type, summed in contact order.
-double total_power(const std::vector<ContactPoint>& contacts) {
+// Sum of one power array (one entry per body), in body order.
+double total(const std::vector<double>& power) {
   double p = 0;
-  for (const ContactPoint& c : contacts) p += c.power;
+  for (double x : power) p += x;
   return p;
 }
 
-// Energy leaving through dampers and friction during this step, summed in a fixed order.
+// Energy leaving through dampers and friction during this step, each contact type's total from
+// the per-body rates its stage wrote, summed in a fixed order.
 void account_dissipation(const Model& m, Data& d) {
   Energy& e = d.energy;
   const double dt = m.opt.dt;
-  e.dissipated_block_pulley += dt * total_power(d.flank);
-  e.dissipated_block_block += dt * (total_power(d.face) + total_power(d.nose));
-  e.dissipated_block_ring += dt * (total_power(d.saddle) + total_power(d.head));
-  e.dissipated_ring_ring += dt * total_power(d.ring_ring);
-  double ring_damping = 0;
-  for (double p : d.segment_power) ring_damping += p;
-  e.dissipated_ring_damping += dt * ring_damping;
+  e.dissipated_block_pulley += dt * total(d.power.flank);
+  e.dissipated_block_block += dt * total(d.power.pair);
+  e.dissipated_block_ring += dt * total(d.power.block_ring);
+  e.dissipated_ring_ring += dt * total(d.power.ring_ring);
+  e.dissipated_ring_damping += dt * total(d.segment_power);
 }
 
 double total_elastic(const std::vector<ContactPoint>& contacts) {
@@ -41,9 +40,18 @@ double total_elastic(const std::vector<ContactPoint>& contacts) {
 
 }  // namespace
 
-// One parallel region for the whole step: the stages' loops are orphaned `omp for` (each ends in a
-// barrier) and their serial parts `omp single`, so threads are forked once per step. The master
-// thread times each stage after its barrier.
+// One parallel region for the whole step, forked once. The stages' loops are orphaned `omp for`,
+// their serial parts `omp single`. Where a loop's results are read by another thread next, it
+// ends in a barrier; the others are `nowait`. The block loops share one static schedule (block b
+// on the same thread in each), as do the node loops, so a stage may use its own body's results of
+// an earlier one without a barrier. Five barriers a step:
+//   1. ring geometry: segments, before the nodes' tangent factors read both neighbours
+//   2. block-block pairs: every pair force (and the tangent factors, the flank reactions, the
+//      block angular velocities) before the blocks gather them and the ring contacts start
+//   3. ring-ring: every coupling and contact power before the gather and the pulleys
+//   4. ring gather: every node force before the nodes move
+//   5. the end of the region
+// The master thread times each stage: its own work, and its wait at the barrier that ends it.
 void step(const Model& m, Data& d) {
   auto& t = d.timers.seconds;
   double t0 = omp_get_wtime();
@@ -55,6 +63,7 @@ void step(const Model& m, Data& d) {
 #pragma omp parallel
   {
     stage_clear(m, d);
+    stage_ring_geometry(m, d);
 #pragma omp master
     lap(0);
     stage_block_sheave(m, d);
@@ -69,14 +78,17 @@ void step(const Model& m, Data& d) {
     stage_ring_ring(m, d);
 #pragma omp master
     lap(4);
-    stage_ring_axial(m, d);
-#pragma omp master
-    lap(5);
-    stage_pulleys(m, d);
-#pragma omp single
-    account_dissipation(m, d);
+    // One thread settles the pulleys and the energy books while the others gather ring forces.
+#pragma omp single nowait
+    {
+      stage_pulleys(m, d);
+      account_dissipation(m, d);
+    }
 #pragma omp master
     lap(6);
+    stage_ring_gather(m, d);
+#pragma omp master
+    lap(5);
     stage_sheave_deflection(m, d);
 #pragma omp master
     lap(8);

@@ -44,7 +44,14 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
   EXPECT_EQ(std::memcmp(&one.pulley[0], &two.pulley[0], sizeof(PulleyState)), 0);
   EXPECT_EQ(std::memcmp(&one.pulley[1], &two.pulley[1], sizeof(PulleyState)), 0);
   EXPECT_EQ(one.energy.dissipated_block_pulley, two.energy.dissipated_block_pulley);
+  EXPECT_EQ(one.energy.dissipated_ring_ring, two.energy.dissipated_ring_ring);
   EXPECT_EQ(one.energy.input_work, two.energy.input_work);
+  // Three threads split the blocks, the nodes and the layers differently from each other (and
+  // from two): the stages that skip a barrier must still only read what is theirs.
+  const Data three = run_steps(m, 3, steps);
+  expect_same_bodies(one, three);
+  EXPECT_TRUE(same_bits(one.rings.vel, three.rings.vel));
+  EXPECT_EQ(one.energy.dissipated_block_block, three.energy.dissipated_block_block);
   // And the run did something: the belt moved and carried load.
   EXPECT_GT(std::fabs(one.pulley[primary].belt_torque), 1.0);
   omp_set_num_threads(omp_get_num_procs());
