@@ -5,8 +5,10 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <atomic>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "sim/belt_assembly.hpp"
 #include "sim/model.hpp"
@@ -70,6 +72,46 @@ void BM_StepPerBlock(benchmark::State& state) {
       benchmark::Counter(double(m.block.count), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_StepPerBlock)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+
+// The machine under the numbers above: how long a cache line takes to go from one core to the
+// other and back, and one OpenMP barrier of two threads. A step has five barriers and moves the
+// ring and block data its threads share; on a virtual machine whose two cores sit far apart
+// (this one has measured 0.1-0.5 us round trips), these set the floor of the two-thread step.
+void BM_CoreToCoreRoundTrip(benchmark::State& state) {
+  alignas(64) std::atomic<long> turn{0};
+  std::atomic<bool> stop{false};
+  std::thread partner([&] {
+    long expect = 1;
+    while (!stop.load(std::memory_order_relaxed)) {
+      if (turn.load(std::memory_order_acquire) == expect) {
+        turn.store(expect + 1, std::memory_order_release);
+        expect += 2;
+      }
+    }
+  });
+  long next = 0;
+  for (auto _ : state) {
+    turn.store(next + 1, std::memory_order_release);
+    while (turn.load(std::memory_order_acquire) != next + 2) {
+    }
+    next += 2;
+  }
+  stop = true;
+  partner.join();
+}
+BENCHMARK(BM_CoreToCoreRoundTrip)->Unit(benchmark::kNanosecond)->MinTime(0.5)->UseRealTime();
+
+void BM_OmpBarrierTwoThreads(benchmark::State& state) {
+  const int per_batch = 1000;
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    for (int i = 0; i < per_batch; ++i) {
+#pragma omp barrier
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * per_batch);
+}
+BENCHMARK(BM_OmpBarrierTwoThreads)->Unit(benchmark::kMicrosecond)->MinTime(0.5)->UseRealTime();
 
 }  // namespace
 }  // namespace pushbelt
