@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/model.hpp"
+#include "sim/work_partition.hpp"
 
 namespace pushbelt {
 
@@ -63,13 +64,14 @@ struct ContactPoint {
   bool sliding = false;
 };
 
-// A force on a ring layer at a spline point, spread over its four support nodes by the spline
-// weights; written in parallel per contact, added to the nodes in a fixed order afterwards.
-struct RingCoupling {
-  std::size_t base = 0;  // first node of the layer
-  std::array<int, 4> node{};
+// A force on a ring layer at a spline point, spread over the four support nodes of its segment
+// (contact/ring_spline.hpp) by the spline weights; written in parallel per contact, added to the
+// nodes in a fixed order afterwards. One cache line each: the thread that writes it and the one
+// that gathers it are often on different cores, and a line moves between them as a whole.
+struct alignas(64) RingCoupling {
   std::array<double, 4> weight{};
   Vec3 force = Vec3::Zero();
+  int segment = 0;  // in the layer the force acts on
 };
 
 // What one block's flank contacts did to the pulley it touches.
@@ -96,7 +98,9 @@ struct Accumulators {
   // Per-pair results of the block-block and nose contacts (pair b: block b and b+1), gathered by
   // both neighbours: force and torque on block b; block b+1 gets -force and its own torque.
   std::vector<Vec3> pair_force, pair_torque_front, pair_torque_back;
-  std::vector<RingCoupling> saddle, head, layer;  // per saddle, head and outer-node contact
+  // Per saddle and head (pack p, block b: p * blocks + b, so each pack's are contiguous) and per
+  // outer-node contact (the node's index).
+  std::vector<RingCoupling> saddle, head, layer;
   std::vector<SheaveReaction> sheave;             // per block
 };
 
@@ -163,6 +167,7 @@ struct Data {
   std::vector<double> segment_elastic;   // elastic energy of the segment [J]
   Accumulators acc;
   ContactPowers power;
+  WorkPartition partition;  // which thread takes which bodies (sim/work_partition.hpp)
 
   Energy energy;
   StageTimers timers;

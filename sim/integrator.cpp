@@ -40,11 +40,10 @@ inline void rotate_about_axis(int k, double h, const Vec3& inertia, Vec3& L, Qua
 
 void stage_integrate(const Model& m, Data& d) {
   const double dt = m.opt.dt;
-  const int nb = m.block.count;
   const double inv_mass = 1.0 / m.block.mass;
   const Vec3& I = m.block.principal_inertia;
-#pragma omp for schedule(static) nowait
-  for (int b = 0; b < nb; ++b) {
+  const Range blocks = my_blocks(m, d);
+  for (int b = blocks.begin; b < blocks.end; ++b) {
     d.blocks.vel[b] += dt * inv_mass * d.acc.block_force[b];
     d.blocks.pos[b] += dt * d.blocks.vel[b];
     Vec3 L = I.cwiseProduct(d.blocks.omega_body[b]);
@@ -62,15 +61,15 @@ void stage_integrate(const Model& m, Data& d) {
   }
 
   const int n = m.ring.nodes;
-  const int total = m.ring.node_count();
-#pragma omp for schedule(static) nowait
-  for (int idx = 0; idx < total; ++idx) {
+  const Range nodes = my_nodes(m, d);
+  for (int idx = nodes.begin; idx < nodes.end; ++idx) {
     const double inv = 1.0 / m.ring.node_mass[(idx / n) % m.ring.layers];
     d.rings.vel[idx] += dt * inv * d.acc.node_force[idx];
     d.rings.pos[idx] += dt * d.rings.vel[idx];
   }
 
-#pragma omp single
+  // The shafts and sheaves; the end of the step's parallel region is the barrier after it.
+#pragma omp single nowait
   {
   for (int pi = 0; pi < 2; ++pi) {
     const PulleyModel& pm = m.pulley[pi];

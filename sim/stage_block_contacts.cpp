@@ -41,13 +41,12 @@ int reachable_pulley(const Model& m, const Vec3& p) {
 
 }  // namespace
 
-// Every block's loop below has the same static schedule, so block b is on the same thread in
-// each and the loops need no barrier between them (OpenMP assigns the iterations of equal static
-// loops alike); a loop that reads another block's results ends in one.
+// Every block loop takes the thread's blocks of the step's partition, so block b is on the same
+// thread in each and the loops need no barrier between them; a loop whose results another
+// thread reads ends in one.
 void stage_clear(const Model& m, Data& d) {
-  const int nb = m.block.count;
-#pragma omp for schedule(static) nowait
-  for (int b = 0; b < nb; ++b) {
+  const Range mine = my_blocks(m, d);
+  for (int b = mine.begin; b < mine.end; ++b) {
     d.acc.block_force[b].setZero();
     d.acc.block_torque[b].setZero();
     d.acc.sheave[b] = SheaveReaction{};
@@ -56,13 +55,12 @@ void stage_clear(const Model& m, Data& d) {
 }
 
 void stage_block_sheave(const Model& m, Data& d) {
-  const int nb = m.block.count;
   const int np = static_cast<int>(m.block.flank_points.size());
   const double dt = m.opt.dt;
   // Deformable sheaves need every point's axial load (none is recorded for rigid ones).
   const bool record = !d.flank_load.empty();
-#pragma omp for schedule(static) nowait
-  for (int b = 0; b < nb; ++b) {
+  const Range mine = my_blocks(m, d);
+  for (int b = mine.begin; b < mine.end; ++b) {
     const Mat3& R = d.block_rot[b];
     const Vec3& p = d.blocks.pos[b];
     const int pi = reachable_pulley(m, p);
@@ -136,8 +134,8 @@ void stage_block_block(const Model& m, Data& d) {
   const double dt = m.opt.dt;
   const double clearance = m.block.geom.nose_clearance;
   const double engage = 0.5 * m.block.geom.nose_length;
-#pragma omp for schedule(static)
-  for (int b = 0; b < nb; ++b) {
+  const Range mine = my_blocks(m, d);
+  for (int b = mine.begin; b < mine.end; ++b) {
     const int a = (b + 1) % nb;  // the block ahead
     const Mat3& Rb = d.block_rot[b];
     const Mat3& Ra = d.block_rot[a];
@@ -200,9 +198,9 @@ void stage_block_block(const Model& m, Data& d) {
     d.acc.pair_torque_front[b] = torque_b;
     d.acc.pair_torque_back[b] = torque_a;
   }
+  timed_barrier(d.partition);
   // Every block gathers its pair with the block ahead (as the rear one) and behind (as the front).
-#pragma omp for schedule(static) nowait
-  for (int b = 0; b < nb; ++b) {
+  for (int b = mine.begin; b < mine.end; ++b) {
     const int behind = (b + nb - 1) % nb;
     d.acc.block_force[b] += d.acc.pair_force[b] - d.acc.pair_force[behind];
     d.acc.block_torque[b] += d.acc.pair_torque_front[b] + d.acc.pair_torque_back[behind];

@@ -9,21 +9,22 @@
 namespace pushbelt {
 namespace {
 
-void set_coupling(RingCoupling& c, std::size_t base, const SplinePoint& sp, const Vec3& force) {
-  c.base = base;
-  c.node = sp.support;
+void set_coupling(RingCoupling& c, const SplinePoint& sp, const Vec3& force) {
+  c.segment = sp.segment;
   c.weight = sp.weights;
   c.force = force;
 }
 
-// Adds the spline-point forces of the couplings [first, last) that act on one layer (base: its
-// first node) to its nodes, in coupling order: a node gets its sums in the same order whichever
-// thread gathers its layer.
-void scatter_onto_layer(const RingCoupling* first, const RingCoupling* last, std::ptrdiff_t stride, std::size_t base,
+// Adds the spline-point forces of the couplings [first, last), all on the layer of n nodes whose
+// first node is `base`, to its nodes in coupling order: a node gets its sums in the same order
+// whichever thread gathers its layer. A zero force is skipped (adding it would change no bit).
+void scatter_onto_layer(const RingCoupling* first, const RingCoupling* last, std::size_t base, int n,
                         std::vector<Vec3>& node_force) {
-  for (const RingCoupling* c = first; c < last; c += stride) {
-    if (c->base != base) continue;
-    for (int k = 0; k < 4; ++k) node_force[base + c->node[k]] += c->weight[k] * c->force;
+  const Vec3 zero = Vec3::Zero();
+  for (const RingCoupling* c = first; c < last; ++c) {
+    if (c->force == zero) continue;
+    const std::array<int, 4> node = spline_support(c->segment, n);
+    for (int k = 0; k < 4; ++k) node_force[base + node[k]] += c->weight[k] * c->force;
   }
 }
 
@@ -32,11 +33,10 @@ void scatter_onto_layer(const RingCoupling* first, const RingCoupling* last, std
 void stage_ring_geometry(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
-  const int total = m.ring.node_count();
   const double EA = m.ring.EA;
+  const Range mine = my_nodes(m, d);
   // The axial spring and damper of every segment (node i to i + 1) ...
-#pragma omp for schedule(static)
-  for (int idx = 0; idx < total; ++idx) {
+  for (int idx = mine.begin; idx < mine.end; ++idx) {
     const int l = idx / n;
     const int i = idx % n;
     const std::size_t next = std::size_t(l) * n + (i + 1) % n;
@@ -48,9 +48,9 @@ void stage_ring_geometry(const Model& m, Data& d) {
     d.segment_power[idx] = f.power;
     d.segment_elastic[idx] = f.elastic;
   }
+  timed_barrier(d.partition);
   // ... and, from the directions of its two segments, each node's tangent factor for the contacts.
-#pragma omp for schedule(static) nowait
-  for (int idx = 0; idx < total; ++idx) {
+  for (int idx = mine.begin; idx < mine.end; ++idx) {
     const int i = idx % n;
     const std::size_t prev = std::size_t(idx / n) * n + (i + n - 1) % n;
     d.ring_scale[idx] = tangent_scale_of_directions(d.segment_dir[prev], d.segment_dir[idx]);
@@ -62,15 +62,16 @@ void stage_block_ring(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const double half_t = 0.5 * m.ring.thickness;
   const double dt = m.opt.dt;
-#pragma omp for schedule(static) nowait
-  for (int b = 0; b < nb; ++b) {
+  const Range mine = my_blocks(m, d);
+  for (int b = mine.begin; b < mine.end; ++b) {
     const Mat3& R = d.block_rot[b];
     const Vec3& p = d.blocks.pos[b];
     const Vec3 up = R * m.block.radial_axis;  // the saddle normal, outward
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
     double power = 0;
     for (int pack = 0; pack < 2; ++pack) {
-      const int c = b * 2 + pack;
+      const int c = b * 2 + pack;     // the contact records
+      const int cc = pack * nb + b;   // the couplings
       // Saddle under the inner layer: pushes the ring outward.
       {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, 0)) * n;
@@ -81,7 +82,7 @@ void stage_block_ring(const Model& m, Data& d) {
         const double penetration = half_t - (sp.position - s).dot(up);
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
         const PointContactResult r = body_contact(m.block_ring, R, up, penetration, v_rel, dt, d.saddle[c]);
-        set_coupling(d.acc.saddle[c], base, sp, r.force);
+        set_coupling(d.acc.saddle[cc], sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
         power += r.power;
@@ -91,7 +92,8 @@ void stage_block_ring(const Model& m, Data& d) {
       // more than 20 um clear is looked at again only every 16th step (it cannot close 20 um in 16
       // steps unless the ring moves radially at more than 1 m/s relative to the block).
       if (d.head[c].penetration < -20e-6 && d.step % 16 != 0) {
-        d.acc.head[c].force.setZero();
+        // Written only if it is not zero already: the line stays where the gather read it.
+        if (d.acc.head[cc].force != Vec3::Zero()) d.acc.head[cc].force.setZero();
         d.head[c].normal_force = 0;
         d.head[c].friction.setZero();
         d.head[c].power = 0;
@@ -105,7 +107,7 @@ void stage_block_ring(const Model& m, Data& d) {
         const double penetration = (sp.position - s).dot(up) + half_t;
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
         const PointContactResult r = body_contact(m.block_ring, R, -up, penetration, v_rel, dt, d.head[c]);
-        set_coupling(d.acc.head[c], base, sp, r.force);
+        set_coupling(d.acc.head[cc], sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
         power += r.power;
@@ -120,11 +122,10 @@ void stage_block_ring(const Model& m, Data& d) {
 void stage_ring_ring(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
-  const int total = m.ring.node_count();
   const double t = m.ring.thickness;
   const double dt = m.opt.dt;
-#pragma omp for schedule(static)
-  for (int idx = 0; idx < total; ++idx) {
+  const Range mine = my_nodes(m, d);
+  for (int idx = mine.begin; idx < mine.end; ++idx) {
     const int l = idx / n;
     const int k = l % layers;
     RingCoupling& coupling = d.acc.layer[idx];
@@ -146,9 +147,10 @@ void stage_ring_ring(const Model& m, Data& d) {
     ContactPoint& cp = d.ring_ring[idx];
     const PointContactResult r = point_contact(m.ring_ring, normal, penetration, v_rel, dt, cp.xi);
     record_contact(cp, normal, penetration, r);
-    set_coupling(coupling, below, sp, -r.force);
+    set_coupling(coupling, sp, -r.force);
     d.power.ring_ring[idx] = r.power;
   }
+  timed_barrier(d.partition);
 }
 
 // One layer per iteration: its nodes' contact forces in a fixed order (saddles, heads, then the
@@ -157,21 +159,21 @@ void stage_ring_ring(const Model& m, Data& d) {
 void stage_ring_gather(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
-  const int all_layers = 2 * layers;
-  const RingCoupling* saddle = d.acc.saddle.data();
-  const RingCoupling* head = d.acc.head.data();
-  const std::size_t per_pack = d.acc.saddle.size();
-#pragma omp for schedule(static)
-  for (int l = 0; l < all_layers; ++l) {
+  const int nb = m.block.count;
+  const Range mine = my_layers(m, d);
+  for (int l = mine.begin; l < mine.end; ++l) {
     const int pack = l / layers, k = l % layers;
     const std::size_t base = std::size_t(l) * n;
     std::fill(d.acc.node_force.begin() + base, d.acc.node_force.begin() + base + n, Vec3::Zero());
-    // Couplings b * 2 + pack: the pack's saddles touch its inner layer, its heads the outer one.
-    if (k == 0) scatter_onto_layer(saddle + pack, saddle + per_pack, 2, base, d.acc.node_force);
-    if (k == layers - 1) scatter_onto_layer(head + pack, head + per_pack, 2, base, d.acc.node_force);
+    // The pack's saddles touch its inner layer, its heads the outer one; every layer but the
+    // outer carries the one above.
+    const RingCoupling* saddles = &d.acc.saddle[std::size_t(pack) * nb];
+    const RingCoupling* heads = &d.acc.head[std::size_t(pack) * nb];
+    if (k == 0) scatter_onto_layer(saddles, saddles + nb, base, n, d.acc.node_force);
+    if (k == layers - 1) scatter_onto_layer(heads, heads + nb, base, n, d.acc.node_force);
     if (k + 1 < layers) {
       const RingCoupling* above = &d.acc.layer[base + n];
-      scatter_onto_layer(above, above + n, 1, base, d.acc.node_force);
+      scatter_onto_layer(above, above + n, base, n, d.acc.node_force);
     }
     for (int i = 0; i < n; ++i) {
       const std::size_t idx = base + i;
@@ -181,6 +183,7 @@ void stage_ring_gather(const Model& m, Data& d) {
       d.acc.node_force[idx] += f;
     }
   }
+  timed_barrier(d.partition);
 }
 
 }  // namespace pushbelt

@@ -10,7 +10,7 @@ void stage_sheave_deflection(const Model& m, Data& d) {
   if (d.flank_load.empty()) return;  // rigid sheaves (the same answer on every thread)
   // One face per iteration: each gathers its loads in point order, so any thread count gives the
   // same sums.
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int face = 0; face < 4; ++face) {
     const PulleyModel& pm = m.pulley[face / 2];
     if (!pm.deformable) continue;
@@ -23,8 +23,9 @@ void stage_sheave_deflection(const Model& m, Data& d) {
     st.last_work = update_face(pm.face_deflection[face % 2], st, m.opt.dt);
     st.last_stored_change = st.stored - before;
   }
+  timed_barrier(d.partition);
   // What the loads did on the faces and the faces did not store, they dissipated.
-#pragma omp single
+#pragma omp single nowait
   for (int face = 0; face < 4; ++face) {
     if (!m.pulley[face / 2].deformable) continue;
     d.energy.dissipated_sheave_deflection += d.sheave_face[face].last_work - d.sheave_face[face].last_stored_change;

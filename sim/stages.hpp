@@ -38,6 +38,11 @@ void stage_integrate(const Model& m, Data& d);
 // Ramp of load torque from assembly to the operating point: smooth, 0 at t = 0, 1 after the ramp.
 double load_ramp(const Model& m, double t);
 
+// The calling thread's blocks, ring nodes and ring layers in the step's loops.
+inline Range my_blocks(const Model& m, const Data& d) { return my_range(d.partition, d.partition.block_cut, m.block.count); }
+inline Range my_nodes(const Model& m, const Data& d) { return my_range(d.partition, d.partition.node_cut, m.ring.node_count()); }
+inline Range my_layers(const Model& m, const Data& d) { return my_range(d.partition, d.partition.layer_cut, 2 * m.ring.layers); }
+
 // Velocity of a world point x of block b.
 inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {
   return d.blocks.vel[b] + d.block_omega[b].cross(x - d.blocks.pos[b]);

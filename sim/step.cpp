@@ -40,19 +40,23 @@ double total_elastic(const std::vector<ContactPoint>& contacts) {
 
 }  // namespace
 
-// One parallel region for the whole step, forked once. The stages' loops are orphaned `omp for`,
-// their serial parts `omp single`. Where a loop's results are read by another thread next, it
-// ends in a barrier; the others are `nowait`. The block loops share one static schedule (block b
-// on the same thread in each), as do the node loops, so a stage may use its own body's results of
-// an earlier one without a barrier. Five barriers a step:
-//   1. ring geometry: segments, before the nodes' tangent factors read both neighbours
+// One parallel region for the whole step, forked once. Each thread takes its blocks, ring nodes
+// and ring layers from the step's work partition (the same ranges in every loop of the step), so
+// a stage may use its own bodies' results of an earlier stage without a barrier; the serial parts
+// are `omp single nowait`. Five barriers a step:
+//   1. ring geometry: every segment before the nodes' tangent factors read both neighbours
 //   2. block-block pairs: every pair force (and the tangent factors, the flank reactions, the
 //      block angular velocities) before the blocks gather them and the ring contacts start
 //   3. ring-ring: every coupling and contact power before the gather and the pulleys
 //   4. ring gather: every node force before the nodes move
 //   5. the end of the region
-// The master thread times each stage: its own work, and its wait at the barrier that ends it.
+// (deformable sheaves add one: every face's work before the energy books take it).
+// Each thread's busy time between barriers moves work to the faster thread every 64 steps. The
+// master thread times each stage: its own work, and its wait at the barrier that ends it.
 void step(const Model& m, Data& d) {
+  WorkPartition& part = d.partition;
+  const int team = omp_get_max_threads();
+  if (part.threads != team) reset_partition(part, team, m.block.count, m.ring.node_count(), 2 * m.ring.layers);
   auto& t = d.timers.seconds;
   double t0 = omp_get_wtime();
   auto lap = [&](int stage) {
@@ -62,6 +66,9 @@ void step(const Model& m, Data& d) {
   };
 #pragma omp parallel
   {
+    const bool timed = part.threads == omp_get_num_threads();
+    ThreadClock* clock = timed ? &part.clock[omp_get_thread_num()] : nullptr;
+    if (clock) clock->since = omp_get_wtime();
     stage_clear(m, d);
     stage_ring_geometry(m, d);
 #pragma omp master
@@ -95,7 +102,9 @@ void step(const Model& m, Data& d) {
     stage_integrate(m, d);
 #pragma omp master
     lap(7);
+    if (clock) clock->busy += omp_get_wtime() - clock->since;
   }
+  if (++part.steps_timed >= 64) rebalance_partition(part, m.block.count, m.ring.node_count(), 2 * m.ring.layers);
 }
 
 double elastic_energy(const Model& m, const Data& d) {
