@@ -106,13 +106,26 @@ ReportSection validate_distribution(ValidationContext& c) {
     // with the wedging the run measured: Fs over its wedge factor.
     const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
     const double use_s = radial_friction_use(sec, mu_s), k_s = wedge_factor(use_s, mu_s, s.variator.wedge_angle);
-    const std::optional<VariatorForces> wedged = family.variants.front().solve(a.Tp.mean, a.Fs.mean / k_s);
+    const std::optional<VariatorForces> wedged =
+        pushbelt_without_radial_friction(s, p->ratio, s.reduced.pushbelt.band_slip, s.friction.block_pulley.mu).solve(a.Tp.mean, a.Fs.mean / k_s);
     double S_dev_w = std::nan(""), Q_dev_w = std::nan("");
     if (wedged) {
       const Profiles pw = profiles(*wedged, prim, sec, centrifugal);
       S_dev_w = rms_relative(pr.S_dem, pw.S_model, S_scale);
       Q_dev_w = rms_relative(pr.Q_dem, pw.Q_model, Q_scale);
     }
+
+    // Both measured differences together: the wedging (Fs / k_s) and the band slip direction the
+    // run's own strands show (S_A - S_B nearer the pushbelt model with the bands faster or slower).
+    const StrandMeans A = strand_means(*res.wrap, "lower_strand"), B = strand_means(*res.wrap, "upper_strand");
+    const std::optional<VariatorForces> ff = pushbelt_with_band_slip(s, p->ratio, "faster").solve(a.Tp.mean, a.Fs.mean);
+    const std::optional<VariatorForces> fsl = pushbelt_with_band_slip(s, p->ratio, "slower").solve(a.Tp.mean, a.Fs.mean);
+    std::string measured_slip = s.reduced.pushbelt.band_slip;
+    if (ff && fsl) measured_slip = nearer_band_slip(A.band_tension - B.band_tension, ff->tension_a - ff->tension_b, fsl->tension_a - fsl->tension_b);
+    const std::optional<VariatorForces> wedged_slip =
+        pushbelt_without_radial_friction(s, p->ratio, measured_slip, s.friction.block_pulley.mu).solve(a.Tp.mean, a.Fs.mean / k_s);
+    double S_dev_ws = std::nan("");
+    if (wedged_slip) S_dev_ws = rms_relative(pr.S_dem, profiles(*wedged_slip, prim, sec, centrifugal).S_model, S_scale);
 
     const std::string regime = fit->regime;
     const bool dem_positive = a.compression_lower.mean > a.compression_upper.mean;
@@ -128,10 +141,12 @@ ReportSection validate_distribution(ValidationContext& c) {
                        format_value(use_s)});
     c.metrics.add({key + ".S_rms_rel_wedged", S_dev_w, "-", {}, {}, "reported: as S_rms_rel, the model without radial friction at Fs / wedge factor"});
     c.metrics.add({key + ".Q_rms_rel_wedged", Q_dev_w, "-", {}, {}, "reported: as Q_rms_rel, the model without radial friction at Fs / wedge factor"});
+    c.metrics.add({key + ".S_rms_rel_wedged_measured_band_slip", S_dev_ws, "-", {}, {},
+                   "reported: as S_rms_rel_wedged, with the bands " + measured_slip +
+                       " on the slipping pulley, the direction whose S_A - S_B is nearer the run's"});
     // The torque share of bands and blocks: Tp ~ Rp ((Q_A - Q_B) - (S_A - S_B)) (the blocks push out of
     // the primary, the bands pull into it), so at the same torque a band tension difference other
     // than the model's moves the compression difference by as much.
-    const StrandMeans A = strand_means(*res.wrap, "lower_strand"), B = strand_means(*res.wrap, "upper_strand");
     const double dQ_excess = (A.compression - B.compression) - (fit->compression_a - fit->compression_b);
     const double dS_excess = (A.band_tension - B.band_tension) - (fit->tension_a - fit->tension_b);
     c.metrics.add({key + ".strand_dQ_excess", dQ_excess, "N", {}, {}, "reported: (Q_A - Q_B) of the element level minus the model's"});
@@ -155,6 +170,24 @@ ReportSection validate_distribution(ValidationContext& c) {
                             ") and the strands' tension difference S_A - S_B, " + format_value(dS_excess) +
                             " N off the model's, which moves S along the wrap by up to half of that (" + format_value(S_left_by_dS) +
                             " of the mean S)");
+    }
+    // The band slip direction: where the run's strands say the bands run the other way than the
+    // scenario's model has them, S moves along the wrap the other way and the torque balance moves
+    // the strand compression, and with it (radial balance S - Q - m' v^2 = 2 tan(beta) Fs / (k_s
+    // wrap)) the mean S on the secondary. Criterion: the model with both measured differences
+    // removes at least half of the RMS difference.
+    auto dS_of = [&](const std::string& band_slip) { return band_slip == "slower" ? fsl->tension_a - fsl->tension_b : ff->tension_a - ff->tension_b; };
+    if (measured_slip != s.reduced.pushbelt.band_slip && S_dev_ws <= 0.5 * S_dev) {
+      c.metrics.explain(key + ".S_dev_over_tol",
+                        "two measured differences together: the blocks' wedging in the secondary groove (radial friction use " +
+                            format_value(use_s) + ", wedge factor " + format_value(k_s) + ") and the band slip direction: the run's strands have "
+                            "S_A - S_B = " + format_value(A.band_tension - B.band_tension) + " N, nearer the pushbelt model with the bands " +
+                            measured_slip + " on the slipping pulley (" + format_value(dS_of(measured_slip)) + " N) than the scenario's " +
+                            s.reduced.pushbelt.band_slip + " (" + format_value(dS_of(s.reduced.pushbelt.band_slip)) +
+                            " N; the rings ride on the saddles above the rocking edge, so on the smaller pulley the saddles outrun a ring that "
+                            "sticks on the larger one). The model without radial friction, bands " + measured_slip + ", at Fs / " + format_value(k_s) +
+                            " leaves RMS " + format_value(S_dev_ws) + " of the mean S against " + format_value(S_dev) + " (wedging alone: " +
+                            format_value(S_dev_w) + ")");
     }
     for (const auto& [name, dev, dev_w] : {std::tuple{"S", S_dev, S_dev_w}, std::tuple{"Q", Q_dev, Q_dev_w}}) {
       if (!(dev_w <= 0.5 * dev)) continue;

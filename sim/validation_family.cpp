@@ -36,6 +36,19 @@ PsiSolver pushbelt_with_band_slip(const Scenario& s, double rg, const std::strin
   return belt_solver(v, BeltModelKind::pushbelt, rg);
 }
 
+PsiSolver pushbelt_without_radial_friction(const Scenario& s, double rg, const std::string& band_slip, double mu2) {
+  Scenario v = s;
+  v.reduced.pushbelt.band_slip = band_slip;
+  ReducedOverrides o;
+  o.mu = mu2;
+  o.slip_angle = 0.0;
+  return belt_solver(v, BeltModelKind::pushbelt, rg, o);
+}
+
+std::string nearer_band_slip(double dS_measured, double dS_faster, double dS_slower) {
+  return std::fabs(dS_measured - dS_slower) < std::fabs(dS_measured - dS_faster) ? "slower" : "faster";
+}
+
 double psi_at(const PsiSolver& m, double Tp, double Fs) {
   const std::optional<VariatorForces> f = m.solve(Tp, Fs);
   return f ? f->psi : std::nan("");

@@ -26,6 +26,14 @@ ModelFamily pushbelt_family(const Scenario& s, double rg);
 // The pushbelt model with reduced.pushbelt.band_slip set to "faster" or "slower".
 PsiSolver pushbelt_with_band_slip(const Scenario& s, double rg, const std::string& band_slip);
 
+// The pushbelt model without radial friction (gamma = 0) at the sheave friction mu2 with the given
+// band slip: the model the measured wedge factors scale (validation sections 1-3).
+PsiSolver pushbelt_without_radial_friction(const Scenario& s, double rg, const std::string& band_slip, double mu2);
+
+// The band slip direction ("faster" or "slower") whose strand tension difference S_A - S_B is
+// nearer the measured one.
+std::string nearer_band_slip(double dS_measured, double dS_faster, double dS_slower);
+
 // Psi of a model at (Tp, Fs); NaN beyond its capacity.
 double psi_at(const PsiSolver& m, double Tp, double Fs);
 

@@ -132,6 +132,32 @@ TEST(Pushbelt, BandsSlipOnTheSmallerWrap) {
   EXPECT_NEAR(PushbeltModel(slower, 0.45).band_tension_ratio(), std::exp(-0.03 * low.path().wrap_primary), 1e-12);
 }
 
+TEST(Pushbelt, RadialBalanceAndTorqueCloseForNegativeTorqueWithEitherBandSlip) {
+  // Without radial friction (gamma = 0) each flank's normal force n carries (S - Q) / (2 sin b), so
+  // the clamping force is the integral of (S - Q) over the wrap over 2 tan(beta), and with the
+  // secondary driving (Tp < 0) the strands balance the primary torque, Tp = Rp ((S_B - Q_B) - S_A).
+  // The validation compares the element level's S(theta) with exactly this state at LOW.
+  for (bool faster : {true, false}) {
+    PushbeltParams p = params(0.08, 0.03, 0.0);
+    p.bands_faster = faster;
+    const PushbeltModel m(p, 0.45);
+    const double Tp = -0.5 * m.torque_capacity(Fs_ref, -1);
+    const std::optional<VariatorForces> f = m.solve(Tp, Fs_ref);
+    ASSERT_TRUE(f.has_value());
+    EXPECT_EQ(f->regime, "low_negative");
+    EXPECT_NEAR(f->compression_a, 0.0, 1e-9);
+    const double tb = std::tan(p.dims.wedge_angle);
+    for (const auto& [arc, F] : {std::pair{&f->primary, f->Fp}, std::pair{&f->secondary, f->Fs}}) {
+      std::vector<double> pull;
+      for (std::size_t i = 0; i < arc->size(); ++i) pull.push_back(arc->tension[i] - arc->compression[i]);
+      EXPECT_NEAR(arc_integral(*arc, pull) / (2.0 * tb), F, 1e-6 * F) << (faster ? "faster" : "slower");
+    }
+    EXPECT_NEAR(f->primary.radius * ((f->tension_b - f->compression_b) - f->tension_a), Tp, 1e-9 * std::fabs(Tp));
+    // The band tension falls over the primary (the slipping pulley at LOW) when the bands are slower.
+    EXPECT_NEAR(f->tension_a / f->tension_b, std::exp((faster ? 1.0 : -1.0) * 0.03 * m.path().wrap_primary), 1e-12);
+  }
+}
+
 TEST(Pushbelt, RegimeSwitchesAtT0) {
   // Compression leaves strand B for strand A exactly where Tp passes T0 = Rp (S_B - S_A).
   for (bool faster : {true, false}) {
