@@ -55,17 +55,32 @@ struct SlipBand {
   std::string regime;
 };
 
-// The play-slip model's band at (Tp, Fs) for the run `r` (see the file comment).
-SlipBand slip_band(const PointResult& r, double Tp, double Fs) {
+// The slip of one model force state for the run `r`: from the thesis's play (low) to the same plus
+// the compliances it leaves out (high); nullopt in macro-slip (no inactive arc left).
+std::optional<SlipBand> slip_band_of(const PointResult& r, const VariatorForces& f) {
   const Scenario& s = r.scenario;
   const BeltPath path = belt_path_for_ratio(s.variator_dims(), r.point->ratio);
   const PlaySlipParams pp = play_slip_params(s);
+  const std::optional<PlaySlipPoint> p = play_slip(pp, path, s.variator.center_distance, s.variator.wedge_angle, f);
+  if (!p) return std::nullopt;
   const double AE = pp.ring_stiffness;
-  const double delta_o = r.summary->play;
-  const double from_s0 = assembly_tension(s, path) * s.belt.length / AE;
+  const double play = r.summary->play + p->belt_lengthening - assembly_tension(s, path) * s.belt.length / AE;
   const double v = r.averages->omega_p.mean * path.Rp;
   const double centrifugal = belt_mass_per_length(s, *r.summary) * v * v * s.belt.length / AE;
-  const ModelFamily family = pushbelt_family(s, r.point->ratio);
+  const double radius = p->gap_on_primary ? path.Rp : path.Rs;
+  const double lo = slip_for_play(*p, radius, play);
+  const double hi = slip_for_play(*p, radius, play + centrifugal + block_stack_shortening(s, f, path));
+  SlipBand b;
+  b.low = std::min(lo, hi);
+  b.high = std::max(lo, hi);
+  b.micro = true;
+  b.regime = f.regime;
+  return b;
+}
+
+// The play-slip model's band at (Tp, Fs) for the run `r` (see the file comment).
+SlipBand slip_band(const PointResult& r, double Tp, double Fs) {
+  const ModelFamily family = pushbelt_family(r.scenario, r.point->ratio);
   SlipBand band;
   band.low = std::numeric_limits<double>::infinity();
   band.high = -band.low;
@@ -74,19 +89,48 @@ SlipBand slip_band(const PointResult& r, double Tp, double Fs) {
   for (const PsiSolver* m : models) {
     const std::optional<VariatorForces> f = m->solve(Tp, Fs);
     if (!f) continue;
-    const std::optional<PlaySlipPoint> p = play_slip(pp, path, s.variator.center_distance, s.variator.wedge_angle, *f);
-    if (!p) continue;
+    const std::optional<SlipBand> b = slip_band_of(r, *f);
+    if (!b) continue;
     if (m == &family.fit) {
       band.micro = true;
       band.regime = f->regime;
     }
-    const double radius = p->gap_on_primary ? path.Rp : path.Rs;
-    const double lo = slip_for_play(*p, radius, delta_o + p->belt_lengthening - from_s0);
-    const double hi = slip_for_play(*p, radius, delta_o + p->belt_lengthening - from_s0 + centrifugal + block_stack_shortening(s, *f, path));
-    band.low = std::min({band.low, lo, hi});
-    band.high = std::max({band.high, lo, hi});
+    band.low = std::min(band.low, b->low);
+    band.high = std::max(band.high, b->high);
   }
   return band;
+}
+
+// The band of the model without radial friction (gamma = 0, mu2 from mu to mu_static) at the radial load the
+// secondary carries with its measured wedging, Fs over its wedge factor: the torque capacity of a
+// belt whose clamping forces carry as little radial load as the element level's (section 1), and
+// its primary clamping force for the comparison with the measured one.
+struct WedgedBand {
+  SlipBand band;  // over mu2 in {mu, mu_static}
+  double k_p = std::nan(""), k_s = std::nan(""), Fp = std::nan("");  // Fp: the wedged model's at mu2 = mu
+};
+WedgedBand wedged_slip_band(const PointResult& r, double Tp, double Fs) {
+  WedgedBand w;
+  if (!r.wrap) return w;
+  const Scenario& s = r.scenario;
+  const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
+  w.k_p = wedge_factor(radial_friction_use(wrap_profile(*r.wrap, "primary"), mu_s), mu_s, s.variator.wedge_angle);
+  w.k_s = wedge_factor(radial_friction_use(wrap_profile(*r.wrap, "secondary"), mu_s), mu_s, s.variator.wedge_angle);
+  w.band.low = std::numeric_limits<double>::infinity();
+  w.band.high = -w.band.low;
+  for (double mu2 : {s.friction.block_pulley.mu, mu_s}) {
+    const std::optional<VariatorForces> f =
+        pushbelt_without_radial_friction(s, r.point->ratio, s.reduced.pushbelt.band_slip, mu2).solve(Tp, Fs / w.k_s);
+    if (!f) continue;  // beyond this model's capacity
+    if (mu2 == s.friction.block_pulley.mu) w.Fp = f->Fp;
+    const std::optional<SlipBand> b = slip_band_of(r, *f);
+    if (!b) continue;  // macro-slip
+    w.band.micro = true;
+    w.band.regime = b->regime;
+    w.band.low = std::min(w.band.low, b->low);
+    w.band.high = std::max(w.band.high, b->high);
+  }
+  return w;
 }
 
 // The traction-curve table and metrics of a set of speed-controlled points.
@@ -94,6 +138,9 @@ struct CurveResult {
   std::string rows;
   std::vector<double> deviation;  // |nu_dem - band centre| / (half width + 3 sigma), micro-slip points
   std::vector<const PointResult*> deviating;  // the points whose deviation is above 1
+  std::vector<double> deviation_wedged;  // the same against the wedged model's band (macro-slip there: 0)
+  std::string wedge_evidence;            // per deviating point: what the wedged model says
+  bool wedge_accounts = true;            // every deviating point within the wedged band, Fp nearer
 };
 
 // A run that did not reach the simulator's steady state and whose primary clamping force (the sheave
@@ -114,6 +161,19 @@ std::string drift_explanation(const CurveResult& cr) {
          "Whether the settled state agrees is open until longer runs (the full plan) settle.";
 }
 
+// The explanation of a failed micro-slip check by the wedging, when it accounts for every deviating
+// point (criterion: the measured slip within the wedged model's band, or the wedged model in
+// macro-slip at that torque, and its primary clamping force times the primary's wedge factor
+// nearer the measured Fp than the scenario's model's); empty otherwise.
+std::string wedge_explanation(const CurveResult& cr) {
+  if (cr.deviating.empty() || !cr.wedge_accounts) return {};
+  return "the blocks' wedging in the secondary groove lowers the radial load, and with it the torque capacity: the model without radial "
+         "friction at Fs over the secondary's measured wedge factor k_s (section 1) holds the measured slip at the measured torque (" +
+         cr.wedge_evidence + "). The element level reaches macro-slip at a lower torque because the same Fs carries less radial load; "
+         "the primary's clamping force follows (Fp = k_p Fp_wedged, k_p the primary's wedge factor), nearer the measured Fp than the "
+         "scenario's model has it.";
+}
+
 CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTable& table) {
   CurveResult out;
   for (const PointResult* r : results) {
@@ -131,9 +191,28 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
       out.deviation.push_back(dev);
       if (dev > 1.0) out.deviating.push_back(r);
     }
+    const WedgedBand wb = wedged_slip_band(*r, a.Tp.mean, a.Fs.mean);
+    double dev_w = 0.0;  // macro-slip in the wedged model: the measured slip beyond its band is what it says
+    if (wb.band.micro) {
+      const double centre = 0.5 * (wb.band.low + wb.band.high), half = 0.5 * (wb.band.high - wb.band.low) + 3.0 * a.slip_error;
+      dev_w = deviation_over_tolerance(a.slip - centre, half);
+    }
+    if (std::isfinite(dev) && std::isfinite(wb.k_s)) out.deviation_wedged.push_back(dev_w);
+    if (std::isfinite(dev) && dev > 1.0) {
+      const std::optional<VariatorForces> f = pushbelt_family(r->scenario, p.ratio).fit.solve(a.Tp.mean, a.Fs.mean);
+      const bool fp_nearer = f && std::isfinite(wb.Fp) && std::fabs(wb.k_p * wb.Fp - a.Fp.mean) < std::fabs(f->Fp - a.Fp.mean);
+      if (!std::isfinite(wb.k_s) || !(dev_w <= 1.0) || !fp_nearer) out.wedge_accounts = false;
+      out.wedge_evidence += std::string(out.wedge_evidence.empty() ? "" : "; ") + p.id + ": slip " + format_value(100 * a.slip) + " % at " +
+                            format_value(a.Tp.mean) + " N m, k_s " + format_value(wb.k_s) + ", wedged model " +
+                            (wb.band.micro ? format_value(100 * wb.band.low) + " .. " + format_value(100 * wb.band.high) + " %" : std::string("macro-slip")) +
+                            " against " + format_value(100 * band.low) + " .. " + format_value(100 * band.high) + " %; Fp measured " +
+                            format_value(a.Fp.mean) + " N, k_p Fp_wedged " + format_value(wb.k_p * wb.Fp) + " N, scenario's model " +
+                            (f ? format_value(f->Fp) : std::string("-")) + " N";
+    }
     table.add({ratio_name(p.ratio), p.primary_speed, p.id, r->status, p.slip, a.slip, a.slip_error, a.traction, a.traction_error, a.Tp.mean,
                a.Fp.mean, a.Fs.mean, band.micro ? cell(band.low) : CsvCell(std::string()), band.micro ? cell(band.high) : CsvCell(std::string()),
-               band.micro ? band.regime : std::string("macro-slip")});
+               band.micro ? band.regime : std::string("macro-slip"), wb.band.micro ? cell(wb.band.low) : CsvCell(std::string()),
+               wb.band.micro ? cell(wb.band.high) : CsvCell(std::string()), cell(wb.k_s), cell(wb.k_p * wb.Fp)});
     const std::string model = band.micro ? format_value(100 * band.low) + " .. " + format_value(100 * band.high) : std::string("macro-slip");
     out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * a.slip) + " ± " + format_value(100 * a.slip_error),
                            format_value(a.traction), format_value(a.Tp.mean), model, std::isfinite(dev) ? format_value(dev) : "-",
@@ -144,7 +223,7 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
 
 std::vector<std::string> point_columns() {
   return {"ratio_name", "primary_speed", "id", "status", "slip_set", "slip", "slip_error", "traction", "traction_error", "Tp", "Fp", "Fs",
-          "slip_model_low", "slip_model_high", "regime"};
+          "slip_model_low", "slip_model_high", "regime", "slip_wedged_low", "slip_wedged_high", "wedge_factor_secondary", "Fp_wedged"};
 }
 
 const char* curve_header =
@@ -172,6 +251,12 @@ ReportSection validate_traction(ValidationContext& c) {
     c.metrics.add(largest_deviation("traction." + r.name + ".micro_slip_max_dev_over_tol", cr.deviation,
                                    "micro-slip points: the play-slip model's band (eq 3.7 from the assembly tension; plus centrifugal band "
                                    "stretch and block stack compression; over the pushbelt family) widened by 3 standard errors of the slip"));
+    Metric wedged = largest_deviation("traction." + r.name + ".micro_slip_max_dev_over_tol_wedged", cr.deviation_wedged,
+                                      "reported: the same points against the band of the model without radial friction at Fs over the "
+                                      "secondary's measured wedge factor (0 where that model is in macro-slip)");
+    wedged.upper.reset();
+    c.metrics.add(wedged);
+    if (const std::string why = wedge_explanation(cr); !why.empty()) c.metrics.explain("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
     if (const std::string why = drift_explanation(cr); !why.empty()) c.metrics.explain("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
   }
 

@@ -14,6 +14,7 @@
 
 #include "sim/reduced_scenario.hpp"
 #include "sim/validation_cases.hpp"
+#include "sim/validation_family.hpp"
 #include "sim/validation_io.hpp"
 #include "sim/validation_plan.hpp"
 #include "sim/validation_runner.hpp"
@@ -201,6 +202,23 @@ TEST(ValidationPsi, WedgeFactorIsTheFrictionAngleAddedToTheWedge) {
   EXPECT_NEAR(wedge_factor(0.0, mu, b), 1.0, 1e-12);
   EXPECT_NEAR(wedge_factor(use, mu, b), std::tan(b) / std::tan(b - phi), 1e-12);
   EXPECT_NEAR(wedge_factor(-use, mu, b), std::tan(b) / std::tan(b + phi), 1e-12);
+}
+
+TEST(ValidationFamily, TheWedgedModelCarriesTheRadialLoadOfFsOverTheWedgeFactor) {
+  // Coulomb friction makes every force of the pushbelt model proportional to Fs (fig 2.18), so the
+  // model at Fs / k has the torque capacity, and the primary clamping force at the same torque
+  // measure, of the model at Fs divided by k: the basis of the traction case's wedged band. The
+  // band slip direction measured from the strands picks the nearer of the two model variants.
+  const Scenario s = load_scenario(std::nullopt);
+  const double k = 1.4, Fs = 20000.0;
+  const PsiSolver m = pushbelt_without_radial_friction(s, 0.45, "faster", s.friction.block_pulley.mu);
+  EXPECT_NEAR(m.reference_torque(Fs / k, 1), m.reference_torque(Fs, 1) / k, 1e-9 * m.reference_torque(Fs, 1));
+  const double Tp = 0.4 * m.reference_torque(Fs, 1);
+  const std::optional<VariatorForces> full = m.solve(Tp, Fs), wedged = m.solve(Tp / k, Fs / k);
+  ASSERT_TRUE(full && wedged);
+  EXPECT_NEAR(wedged->Fp, full->Fp / k, 1e-6 * full->Fp);
+  EXPECT_EQ(nearer_band_slip(-66.0, 179.0, -191.0), "slower");
+  EXPECT_EQ(nearer_band_slip(150.0, 179.0, -191.0), "faster");
 }
 
 TEST(ValidationPlan, PointsAreSharedBetweenCasesAndTorquesFollowTau) {
