@@ -39,7 +39,7 @@ bench: build
 	@./scripts/bench_revolution.sh $(BUILD)
 
 # The validation report (docs/validation.md): element level against the reduced models. Resumes
-# from the runs already in the output directory. validate-quick is the CI version (< 10 min, 2 cores).
+# from the runs already in the output directory. validate-quick is the CI version (.ci/run, about 6 min on 2 cores).
 validate: build
 	$(BUILD)/pushbelt validate --out $(VALIDATE_OUT) --jobs $(JOBS)
 
