@@ -214,6 +214,21 @@ double update_face(const SheaveDeflectionModel& m, SheaveFaceState& s, double dt
     }
   }
   s.stored = stored;
+  // |w| between nodes i and i+1 is at most max(|w_i|, |w_i+1|) + L/4 max(|w_r|) (the Hermite
+  // basis: h00 + h01 = 1, |h10| + |h11| <= L/4), and every Fourier term is at most its coefficient.
+  double value = 0, slope = 0, longest = 0;
+  for (int i = 0; i < N; ++i) {
+    const double* p = f.node(i);
+    double v = 0, sl = 0;
+    for (int h = 0; h < H; ++h) {
+      v += std::fabs(p[h]);
+      sl += std::fabs(p[H + h]);
+    }
+    value = std::max(value, v);
+    slope = std::max(slope, sl);
+    if (i + 1 < N) longest = std::max(longest, r[i + 1] - r[i]);
+  }
+  f.largest_deflection = value + 0.25 * longest * slope;
   return work;
 }
 

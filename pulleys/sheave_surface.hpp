@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace pushbelt {
@@ -26,6 +27,10 @@ struct SheaveField {
   double inv_spacing = 0;
   // Per node i, three blocks of `terms` numbers: w, dw/dr, dw/dt (deflection rate).
   std::vector<double> table;
+  // A bound on |w| over the face (infinite: unknown). A point whose cone gap exceeds it cannot
+  // touch the deformed face, so its contact skips the field (most flank points of the blocks near
+  // a pulley are such: about half of them on the reference belt).
+  double largest_deflection = std::numeric_limits<double>::infinity();
 
   const double* node(int i) const { return &table[std::size_t(i) * 3 * terms]; }
   double* node(int i) { return &table[std::size_t(i) * 3 * terms]; }
@@ -146,10 +151,19 @@ inline SheaveContact sheave_contact(const SheaveFace& f, const Eigen::Vector3d& 
     c.velocity = Eigen::Vector3d(-f.omega * dy, f.omega * dx, f.c_rate);
     return c;
   }
+  // phi of the cone alone; with the field phi >= phi_cone - |w|max, so beyond that bound the
+  // point is clear: the cone's normal and velocity, and a gap less the bound (still positive).
+  const double phi_cone = f.side * (f.c - p.z()) + r * f.tan_beta;
+  if (phi_cone > f.field->largest_deflection) {
+    c.gap = (phi_cone - f.field->largest_deflection) * f.cos_beta;
+    c.normal = Eigen::Vector3d(f.sin_beta * ex, f.sin_beta * ey, -f.side * f.cos_beta);
+    c.velocity = Eigen::Vector3d(-f.omega * dy, f.omega * dx, f.c_rate);
+    return c;
+  }
   const FieldSample w = field_sample(*f.field, r, ex, ey);
   const double gr = f.tan_beta + w.w_r, gt = w.w_theta / r;
   const double inv = 1.0 / std::sqrt(gr * gr + gt * gt + 1.0);
-  c.gap = (f.side * (f.c - p.z()) + r * f.tan_beta + w.w) * inv;
+  c.gap = (phi_cone + w.w) * inv;
   c.normal = Eigen::Vector3d((gr * ex - gt * ey) * inv, (gr * ey + gt * ex) * inv, -f.side * inv);
   c.velocity = Eigen::Vector3d(-f.omega * dy, f.omega * dx, f.c_rate + f.side * (f.omega * w.w_theta + w.w_t));
   return c;

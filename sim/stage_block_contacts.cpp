@@ -29,6 +29,13 @@ SheaveFace face_of(const PulleyModel& pm, const PulleyState& ps, int side, const
   return f;
 }
 
+// No load from this point. An empty record is left alone: the sheave stage of another thread may
+// hold its cache line, and rewriting the same bytes would pull the line back every step.
+inline void clear_load(FlankLoad& l) {
+  const FlankLoad none;
+  if (l.face != none.face || l.radius != none.radius || l.cos_t != none.cos_t || l.sin_t != none.sin_t || l.axial != none.axial) l = none;
+}
+
 // The pulley whose sheaves a block can reach: its centre within the sheaves' outer radius.
 int reachable_pulley(const Model& m, const Vec3& p) {
   for (int pi = 0; pi < 2; ++pi) {
@@ -69,7 +76,9 @@ void stage_block_sheave(const Model& m, Data& d) {
     FlankLoad* loads = record ? &d.flank_load[std::size_t(b) * np] : nullptr;
     if (pi < 0) {
       for (int j = 0; j < np; ++j) cps[j] = ContactPoint{};
-      if (record) std::fill(loads, loads + np, FlankLoad{});
+      if (record) {
+        for (int j = 0; j < np; ++j) clear_load(loads[j]);
+      }
       d.power.flank[b] = 0;
       continue;
     }
@@ -101,7 +110,7 @@ void stage_block_sheave(const Model& m, Data& d) {
       const double penetration = -sc.gap;
       if (!sc.on_face || !(penetration > 0)) {
         cp = ContactPoint{};
-        if (record) loads[j] = FlankLoad{};
+        if (record) clear_load(loads[j]);
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - sc.velocity;

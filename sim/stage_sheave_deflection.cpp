@@ -8,6 +8,8 @@ namespace pushbelt {
 
 void stage_sheave_deflection(const Model& m, Data& d) {
   if (d.flank_load.empty()) return;  // rigid sheaves (the same answer on every thread)
+  const int nb = m.block.count;
+  const std::size_t np = m.block.flank_points.size();
   // One face per iteration: each gathers its loads in point order, so any thread count gives the
   // same sums.
 #pragma omp for schedule(static) nowait
@@ -16,8 +18,12 @@ void stage_sheave_deflection(const Model& m, Data& d) {
     if (!pm.deformable) continue;
     SheaveFaceState& st = d.sheave_face[face];
     std::fill(st.load.begin(), st.load.end(), 0.0);
-    for (const FlankLoad& l : d.flank_load) {
-      if (l.face == face) add_point_load(st, l.radius, l.cos_t, l.sin_t, l.axial);
+    // Only the blocks at this face's pulley can load it; their points in point order.
+    for (int b = 0; b < nb; ++b) {
+      if (d.block_pulley[b] != face / 2) continue;
+      for (const FlankLoad* l = &d.flank_load[std::size_t(b) * np]; l < &d.flank_load[std::size_t(b + 1) * np]; ++l) {
+        if (l->face == face) add_point_load(st, l->radius, l->cos_t, l->sin_t, l->axial);
+      }
     }
     const double before = st.stored;
     st.last_work = update_face(pm.face_deflection[face % 2], st, m.opt.dt);

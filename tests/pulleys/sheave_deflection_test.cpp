@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace pushbelt {
@@ -204,6 +205,45 @@ TEST(SheaveDeflection, DeformedFaceGapNormalAndVelocityAreThoseOfItsSurface) {
       return g;
     }();
     EXPECT_GT((sheave_contact(cone, p).normal - sc.normal).norm(), 1e-5);
+  }
+}
+
+// The bound a contact uses to skip the field holds everywhere on the face, is not loose by more
+// than the slope term, and a point just clear of the deformed face is clear with or without the
+// skip.
+TEST(SheaveDeflection, LargestDeflectionBoundsTheFieldEverywhere) {
+  const SheaveField field = sample_field();
+  ASSERT_TRUE(std::isfinite(field.largest_deflection));
+  double largest = 0;
+  for (double r = field.radius.front(); r <= field.radius.back(); r += 2e-4) {
+    for (double t = 0; t < 2 * pi; t += 0.01) largest = std::max(largest, std::fabs(field_sample(field, r, std::cos(t), std::sin(t)).w));
+  }
+  EXPECT_GT(largest, 1e-7);
+  EXPECT_GE(field.largest_deflection, largest);
+  EXPECT_LT(field.largest_deflection, 10 * largest);
+  // Without a bound (a field built by hand) nothing is skipped.
+  EXPECT_TRUE(std::isinf(SheaveField{}.largest_deflection));
+
+  SheaveFace f;
+  f.axis = Eigen::Vector3d(0.155, 0.0, 0.0);
+  f.side = +1;
+  const double beta = 11 * pi / 180;
+  f.tan_beta = std::tan(beta);
+  f.sin_beta = std::sin(beta);
+  f.cos_beta = std::cos(beta);
+  f.outer_radius = 0.08;
+  f.field = &field;
+  SheaveField unbounded = field;
+  unbounded.largest_deflection = std::numeric_limits<double>::infinity();
+  SheaveFace g = f;
+  g.field = &unbounded;
+  for (double above : {0.5, 1.0, 1.5, 3.0}) {  // cone gaps in units of the bound
+    const double r = 0.05, t = 0.5;
+    const double z = f.c + r * f.tan_beta - above * field.largest_deflection;
+    const Eigen::Vector3d p = f.axis + Eigen::Vector3d(r * std::cos(t), r * std::sin(t), z);
+    const SheaveContact skipped = sheave_contact(f, p), full = sheave_contact(g, p);
+    EXPECT_EQ(skipped.gap > 0, full.gap > 0) << above;
+    if (above > 1.0) EXPECT_GT(full.gap, 0.0) << above;
   }
 }
 
