@@ -86,7 +86,17 @@ std::string config_label(const ShiftCondition& c) {
   return buf;
 }
 
-void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all) {
+// The Ide (2.50) and Shafai (2.52-2.53) gains with Psi where the shifts cross zero, as summary
+// fields: kappa_ide [1/N] and c_r [N s/m] (Shafai's rate has no wp, so one c_r cannot follow a
+// rate that doubles with the speed: its R2 over both speeds says how much that matters).
+void other_laws(JsonWriter& j, const std::vector<ShiftMeasurement>& zero, const VariatorDims& dims) {
+  const ShiftFit ide = fit_shift_law(zero, ShiftLaw::ide, dims), shafai = fit_shift_law(zero, ShiftLaw::shafai, dims);
+  j.field("ide_kappa_psi_zero_shift", ide.gain).field("ide_r2_psi_zero_shift", ide.r2);
+  if (shafai.gain != 0) j.field("shafai_damping_psi_zero_shift", 1.0 / shafai.gain);
+  j.field("shafai_r2_psi_zero_shift", shafai.r2);
+}
+
+void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all, const VariatorDims& dims) {
   CsvTable table({"ratio", "config", "Fs", "wp", "offset", "psi_held", "Fp_applied", "force_ratio", "ln_force_ratio", "rate",
                   "rate_error", "rg_start", "rg_end", "slip"});
   for (const ShiftMeasurement& s : all) {
@@ -103,6 +113,7 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   j.begin_object();
   j.field("shifts", fit.points).field("cmm_kappa", fit.kappa).field("cmm_r2", fit.r2);
   j.field("cmm_kappa_psi_zero_shift", fit_zero.kappa).field("cmm_r2_psi_zero_shift", fit_zero.r2);
+  other_laws(j, with_zero_crossing_psi(all), dims);
   if (speed) j.field("speed_doubling_factor", *speed);
   if (force) j.field("clamping_force_factor_30_over_20kN", *force);
   // The CMM gain per ratio (the thesis's kappa is one number; here it grows with rg).
@@ -112,7 +123,9 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   for (const auto& [ratio, group] : by_ratio) {
     const CmmFit held = fit_cmm(group), zero = fit_cmm(with_zero_crossing_psi(group));
     j.begin_object().field("ratio", ratio).field("shifts", held.points).field("cmm_kappa", held.kappa).field("cmm_r2", held.r2);
-    j.field("cmm_kappa_psi_zero_shift", zero.kappa).field("cmm_r2_psi_zero_shift", zero.r2).end_object();
+    j.field("cmm_kappa_psi_zero_shift", zero.kappa).field("cmm_r2_psi_zero_shift", zero.r2);
+    other_laws(j, with_zero_crossing_psi(group), dims);
+    j.end_object();
   }
   j.end_array();
   j.key("conditions").begin_array();
@@ -134,6 +147,10 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   std::printf("  CMM fit, Psi where the shifts cross zero:  kappa %.5g, R2 %.4f\n", fit_zero.kappa, fit_zero.r2);
   if (speed) std::printf("  speed doubling (wp 200 over 100 rad/s): shift rate x %.3f\n", *speed);
   if (force) std::printf("  clamping force (Fs 30 over 20 kN): shift rate x %.3f\n", *force);
+  const std::vector<ShiftMeasurement> zero_all = with_zero_crossing_psi(all);
+  const ShiftFit ide = fit_shift_law(zero_all, ShiftLaw::ide, dims), shafai = fit_shift_law(zero_all, ShiftLaw::shafai, dims);
+  std::printf("  Ide fit (eq 2.50): kappa %.5g 1/N, R2 %.4f; Shafai fit (eq 2.52): c_r %.5g N s/m, R2 %.4f\n", ide.gain, ide.r2,
+              shafai.gain != 0 ? 1.0 / shafai.gain : 0.0, shafai.r2);
   for (const auto& [ratio, group] : by_ratio) {
     const CmmFit zero = fit_cmm(with_zero_crossing_psi(group));
     std::printf("  rg %.2f: kappa %.5g, R2 %.4f (Psi where its shifts cross zero)\n", ratio, zero.kappa, zero.r2);
@@ -212,7 +229,7 @@ int shift_command(const ShiftOptions& o) {
       if (auto m = read_case(case_file(dir, c, offset))) all.push_back(*m);
     }
   }
-  write_outputs(dir, all);
+  write_outputs(dir, all, s.variator_dims());
   return failed ? 1 : 0;
 }
 

@@ -176,29 +176,37 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
   return out;
 }
 
-CmmFit fit_cmm(const std::vector<ShiftMeasurement>& shifts) {
-  CmmFit f;
+ShiftFit fit_shift_law(const std::vector<ShiftMeasurement>& shifts, ShiftLaw law, const VariatorDims& dims) {
+  ShiftFit f;
   ShiftParams unit;
   unit.cmm_gain = 1.0;
+  unit.ide_gain = 1.0;
+  unit.shafai_damping = 1.0;  // the fitted gain is then 1 / c_r
   double sxx = 0, sxy = 0, sy = 0;
   std::vector<double> x;
   for (const ShiftMeasurement& s : shifts) {
-    x.push_back(cmm_shift_rate(unit, s.condition.wp, s.Fp_applied, s.condition.Fs, s.psi_held));
+    const ShiftCondition& c = s.condition;
+    x.push_back(shift_rate(law, unit, dims, c.ratio, s.Fp_applied, c.Fs, c.wp, s.psi_held));
     sxx += x.back() * x.back();
     sxy += x.back() * s.rate;
     sy += s.rate;
   }
   f.points = int(shifts.size());
   if (f.points == 0 || !(sxx > 0)) return f;
-  f.kappa = sxy / sxx;
+  f.gain = sxy / sxx;
   const double mean = sy / f.points;
   double ss_res = 0, ss_tot = 0;
   for (std::size_t i = 0; i < shifts.size(); ++i) {
-    ss_res += (shifts[i].rate - f.kappa * x[i]) * (shifts[i].rate - f.kappa * x[i]);
+    ss_res += (shifts[i].rate - f.gain * x[i]) * (shifts[i].rate - f.gain * x[i]);
     ss_tot += (shifts[i].rate - mean) * (shifts[i].rate - mean);
   }
   f.r2 = ss_tot > 0 ? 1.0 - ss_res / ss_tot : 0.0;
   return f;
+}
+
+CmmFit fit_cmm(const std::vector<ShiftMeasurement>& shifts) {
+  const ShiftFit f = fit_shift_law(shifts, ShiftLaw::cmm, VariatorDims{});
+  return {f.gain, f.r2, f.points};
 }
 
 double ShiftSlope::psi_zero_crossing() const { return std::exp(-intercept / slope); }

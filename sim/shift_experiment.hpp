@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pulleys/shift_models.hpp"
 #include "sim/data.hpp"
 #include "sim/model.hpp"
 #include "sim/scenario.hpp"
@@ -78,8 +79,17 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
                                          const ShiftCondition& c, const ShiftPlan& plan, const std::vector<double>& offsets,
                                          const ShiftHooks& hooks = {});
 
-// Least-squares CMM gain through the origin: rate = kappa x with x = wp (ln(Fp/Fs) - ln Psi_held)
-// (cmm_shift_rate at kappa 1), and the coefficient of determination of that fit.
+// Least-squares gain of a shift law through the origin: rate = gain x with x the law's rate at
+// unit gain (pulleys/shift_models.hpp) and each shift's psi_held, and the coefficient of
+// determination of that fit. The gain is kappa_cmm [-] for CMM, kappa_ide [1/N] for Ide and
+// 1 / c_r [m/(N s)] for Shafai (at the held ratio; dims only for Shafai's dRp/drg).
+struct ShiftFit {
+  double gain = 0, r2 = 0;
+  int points = 0;
+};
+ShiftFit fit_shift_law(const std::vector<ShiftMeasurement>& shifts, ShiftLaw law, const VariatorDims& dims);
+
+// The CMM fit (eq 2.54), the one the thesis prefers.
 struct CmmFit {
   double kappa = 0, r2 = 0;
   int points = 0;

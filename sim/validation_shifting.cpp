@@ -44,14 +44,22 @@ ReportSection validate_shifting(ValidationContext& c) {
   const double r2 = root["cmm_r2_psi_zero_shift"].as<double>();
   const double speed = root["speed_doubling_factor"].as<double>();
   const double force = root["clamping_force_factor_30_over_20kN"] ? root["clamping_force_factor_30_over_20kN"].as<double>() : std::nan("");
+  // A field of the summary, or nothing (an experiment written before the Ide and Shafai fits).
+  auto number = [](const YAML::Node& n, const char* key) { return n[key] ? format_value(n[key].as<double>()) : std::string("-"); };
   double r2_min = 1.0;
-  std::string rows = "| rg | shifts | CMM kappa | R2 |\n|---|---|---|---|\n";
+  std::string rows =
+      "| rg | shifts | CMM kappa | R2 | Ide kappa [1/N] | R2 | Shafai c_r [N s/m] | R2 |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : root["cmm_by_ratio"]) {
     const double rr2 = r["cmm_r2_psi_zero_shift"].as<double>();
     r2_min = std::min(r2_min, rr2);
     rows += "| " + format_value(r["ratio"].as<double>()) + " | " + std::to_string(r["shifts"].as<int>()) + " | " +
-            format_value(r["cmm_kappa_psi_zero_shift"].as<double>()) + " | " + format_value(rr2) + " |\n";
+            format_value(r["cmm_kappa_psi_zero_shift"].as<double>()) + " | " + format_value(rr2) + " | " +
+            number(r, "ide_kappa_psi_zero_shift") + " | " + number(r, "ide_r2_psi_zero_shift") + " | " +
+            number(r, "shafai_damping_psi_zero_shift") + " | " + number(r, "shafai_r2_psi_zero_shift") + " |\n";
   }
+  rows += "| all | " + std::to_string(root["shifts"].as<int>()) + " | " + format_value(kappa) + " | " + format_value(r2) + " | " +
+          number(root, "ide_kappa_psi_zero_shift") + " | " + number(root, "ide_r2_psi_zero_shift") + " | " +
+          number(root, "shafai_damping_psi_zero_shift") + " | " + number(root, "shafai_r2_psi_zero_shift") + " |\n";
 
   // The CMM law d(rg)/dt = kappa wp ln(Fp / (Psi Fs)) is proportional to wp: doubling the speed
   // doubles the rate (fig 2.20c). The run-in and the slip, both speed dependent, move it by a
@@ -67,6 +75,16 @@ ReportSection validate_shifting(ValidationContext& c) {
   c.metrics.add({"shifting.cmm_r2_min_over_ratios", r2_min, "-", 0.9, std::nullopt,
                  "thesis fig 2.21: rate close to linear in ln(Fp/Fs) at each ratio"});
   c.metrics.add({"shifting.cmm_kappa", kappa, "-", std::nullopt, std::nullopt, "one CMM gain over all ratios (reported)"});
+  // Ide is CMM to first order in the force-ratio offset (eq 2.55); Shafai has no wp, so over both
+  // speeds it cannot fit a rate that doubles with wp (reported, the comparison of the three laws).
+  for (const char* law : {"ide", "shafai"}) {
+    const std::string key = std::string(law) + "_r2_psi_zero_shift";
+    if (root[key]) {
+      c.metrics.add({"shifting." + std::string(law) + "_r2", root[key].as<double>(), "-", std::nullopt, std::nullopt,
+                     std::string(law == std::string("ide") ? "Ide law (eq 2.50)" : "Shafai law (eqs 2.52-2.53)") +
+                         ": one gain over all ratios and both speeds (reported)"});
+    }
+  }
   c.metrics.add({"shifting.cmm_r2", r2, "-", std::nullopt, std::nullopt,
                  "one CMM gain over all ratios: the gain grows with rg, so one kappa fits worse than one per ratio (reported)"});
 
@@ -80,8 +98,10 @@ ReportSection validate_shifting(ValidationContext& c) {
       "); per ratio:\n\n" + rows +
       "\nDoubling the primary speed multiplies the rate by " + format_value(speed) + " (fig 2.20c: about 2); Fs from 20 to 30 kN by " +
       format_value(force) +
-      " (fig 2.20b: less than proportional, 1.5). The Ide and Shafai laws (eqs 2.50-2.53) are not fitted to these runs in this "
-      "version; `pushbelt reduced shift` integrates them.\n\n"
+      " (fig 2.20b: less than proportional, 1.5). The Ide law (eq 2.50) is CMM to first order in the force ratio (eq 2.55) "
+      "and fits about as well; Shafai's (eqs 2.52-2.53) has no primary speed in it, so one damping c_r cannot follow a rate "
+      "that doubles with wp, and its R2 over both speeds shows it. The gains above are least squares through the origin "
+      "with each condition's Psi of zero shift; `pushbelt reduced shift` integrates the three laws.\n\n"
       "![shift rate against ln(Fp/Fs)](shift/shift_rate_vs_ln_force_ratio.png)\n\n" +
       c.metrics.markdown_table("shifting.");
   return s;
