@@ -76,6 +76,10 @@ TEST(Determinism, DeformableSheavesGiveIdenticalStatesOnOneAndTwoThreads) {
   }
   EXPECT_EQ(std::memcmp(&one.pulley[0], &two.pulley[0], sizeof(PulleyState)), 0);
   EXPECT_EQ(one.energy.dissipated_sheave_deflection, two.energy.dissipated_sheave_deflection);
+  // Three threads: the faces' loop and the block ranges split differently again.
+  const Data three = run_steps(m, 3, steps);
+  expect_same_bodies(one, three);
+  EXPECT_TRUE(same_bits(one.sheave_face[2].field.table, three.sheave_face[2].field.table));
   // The faces did deflect.
   double largest = 0;
   for (double v : one.sheave_face[0].field.table) largest = std::max(largest, std::fabs(v));
