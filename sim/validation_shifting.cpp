@@ -99,7 +99,7 @@ ReportSection validate_shifting(ValidationContext& c) {
       "\nDoubling the primary speed multiplies the rate by " + format_value(speed) + " (fig 2.20c: about 2); Fs from 20 to 30 kN by " +
       format_value(force) +
       " (fig 2.20b: less than proportional, 1.5). The Ide law (eq 2.50) is CMM to first order in the force ratio (eq 2.55) "
-      "and fits about as well; Shafai's (eqs 2.52-2.53) has no primary speed in it, so one damping c_r cannot follow a rate "
+      "but carries Fs, so where the rate grows with Fs it fits each ratio better than CMM; Shafai's (eqs 2.52-2.53) has no primary speed in it, so one damping c_r cannot follow a rate "
       "that doubles with wp, and its R2 over both speeds shows it. The gains above are least squares through the origin "
       "with each condition's Psi of zero shift; `pushbelt reduced shift` integrates the three laws.\n\n"
       "![shift rate against ln(Fp/Fs)](shift/shift_rate_vs_ln_force_ratio.png)\n\n" +
