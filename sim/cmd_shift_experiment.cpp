@@ -103,7 +103,7 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
     table.add({s.condition.ratio, config_label(s.condition), s.condition.Fs, s.condition.wp, s.offset, s.psi_held, s.Fp_applied,
                s.force_ratio, std::log(s.force_ratio), s.rate, s.rate_error, s.rg_start, s.rg_end, s.slip});
   }
-  const CmmFit fit = fit_cmm(all), fit_zero = fit_cmm(with_zero_crossing_psi(all));
+  const ShiftFit fit = fit_cmm(all), fit_zero = fit_cmm(with_zero_crossing_psi(all));
   const auto speed = slope_ratio(all, [](const ShiftCondition& c) { return c.Fs == 20000 && c.wp == 100; },
                                  [](const ShiftCondition& c) { return c.Fs == 20000 && c.wp == 200; });
   const auto force = slope_ratio(all, [](const ShiftCondition& c) { return c.Fs == 20000 && c.wp == 100; },
@@ -111,8 +111,8 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
 
   JsonWriter j;
   j.begin_object();
-  j.field("shifts", fit.points).field("cmm_kappa", fit.kappa).field("cmm_r2", fit.r2);
-  j.field("cmm_kappa_psi_zero_shift", fit_zero.kappa).field("cmm_r2_psi_zero_shift", fit_zero.r2);
+  j.field("shifts", fit.points).field("cmm_kappa", fit.gain).field("cmm_r2", fit.r2);
+  j.field("cmm_kappa_psi_zero_shift", fit_zero.gain).field("cmm_r2_psi_zero_shift", fit_zero.r2);
   other_laws(j, with_zero_crossing_psi(all), dims);
   if (speed) j.field("speed_doubling_factor", *speed);
   if (force) j.field("clamping_force_factor_30_over_20kN", *force);
@@ -121,9 +121,9 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   for (const ShiftMeasurement& s : all) by_ratio[s.condition.ratio].push_back(s);
   j.key("cmm_by_ratio").begin_array();
   for (const auto& [ratio, group] : by_ratio) {
-    const CmmFit held = fit_cmm(group), zero = fit_cmm(with_zero_crossing_psi(group));
-    j.begin_object().field("ratio", ratio).field("shifts", held.points).field("cmm_kappa", held.kappa).field("cmm_r2", held.r2);
-    j.field("cmm_kappa_psi_zero_shift", zero.kappa).field("cmm_r2_psi_zero_shift", zero.r2);
+    const ShiftFit held = fit_cmm(group), zero = fit_cmm(with_zero_crossing_psi(group));
+    j.begin_object().field("ratio", ratio).field("shifts", held.points).field("cmm_kappa", held.gain).field("cmm_r2", held.r2);
+    j.field("cmm_kappa_psi_zero_shift", zero.gain).field("cmm_r2_psi_zero_shift", zero.r2);
     other_laws(j, with_zero_crossing_psi(group), dims);
     j.end_object();
   }
@@ -143,8 +143,8 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   std::ofstream(dir / "summary.json") << j.str();
 
   std::printf("pushbelt shift-experiment: %d shifts in %s\n", fit.points, dir.string().c_str());
-  std::printf("  CMM fit (eq 2.54), Psi of the held ratio: kappa %.5g, R2 %.4f\n", fit.kappa, fit.r2);
-  std::printf("  CMM fit, Psi where the shifts cross zero:  kappa %.5g, R2 %.4f\n", fit_zero.kappa, fit_zero.r2);
+  std::printf("  CMM fit (eq 2.54), Psi of the held ratio: kappa %.5g, R2 %.4f\n", fit.gain, fit.r2);
+  std::printf("  CMM fit, Psi where the shifts cross zero:  kappa %.5g, R2 %.4f\n", fit_zero.gain, fit_zero.r2);
   if (speed) std::printf("  speed doubling (wp 200 over 100 rad/s): shift rate x %.3f\n", *speed);
   if (force) std::printf("  clamping force (Fs 30 over 20 kN): shift rate x %.3f\n", *force);
   const std::vector<ShiftMeasurement> zero_all = with_zero_crossing_psi(all);
@@ -152,8 +152,8 @@ void write_outputs(const fs::path& dir, const std::vector<ShiftMeasurement>& all
   std::printf("  Ide fit (eq 2.50): kappa %.5g 1/N, R2 %.4f; Shafai fit (eq 2.52): c_r %.5g N s/m, R2 %.4f\n", ide.gain, ide.r2,
               shafai.gain != 0 ? 1.0 / shafai.gain : 0.0, shafai.r2);
   for (const auto& [ratio, group] : by_ratio) {
-    const CmmFit zero = fit_cmm(with_zero_crossing_psi(group));
-    std::printf("  rg %.2f: kappa %.5g, R2 %.4f (Psi where its shifts cross zero)\n", ratio, zero.kappa, zero.r2);
+    const ShiftFit zero = fit_cmm(with_zero_crossing_psi(group));
+    std::printf("  rg %.2f: kappa %.5g, R2 %.4f (Psi where its shifts cross zero)\n", ratio, zero.gain, zero.r2);
   }
 
   OutputArgs csv_and_plot;

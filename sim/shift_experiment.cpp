@@ -204,10 +204,7 @@ ShiftFit fit_shift_law(const std::vector<ShiftMeasurement>& shifts, ShiftLaw law
   return f;
 }
 
-CmmFit fit_cmm(const std::vector<ShiftMeasurement>& shifts) {
-  const ShiftFit f = fit_shift_law(shifts, ShiftLaw::cmm, VariatorDims{});
-  return {f.gain, f.r2, f.points};
-}
+ShiftFit fit_cmm(const std::vector<ShiftMeasurement>& shifts) { return fit_shift_law(shifts, ShiftLaw::cmm, VariatorDims{}); }
 
 double ShiftSlope::psi_zero_crossing() const { return std::exp(-intercept / slope); }
 

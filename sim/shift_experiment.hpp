@@ -89,12 +89,8 @@ struct ShiftFit {
 };
 ShiftFit fit_shift_law(const std::vector<ShiftMeasurement>& shifts, ShiftLaw law, const VariatorDims& dims);
 
-// The CMM fit (eq 2.54), the one the thesis prefers.
-struct CmmFit {
-  double kappa = 0, r2 = 0;
-  int points = 0;
-};
-CmmFit fit_cmm(const std::vector<ShiftMeasurement>& shifts);
+// The CMM fit (eq 2.54), the one the thesis prefers: gain is kappa_cmm.
+ShiftFit fit_cmm(const std::vector<ShiftMeasurement>& shifts);
 
 // Slope d(rate)/d(ln(Fp/Fs)) of one condition's shifts (least squares with an intercept); the
 // zero crossing gives Psi as the shifts see it.

@@ -50,7 +50,7 @@ TEST(ShiftFits, EachLawRecoversTheGainThatMadeItsRates) {
     EXPECT_EQ(f.points, 32);
   }
   // fit_cmm is the CMM fit.
-  EXPECT_NEAR(fit_cmm(synthetic(ShiftLaw::cmm, p)).kappa, 0.011, 1e-14);
+  EXPECT_NEAR(fit_cmm(synthetic(ShiftLaw::cmm, p)).gain, 0.011, 1e-14);
 }
 
 // CMM rates (proportional to wp) at 100 and 200 rad/s and one clamping force: Ide fits them nearly

@@ -176,16 +176,16 @@ TEST(SheaveShift, CreepDoublesWithSpeedAndGrowsWithTheClampingForce) {
   if (*force >= 1.5) {
     std::printf("open (issue 5): Fs factor %.3f is not below 1.5 (thesis fig 2.20b) in this short run\n", *force);
   }
-  const CmmFit fit = fit_cmm(with_zero_crossing_psi(all));
+  const ShiftFit fit = fit_cmm(with_zero_crossing_psi(all));
   RecordProperty("speed_factor", std::to_string(*speed));
   RecordProperty("force_factor", std::to_string(*force));
-  RecordProperty("cmm_kappa", std::to_string(fit.kappa));
+  RecordProperty("cmm_kappa", std::to_string(fit.gain));
   for (const ShiftMeasurement& s : all) {
     std::printf("Fs %.0f wp %.0f offset %+.3f: Fp/Fs %.4f, d(rg)/dt %.4f 1/s, slip %.4f\n", s.condition.Fs, s.condition.wp, s.offset,
                 s.force_ratio, s.rate, s.slip);
   }
-  std::printf("speed factor %.3f, force factor %.3f, CMM kappa %.4g R2 %.3f\n", *speed, *force, fit.kappa, fit.r2);
-  EXPECT_GT(fit.kappa, 0.0);
+  std::printf("speed factor %.3f, force factor %.3f, CMM kappa %.4g R2 %.3f\n", *speed, *force, fit.gain, fit.r2);
+  EXPECT_GT(fit.gain, 0.0);
 }
 
 }  // namespace
