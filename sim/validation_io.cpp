@@ -206,4 +206,36 @@ StrandMeans strand_means(const CsvColumns& wrap, const std::string& segment) {
   return m;
 }
 
+PlayLocation play_location(const CsvColumns& wrap, int blocks) {
+  if (blocks <= 0) throw std::invalid_argument("play_location: block count " + std::to_string(blocks) + " (allowed: > 0)");
+  const std::vector<std::string>& seg = wrap.text("segment");
+  const std::vector<double> gap = wrap.numbers("gap"), n = wrap.numbers("block_samples");
+  PlayLocation p;
+  double samples = 0;
+  for (std::size_t i = 0; i < seg.size(); ++i) {
+    samples += n[i];
+    const double g = gap[i] * n[i];
+    if (seg[i] == "primary") p.primary += g;
+    else if (seg[i] == "secondary") p.secondary += g;
+    else if (seg[i] == "lower_strand") p.lower_strand += g;
+    else if (seg[i] == "upper_strand") p.upper_strand += g;
+    else throw std::runtime_error("wrap.csv: unknown segment '" + seg[i] + "' (allowed: primary, lower_strand, secondary, upper_strand)");
+  }
+  const double snapshots = samples / blocks;
+  if (snapshots <= 0) return p;
+  for (double* x : {&p.primary, &p.lower_strand, &p.secondary, &p.upper_strand}) *x /= snapshots;
+  return p;
+}
+
+double mean_tangential_sliding_speed(const WrapProfile& w) {
+  double sum = 0, samples = 0;
+  for (std::size_t i = 0; i < w.theta.size(); ++i) {
+    const double f = std::hypot(w.friction_tangential[i], w.friction_radial[i]);
+    const double share = f > 0 ? std::fabs(w.friction_tangential[i]) / f : 0.0;
+    sum += w.slip_speed[i] * share * w.samples[i];
+    samples += w.samples[i];
+  }
+  return samples > 0 ? sum / samples : 0.0;
+}
+
 }  // namespace pushbelt

@@ -86,4 +86,19 @@ struct StrandMeans {
 };
 StrandMeans strand_means(const CsvColumns& wrap, const std::string& segment);
 
+// Where the belt keeps its play: the time-averaged sum of the gaps between neighbouring blocks on
+// each segment of the path [m]. wrap.csv holds the mean gap per block sample of each bin; every
+// snapshot puts each of the `blocks` blocks into one bin, so the snapshots are the block samples
+// of all bins over the block count.
+struct PlayLocation {
+  double primary = 0, lower_strand = 0, secondary = 0, upper_strand = 0;
+  double total() const { return primary + lower_strand + secondary + upper_strand; }
+};
+PlayLocation play_location(const CsvColumns& wrap, int blocks);
+
+// Mean tangential sliding speed of the blocks over one wrap [m/s], every block sample counted (the
+// stuck ones with zero): the sliding speed of each bin times the tangential share of its friction,
+// which points against the sliding.
+double mean_tangential_sliding_speed(const WrapProfile& w);
+
 }  // namespace pushbelt

@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <utility>
 
 #include "belt/play_slip_model.hpp"
 #include "sim/cmd_reduced_common.hpp"
@@ -52,6 +54,7 @@ double block_stack_shortening(const Scenario& s, const VariatorForces& f, const 
 struct SlipBand {
   double low = 0, high = 0;
   bool micro = false;   // the fitted model has an inactive arc at this torque
+  bool gap_on_primary = true;  // the fitted model's play collects on the primary
   std::string regime;
 };
 
@@ -74,6 +77,7 @@ std::optional<SlipBand> slip_band_of(const PointResult& r, const VariatorForces&
   b.low = std::min(lo, hi);
   b.high = std::max(lo, hi);
   b.micro = true;
+  b.gap_on_primary = p->gap_on_primary;
   b.regime = f.regime;
   return b;
 }
@@ -93,6 +97,7 @@ SlipBand slip_band(const PointResult& r, double Tp, double Fs) {
     if (!b) continue;
     if (m == &family.fit) {
       band.micro = true;
+      band.gap_on_primary = b->gap_on_primary;
       band.regime = f->regime;
     }
     band.low = std::min(band.low, b->low);
@@ -133,45 +138,91 @@ WedgedBand wedged_slip_band(const PointResult& r, double Tp, double Fs) {
   return w;
 }
 
+// What a run measured of the two premises of eq 3.7 (thesis 3.1.2): the whole play sits in the
+// inactive arc of the gap pulley, and the other pulley does not slip.
+struct PlayPremises {
+  double play_total = std::nan(""), play_gap_arc = std::nan("");  // time-averaged sums of the gaps [m]
+  double other_sliding_share = std::nan("");  // the other pulley's mean tangential sliding speed over nu wp Rp
+  std::string most_play_in;                   // the segment holding the largest sum of gaps
+  double most_play = std::nan("");            // that sum [m]
+  // Most of the play outside the arc where the model puts all of it.
+  bool play_outside_gap_arc() const { return play_gap_arc < 0.5 * play_total; }
+};
+PlayPremises play_premises(const PointResult& r, bool gap_on_primary) {
+  PlayPremises m;
+  if (!r.wrap || !r.summary || !r.averages) return m;
+  const PlayLocation where = play_location(*r.wrap, r.summary->blocks);
+  m.play_total = where.total();
+  m.play_gap_arc = gap_on_primary ? where.primary : where.secondary;
+  const std::pair<const char*, double> segments[] = {{"primary arc", where.primary},
+                                                     {"strand from the primary to the secondary", where.lower_strand},
+                                                     {"secondary arc", where.secondary},
+                                                     {"strand from the secondary to the primary", where.upper_strand}};
+  const auto most = std::max_element(std::begin(segments), std::end(segments), [](const auto& a, const auto& b) { return a.second < b.second; });
+  m.most_play_in = most->first;
+  m.most_play = most->second;
+  const BeltPath path = belt_path_for_ratio(r.scenario.variator_dims(), r.point->ratio);
+  const double loss = std::fabs(r.averages->slip) * r.averages->omega_p.mean * path.Rp;
+  const double other = mean_tangential_sliding_speed(wrap_profile(*r.wrap, gap_on_primary ? "secondary" : "primary"));
+  if (loss > 0) m.other_sliding_share = other / loss;
+  return m;
+}
+
+// A point whose measured slip lies outside the play-slip band, with the measured evidence of each
+// cause that holds there (empty: that cause does not hold).
+struct DeviatingPoint {
+  const PointResult* result = nullptr;
+  std::string drift;  // not steady, Fp still moving
+  std::string wedge;  // the wedged model's band holds the slip, and its Fp is nearer the measured
+  std::string play;   // the premises of eq 3.7 fail: most of the play outside the gap arc
+};
+
 // The traction-curve table and metrics of a set of speed-controlled points.
 struct CurveResult {
   std::string rows;
   std::vector<double> deviation;  // |nu_dem - band centre| / (half width + 3 sigma), micro-slip points
-  std::vector<const PointResult*> deviating;  // the points whose deviation is above 1
+  std::vector<DeviatingPoint> deviating;  // the points whose deviation is above 1
   std::vector<double> deviation_wedged;  // the same against the wedged model's band (macro-slip there: 0)
-  std::string wedge_evidence;            // per deviating point: what the wedged model says
-  bool wedge_accounts = true;            // every deviating point within the wedged band, Fp nearer
 };
 
 // A run that did not reach the simulator's steady state and whose primary clamping force (the sheave
 // held in position) still moved by more than 1 % per revolution over the averaging stretch.
 bool still_drifting(const PointResult& r) { return r.status != "steady" && std::fabs(r.fp_drift_per_revolution) > 0.01; }
 
-// The explanation of a failed micro-slip check when every deviating point is still drifting; empty otherwise.
-std::string drift_explanation(const CurveResult& cr) {
-  if (cr.deviating.empty()) return {};
-  std::string drifts;
-  for (const PointResult* r : cr.deviating) {
-    if (!still_drifting(*r)) return {};
-    drifts += (drifts.empty() ? "" : ", ") + r->point->id + " " + format_value(100 * r->fp_drift_per_revolution) + " %";
-  }
-  return "not a steady state: the deviating runs ended at their cap with the primary clamping force still moving (Fp per revolution: " +
-         drifts + "; the primary sheave is held in position, so Fp follows the blocks' wedging in the groove, which builds up over the "
-         "first revolutions, see section 1). The torque at the set slip moves with it; the play-slip model describes the steady state. "
-         "Whether the settled state agrees is open until longer runs (the full plan) settle.";
-}
+void append(std::string& list, const std::string& item) { list += (list.empty() ? "" : "; ") + item; }
 
-// The explanation of a failed micro-slip check by the wedging, when it accounts for every deviating
-// point (criterion: the measured slip within the wedged model's band, or the wedged model in
-// macro-slip at that torque, and its primary clamping force times the primary's wedge factor
-// nearer the measured Fp than the scenario's model's); empty otherwise.
-std::string wedge_explanation(const CurveResult& cr) {
-  if (cr.deviating.empty() || !cr.wedge_accounts) return {};
-  return "the blocks' wedging in the secondary groove lowers the radial load, and with it the torque capacity: the model without radial "
-         "friction at Fs over the secondary's measured wedge factor k_s (section 1) holds the measured slip at the measured torque (" +
-         cr.wedge_evidence + "). The element level reaches macro-slip at a lower torque because the same Fs carries less radial load; "
-         "the primary's clamping force follows (Fp = k_p Fp_wedged, k_p the primary's wedge factor), nearer the measured Fp than the "
-         "scenario's model has it.";
+// The explanation of a failed micro-slip check when every deviating point has a measured cause
+// (each point listed under the first that holds: the premises of eq 3.7, the wedging, the drift);
+// empty otherwise.
+std::string deviation_explanation(const CurveResult& cr) {
+  if (cr.deviating.empty()) return {};
+  std::string play, wedge, drift;
+  for (const DeviatingPoint& d : cr.deviating) {
+    if (!d.play.empty()) append(play, d.play);
+    else if (!d.wedge.empty()) append(wedge, d.wedge);
+    else if (!d.drift.empty()) append(drift, d.drift);
+    else return {};
+  }
+  std::string why;
+  if (!play.empty()) {
+    why += "The element level does not meet the premises of eq 3.7, which puts the whole play evenly into the inactive arc of the gap "
+           "pulley and lets the other pulley stick: it keeps most of its play outside that arc, and its other pulley slides (" + play + "). Its slip there is the blocks' sliding over the active "
+           "arcs, not the closing of gaps in an inactive arc, which the play-slip model does not describe. Kobayashi's measurements (thesis "
+           "3.1.2) found the play in the inactive arc; why the element level's collects elsewhere at these points is open. ";
+  }
+  if (!wedge.empty()) {
+    why += "The blocks' wedging in the secondary groove lowers the radial load, and with it the torque capacity: the model without "
+           "radial friction at Fs over the secondary's measured wedge factor k_s (section 1) holds the measured slip at the measured "
+           "torque, and its primary clamping force times the primary's wedge factor k_p is nearer the measured Fp than the scenario's "
+           "model has it (" + wedge + "). ";
+  }
+  if (!drift.empty()) {
+    why += "Not a steady state: these runs ended at their cap with the primary clamping force still moving (Fp per revolution: " + drift +
+           "; the primary sheave is held in position, so Fp follows the blocks' wedging in the groove, which builds up over the first "
+           "revolutions, see section 1). The torque at the set slip moves with it; the play-slip model describes the steady state. ";
+  }
+  why.pop_back();
+  return why;
 }
 
 CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTable& table) {
@@ -179,17 +230,17 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
   for (const PointResult* r : results) {
     const OperatingPoint& p = *r->point;
     if (!r->usable()) {
-      out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * p.slip), "-", "-", "-", "-", "-", status_note(*r)});
+      out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * p.slip), "-", "-", "-", "-", "-", "-", "-", status_note(*r)});
       continue;
     }
     const RunAverages& a = *r->averages;
     const SlipBand band = slip_band(*r, a.Tp.mean, a.Fs.mean);
+    const PlayPremises premises = play_premises(*r, band.gap_on_primary);
     double dev = std::nan("");
     if (band.micro && std::isfinite(band.low)) {
       const double centre = 0.5 * (band.low + band.high), half = 0.5 * (band.high - band.low) + 3.0 * a.slip_error;
       dev = deviation_over_tolerance(a.slip - centre, half);
       out.deviation.push_back(dev);
-      if (dev > 1.0) out.deviating.push_back(r);
     }
     const WedgedBand wb = wedged_slip_band(*r, a.Tp.mean, a.Fs.mean);
     double dev_w = 0.0;  // macro-slip in the wedged model: the measured slip beyond its band is what it says
@@ -199,36 +250,50 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
     }
     if (std::isfinite(dev) && std::isfinite(wb.k_s)) out.deviation_wedged.push_back(dev_w);
     if (std::isfinite(dev) && dev > 1.0) {
+      DeviatingPoint d{r, {}, {}, {}};
+      if (still_drifting(*r)) d.drift = p.id + " " + format_value(100 * r->fp_drift_per_revolution) + " %";
       const std::optional<VariatorForces> f = pushbelt_family(r->scenario, p.ratio).fit.solve(a.Tp.mean, a.Fs.mean);
       const bool fp_nearer = f && std::isfinite(wb.Fp) && std::fabs(wb.k_p * wb.Fp - a.Fp.mean) < std::fabs(f->Fp - a.Fp.mean);
-      if (!std::isfinite(wb.k_s) || !(dev_w <= 1.0) || !fp_nearer) out.wedge_accounts = false;
-      out.wedge_evidence += std::string(out.wedge_evidence.empty() ? "" : "; ") + p.id + ": slip " + format_value(100 * a.slip) + " % at " +
-                            format_value(a.Tp.mean) + " N m, k_s " + format_value(wb.k_s) + ", wedged model " +
-                            (wb.band.micro ? format_value(100 * wb.band.low) + " .. " + format_value(100 * wb.band.high) + " %" : std::string("macro-slip")) +
-                            " against " + format_value(100 * band.low) + " .. " + format_value(100 * band.high) + " %; Fp measured " +
-                            format_value(a.Fp.mean) + " N, k_p Fp_wedged " + format_value(wb.k_p * wb.Fp) + " N, scenario's model " +
-                            (f ? format_value(f->Fp) : std::string("-")) + " N";
+      if (std::isfinite(wb.k_s) && dev_w <= 1.0 && fp_nearer) {
+        d.wedge = p.id + ": slip " + format_value(100 * a.slip) + " % at " + format_value(a.Tp.mean) + " N m, k_s " + format_value(wb.k_s) +
+                  ", wedged model " +
+                  (wb.band.micro ? format_value(100 * wb.band.low) + " .. " + format_value(100 * wb.band.high) + " %" : std::string("macro-slip")) +
+                  " against " + format_value(100 * band.low) + " .. " + format_value(100 * band.high) + " %; Fp measured " +
+                  format_value(a.Fp.mean) + " N, k_p Fp_wedged " + format_value(wb.k_p * wb.Fp) + " N, scenario's model " +
+                  (f ? format_value(f->Fp) : std::string("-")) + " N";
+      }
+      if (premises.play_outside_gap_arc()) {
+        d.play = p.id + ": " + format_value(1000 * premises.play_gap_arc) + " of " + format_value(1000 * premises.play_total) + " mm in the " +
+                 (band.gap_on_primary ? "primary" : "secondary") + "'s arc, " + format_value(1000 * premises.most_play) + " mm in the " +
+                 premises.most_play_in + "; the " + (band.gap_on_primary ? "secondary" : "primary") + " slides at " +
+                 format_value(100 * premises.other_sliding_share) + " % of the speed loss nu wp Rp";
+      }
+      out.deviating.push_back(d);
     }
     table.add({ratio_name(p.ratio), p.primary_speed, p.id, r->status, p.slip, a.slip, a.slip_error, a.traction, a.traction_error, a.Tp.mean,
                a.Fp.mean, a.Fs.mean, band.micro ? cell(band.low) : CsvCell(std::string()), band.micro ? cell(band.high) : CsvCell(std::string()),
                band.micro ? band.regime : std::string("macro-slip"), wb.band.micro ? cell(wb.band.low) : CsvCell(std::string()),
-               wb.band.micro ? cell(wb.band.high) : CsvCell(std::string()), cell(wb.k_s), cell(wb.k_p * wb.Fp)});
+               wb.band.micro ? cell(wb.band.high) : CsvCell(std::string()), cell(wb.k_s), cell(wb.k_p * wb.Fp), cell(premises.play_total),
+               cell(premises.play_gap_arc), cell(premises.other_sliding_share)});
     const std::string model = band.micro ? format_value(100 * band.low) + " .. " + format_value(100 * band.high) : std::string("macro-slip");
     out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * a.slip) + " ± " + format_value(100 * a.slip_error),
                            format_value(a.traction), format_value(a.Tp.mean), model, std::isfinite(dev) ? format_value(dev) : "-",
-                           format_value(100 * r->fp_drift_per_revolution), status_note(*r)});
+                           format_value(1000 * premises.play_gap_arc) + " / " + format_value(1000 * premises.play_total),
+                           format_value(100 * premises.other_sliding_share), format_value(100 * r->fp_drift_per_revolution), status_note(*r)});
   }
   return out;
 }
 
 std::vector<std::string> point_columns() {
   return {"ratio_name", "primary_speed", "id", "status", "slip_set", "slip", "slip_error", "traction", "traction_error", "Tp", "Fp", "Fs",
-          "slip_model_low", "slip_model_high", "regime", "slip_wedged_low", "slip_wedged_high", "wedge_factor_secondary", "Fp_wedged"};
+          "slip_model_low", "slip_model_high", "regime", "slip_wedged_low", "slip_wedged_high", "wedge_factor_secondary", "Fp_wedged",
+          "play_total", "play_gap_arc", "other_pulley_sliding_share"};
 }
 
 const char* curve_header =
-    "| ratio | wp [rad/s] | slip element level [%] | traction | Tp [N m] | play-slip model [%] | deviation / tolerance | Fp drift [%/rev] | run |\n"
-    "|---|---|---|---|---|---|---|---|---|\n";
+    "| ratio | wp [rad/s] | slip element level [%] | traction | Tp [N m] | play-slip model [%] | deviation / tolerance | play in gap arc / "
+    "total [mm] | other pulley sliding [% of nu v] | Fp drift [%/rev] | run |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 
 }  // namespace
@@ -256,8 +321,7 @@ ReportSection validate_traction(ValidationContext& c) {
                                       "secondary's measured wedge factor (0 where that model is in macro-slip)");
     wedged.upper.reset();
     c.metrics.add(wedged);
-    if (const std::string why = wedge_explanation(cr); !why.empty()) c.metrics.explain("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
-    if (const std::string why = drift_explanation(cr); !why.empty()) c.metrics.explain("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
+    if (const std::string why = deviation_explanation(cr); !why.empty()) c.metrics.explain("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
   }
 
   // Speed dependence at equal slip: the same traction in micro-slip, in macro-slip the ratio the
@@ -309,7 +373,11 @@ ReportSection validate_traction(ValidationContext& c) {
       "the torque, mu_eff = Ts cos(beta) / (2 min(Fp, Fs) Rs) (eq 3.1). The play-slip model (3.4-3.7) is evaluated at the measured "
       "torque: the band between the thesis's model (with the play counted from the assembly tension, as the element-level belt has it) "
       "and the same plus the compliances it leaves out (centrifugal band stretch, block stack compression), over the pushbelt family. "
-      "Macro-slip is where the model's inactive arc holds less than one block.\n\n![traction curves](traction/traction.png)\n\n" +
+      "Macro-slip is where the model's inactive arc holds less than one block. Eq 3.7 rests on two premises the element level can be "
+      "asked about: the play sits in the gap pulley's inactive arc, and the other pulley does not slip. The table gives the "
+      "time-averaged sum of the gaps in the model's gap arc against the whole belt's, and the other pulley's mean tangential sliding "
+      "speed over the speed loss nu wp Rp; a deviating point with less than half its play in the gap arc is outside what the model "
+      "describes.\n\n![traction curves](traction/traction.png)\n\n" +
       std::string(curve_header) + rows +
       "\nSpeed dependence at equal slip:\n\n| ratio | slip [%] | mu_eff @ wp | mu_eff @ wp | ratio | expected | Stribeck ratio |\n|---|---|---|---|---|---|---|\n" +
       speed_rows + "\n" + c.metrics.markdown_table("traction.") + "\nTable: `traction/traction_points.csv`.\n";
@@ -333,7 +401,7 @@ ReportSection validate_play(ValidationContext& c) {
   write_text(dir + "/normal_play_points.csv", reference.text());
   c.metrics.add(largest_deviation("play.med.micro_slip_max_dev_over_tol", cr.deviation,
                                  "as traction.*: the play-slip model's band with the play of one block more, 3 standard errors"));
-  if (const std::string why = drift_explanation(cr); !why.empty()) c.metrics.explain("play.med.micro_slip_max_dev_over_tol", why);
+  if (const std::string why = deviation_explanation(cr); !why.empty()) c.metrics.explain("play.med.micro_slip_max_dev_over_tol", why);
 
   ReportSection sec;
   sec.heading = "4. One block removed: play and slip (thesis fig 3.6)";
@@ -341,8 +409,10 @@ ReportSection validate_play(ValidationContext& c) {
   sec.plot_dir = dir;
   sec.markdown =
       "MED with belt.play larger by one block thickness (" + format_value(1000 * c.scenario->belt.block.thickness) +
-      " mm; the belt has one block fewer). The play collects in the inactive arc of the pulley whose incoming strand carries no "
-      "compression, so the slip grows by delta / (alpha R) (eq 3.7) at the same torque.\n\n![one block removed](play/play.png)\n\n" +
+      " mm; the belt has one block fewer). In the play-slip model the play collects in the inactive arc of the pulley whose incoming "
+      "strand carries no compression, so the slip grows by delta / (alpha R) (eq 3.7) at the same torque. The table gives where the "
+      "element level keeps its play (the time-averaged sum of the gaps in the model's gap arc and in the whole belt) and how fast the "
+      "other pulley's blocks slide, the two premises of eq 3.7.\n\n![one block removed](play/play.png)\n\n" +
       std::string(curve_header) + cr.rows + "\n" + c.metrics.markdown_table("play.") +
       "\nTables: `play/play_points.csv`, `play/normal_play_points.csv` (the same ratio and speed with the normal play).\n";
   return sec;
