@@ -193,6 +193,10 @@ std::vector<BlockRecord> block_records(const Model& m, const Data& d) {
       r.gap = std::max(0.0, (plane - r.rocking_edge).dot(d.block_rot[a] * m.block.running_axis));
     }
     const Vec3 run = R * m.block.running_axis, up = R * m.block.radial_axis;
+    // The rocking edge's own speed (centre of mass plus omega x offset): on the arcs the centre of
+    // mass, off the edge, runs faster than the stack it moves with.
+    const Vec3 omega = R * d.blocks.omega_body[b];
+    r.running_speed = (d.blocks.vel[b] + omega.cross(r.rocking_edge - d.blocks.pos[b])).dot(run);
     int active = 0;
     for (std::size_t j = 0; j < np; ++j) {
       const ContactPoint& c = d.flank[b * np + j];
@@ -243,6 +247,7 @@ void Distributions::add(const Model& m, const Data& d) {
     b.radial_position += r.radial_position;
     b.gap += r.gap;
     b.slip_speed += r.slip_speed;
+    b.running_speed += r.running_speed;
   }
   // The groove along each wrap at the running radius the sheave position gives.
   for (int p = 0; p < 2; ++p) {
@@ -275,7 +280,7 @@ std::string Distributions::csv(const Model& m) const {
   std::ostringstream out;
   out.precision(10);
   out << "segment,bin,coordinate,s,block_samples,compression,flank_normal_force,friction_tangential,friction_radial,"
-         "radial_position,gap,slip_speed,sliding_angle,groove_width,deflection_fixed,deflection_moveable,band_tension";
+         "radial_position,gap,slip_speed,sliding_angle,running_speed,groove_width,deflection_fixed,deflection_moveable,band_tension";
   for (int k = 0; k < m.ring.layers; ++k) out << ",tension_layer_" << k;
   out << "\n";
   const BeltCurve curve = pitch_curve(m);
@@ -292,7 +297,7 @@ std::string Distributions::csv(const Model& m) const {
       out << path_segment_name(ps) << "," << i << "," << coordinate << "," << s << "," << b.count << "," << b.compression / c << ","
           << b.flank_normal_force / c << "," << b.friction_tangential / c << "," << b.friction_radial / c << ","
           << b.radial_position / c << "," << b.gap / c << "," << b.slip_speed / c << ","
-          << sliding_angle(b.friction_tangential / c, b.friction_radial / c);
+          << sliding_angle(b.friction_tangential / c, b.friction_radial / c) << "," << b.running_speed / c;
       const double ns = samples_ > 0 ? samples_ : 1.0;
       out << "," << b.groove_width / ns << "," << b.deflection_fixed / ns << "," << b.deflection_moveable / ns;
       double band = 0;

@@ -87,6 +87,7 @@ struct BlockRecord {
   double friction_tangential = 0;    // flank friction along the running direction, on the block [N]
   double friction_radial = 0;        // flank friction along the block's radial axis [N]
   double slip_speed = 0;             // mean over its active flank points [m/s]
+  double running_speed = 0;          // of the rocking edge along the block's running direction [m/s]
   double sliding_angle = 0;          // of its sliding on the sheaves out of the running direction (sim/groove.hpp) [rad]
 };
 std::vector<BlockRecord> block_records(const Model& m, const Data& d);
@@ -103,7 +104,7 @@ class Distributions {
  private:
   struct Bin {
     double count = 0, compression = 0, flank_normal_force = 0, friction_tangential = 0, friction_radial = 0,
-           radial_position = 0, gap = 0, slip_speed = 0;
+           radial_position = 0, gap = 0, slip_speed = 0, running_speed = 0;
     double ring_count = 0, band_tension = 0;
     std::vector<double> layer_tension;  // per layer k, both packs averaged
     // The groove at the bin's angle and the running radius of the moment (arc bins only).

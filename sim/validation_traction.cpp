@@ -18,6 +18,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <utility>
 
 #include "belt/play_slip_model.hpp"
@@ -145,6 +146,9 @@ struct PlayPremises {
   double other_sliding_share = std::nan("");  // the other pulley's mean tangential sliding speed over nu wp Rp
   std::string most_play_in;                   // the segment holding the largest sum of gaps
   double most_play = std::nan("");            // that sum [m]
+  // The fastest rocking-edge speed in the strand that leaves the other pulley over the speed in that
+  // pulley's last bin, less 1 (NaN for runs without wrap.csv's running_speed column).
+  double strand_speedup = std::nan("");
   // Most of the play outside the arc where the model puts all of it.
   bool play_outside_gap_arc() const { return play_gap_arc < 0.5 * play_total; }
 };
@@ -161,6 +165,18 @@ PlayPremises play_premises(const PointResult& r, bool gap_on_primary) {
   const auto most = std::max_element(std::begin(segments), std::end(segments), [](const auto& a, const auto& b) { return a.second < b.second; });
   m.most_play_in = most->first;
   m.most_play = most->second;
+  if (r.wrap->has("running_speed")) {
+    const std::vector<std::string>& seg = r.wrap->text("segment");
+    const std::vector<double> v = r.wrap->numbers("running_speed"), n = r.wrap->numbers("block_samples");
+    const std::string other = gap_on_primary ? "secondary" : "primary", strand = gap_on_primary ? "upper_strand" : "lower_strand";
+    double exit_speed = std::nan(""), fastest = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < seg.size(); ++i) {
+      if (n[i] == 0) continue;
+      if (seg[i] == other) exit_speed = v[i];  // the rows run along the belt: the last is the exit
+      if (seg[i] == strand) fastest = std::max(fastest, v[i]);
+    }
+    if (exit_speed > 0 && std::isfinite(fastest)) m.strand_speedup = fastest / exit_speed - 1.0;
+  }
   const BeltPath path = belt_path_for_ratio(r.scenario.variator_dims(), r.point->ratio);
   const double loss = std::fabs(r.averages->slip) * r.averages->omega_p.mean * path.Rp;
   const double other = mean_tangential_sliding_speed(wrap_profile(*r.wrap, gap_on_primary ? "secondary" : "primary"));
@@ -206,9 +222,14 @@ std::string deviation_explanation(const CurveResult& cr) {
   std::string why;
   if (!play.empty()) {
     why += "The element level does not meet the premises of eq 3.7, which puts the whole play evenly into the inactive arc of the gap "
-           "pulley and lets the other pulley stick: it keeps most of its play outside that arc, and its other pulley slides (" + play + "). Its slip there is the blocks' sliding over the active "
-           "arcs, not the closing of gaps in an inactive arc, which the play-slip model does not describe. Kobayashi's measurements (thesis "
-           "3.1.2) found the play in the inactive arc; why the element level's collects elsewhere at these points is open. ";
+           "pulley and lets the other pulley stick: it keeps most of its play outside that arc, and its other pulley slides (" +
+           play +
+           "). Its slip there is the blocks' sliding over the active arcs, not the closing of gaps in an inactive arc, which the "
+           "play-slip model does not describe. Kobayashi's measurements (thesis 3.1.2) found the play in the inactive arc. Measured at "
+           "MED and OD (docs/validation.md): the compression has not fallen to zero where the blocks leave the secondary's grip, so it "
+           "pushes them on into the strand faster than the stack they leave, and the play opens there as gaps; the fast blocks then "
+           "pile into a queue in front of the primary, whose inactive arc receives them packed. Whether a real belt leaves its "
+           "secondary with this residual compression is open. ";
   }
   if (!wedge.empty()) {
     why += "The blocks' wedging in the secondary groove lowers the radial load, and with it the torque capacity: the model without "
@@ -266,7 +287,10 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
         d.play = p.id + ": " + format_value(1000 * premises.play_gap_arc) + " of " + format_value(1000 * premises.play_total) + " mm in the " +
                  (band.gap_on_primary ? "primary" : "secondary") + "'s arc, " + format_value(1000 * premises.most_play) + " mm in the " +
                  premises.most_play_in + "; the " + (band.gap_on_primary ? "secondary" : "primary") + " slides at " +
-                 format_value(100 * premises.other_sliding_share) + " % of the speed loss nu wp Rp";
+                 format_value(100 * premises.other_sliding_share) + " % of the speed loss nu wp Rp" +
+                 (std::isfinite(premises.strand_speedup)
+                      ? ", and the blocks leaving it speed up by " + format_value(100 * premises.strand_speedup) + " % in the strand behind it"
+                      : std::string());
       }
       out.deviating.push_back(d);
     }
@@ -274,7 +298,7 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
                a.Fp.mean, a.Fs.mean, band.micro ? cell(band.low) : CsvCell(std::string()), band.micro ? cell(band.high) : CsvCell(std::string()),
                band.micro ? band.regime : std::string("macro-slip"), wb.band.micro ? cell(wb.band.low) : CsvCell(std::string()),
                wb.band.micro ? cell(wb.band.high) : CsvCell(std::string()), cell(wb.k_s), cell(wb.k_p * wb.Fp), cell(premises.play_total),
-               cell(premises.play_gap_arc), cell(premises.other_sliding_share)});
+               cell(premises.play_gap_arc), cell(premises.other_sliding_share), cell(premises.strand_speedup)});
     const std::string model = band.micro ? format_value(100 * band.low) + " .. " + format_value(100 * band.high) : std::string("macro-slip");
     out.rows += table_row({ratio_name(p.ratio), format_value(p.primary_speed), format_value(100 * a.slip) + " ± " + format_value(100 * a.slip_error),
                            format_value(a.traction), format_value(a.Tp.mean), model, std::isfinite(dev) ? format_value(dev) : "-",
@@ -287,7 +311,7 @@ CurveResult compare_curve(const std::vector<const PointResult*>& results, CsvTab
 std::vector<std::string> point_columns() {
   return {"ratio_name", "primary_speed", "id", "status", "slip_set", "slip", "slip_error", "traction", "traction_error", "Tp", "Fp", "Fs",
           "slip_model_low", "slip_model_high", "regime", "slip_wedged_low", "slip_wedged_high", "wedge_factor_secondary", "Fp_wedged",
-          "play_total", "play_gap_arc", "other_pulley_sliding_share"};
+          "play_total", "play_gap_arc", "other_pulley_sliding_share", "strand_speedup"};
 }
 
 const char* curve_header =

@@ -13,16 +13,22 @@
 namespace pushbelt {
 namespace {
 
-TEST(ValidationIo, ThePlayOfTheAssembledBeltLiesAlongThePathInProportionToLength) {
-  // The assembly spaces the blocks evenly along the pitch curve, so every block is followed by the
-  // same gap L/nb - t and each segment holds the play in proportion to its length.
-  const Model m = test::reference_model();
+// wrap.csv of the assembled reference belt, from two snapshots of the same state (so its means
+// must not be sums).
+CsvColumns assembled_wrap(const Model& m) {
   Data d = make_data(m);
   assemble_belt(m, d);
   Distributions wrap(m);
   wrap.add(m, d);
-  wrap.add(m, d);  // a second snapshot of the same state: means, not sums
-  const PlayLocation p = play_location(CsvColumns::parse(wrap.csv(m), "wrap.csv"), m.block.count);
+  wrap.add(m, d);
+  return CsvColumns::parse(wrap.csv(m), "wrap.csv");
+}
+
+TEST(ValidationIo, ThePlayOfTheAssembledBeltLiesAlongThePathInProportionToLength) {
+  // The assembly spaces the blocks evenly along the pitch curve, so every block is followed by the
+  // same gap L/nb - t and each segment holds the play in proportion to its length.
+  const Model m = test::reference_model();
+  const PlayLocation p = play_location(assembled_wrap(m), m.block.count);
 
   const BeltCurve pitch = pitch_curve(m);
   const int nb = m.block.count;
@@ -44,6 +50,24 @@ TEST(ValidationIo, ThePlayOfTheAssembledBeltLiesAlongThePathInProportionToLength
   EXPECT_NEAR(p.total(), pitch.length() - nb * m.block.geom.thickness,
               2 * gap + pitch.segment_length(PathSegment::primary_arc) / spacing * std::pow(spacing, 3) / (6 * m.path.Rp * m.path.Rp) +
                   pitch.segment_length(PathSegment::secondary_arc) / spacing * std::pow(spacing, 3) / (6 * m.path.Rs * m.path.Rs));
+}
+
+TEST(ValidationIo, EveryBlockOfTheAssembledBeltRunsAtTheBeltSpeed) {
+  // The assembly gives each block the belt speed wp Rp along the path at its rocking edge (the centre
+  // of mass, off the edge, gets omega x offset on top): the rocking edge's running speed of every
+  // bin is the belt speed, on the arcs as on the strands.
+  const Model m = test::reference_model();
+  const CsvColumns w = assembled_wrap(m);
+  const std::vector<double> v = w.numbers("running_speed"), n = w.numbers("block_samples");
+  const double belt_speed = m.pulley[primary].speed_target * m.path.Rp;
+  ASSERT_GT(belt_speed, 1.0);
+  int bins = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (n[i] == 0) continue;
+    EXPECT_NEAR(v[i], belt_speed, 1e-9 * belt_speed) << "bin " << i;
+    ++bins;
+  }
+  EXPECT_GT(bins, 100);
 }
 
 TEST(ValidationIo, PlayLocationRefusesAnUnknownSegmentAndNoBlocks) {
