@@ -172,6 +172,7 @@ WrapProfile wrap_profile(const CsvColumns& wrap, const std::string& segment) {
                             FN = wrap.numbers("flank_normal_force"), ft = wrap.numbers("friction_tangential"),
                             fr = wrap.numbers("friction_radial"), r = wrap.numbers("radial_position"),
                             v = wrap.numbers("slip_speed"), n = wrap.numbers("block_samples");
+  const std::vector<double> run = wrap.has("running_speed") ? wrap.numbers("running_speed") : std::vector<double>{};
   WrapProfile p;
   for (std::size_t i = 0; i < seg.size(); ++i) {
     if (seg[i] != segment) continue;
@@ -184,6 +185,7 @@ WrapProfile wrap_profile(const CsvColumns& wrap, const std::string& segment) {
     p.radial_position.push_back(r[i]);
     p.slip_speed.push_back(v[i]);
     p.samples.push_back(n[i]);
+    if (!run.empty()) p.running_speed.push_back(run[i]);
   }
   return p;
 }

@@ -77,6 +77,7 @@ struct WrapProfile {
   std::vector<double> compression;  // Q [N]
   std::vector<double> flank_normal_force, friction_tangential, friction_radial, radial_position, slip_speed;
   std::vector<double> samples;      // block samples per bin
+  std::vector<double> running_speed; // rocking edge along the running direction [m/s]; empty in older wrap.csv files
 };
 WrapProfile wrap_profile(const CsvColumns& wrap, const std::string& segment);
 // Mean band tension and compression over a strand ("lower_strand": A, out of the primary;

@@ -165,22 +165,21 @@ PlayPremises play_premises(const PointResult& r, bool gap_on_primary) {
   const auto most = std::max_element(std::begin(segments), std::end(segments), [](const auto& a, const auto& b) { return a.second < b.second; });
   m.most_play_in = most->first;
   m.most_play = most->second;
-  if (r.wrap->has("running_speed")) {
-    const std::vector<std::string>& seg = r.wrap->text("segment");
-    const std::vector<double> v = r.wrap->numbers("running_speed"), n = r.wrap->numbers("block_samples");
-    const std::string other = gap_on_primary ? "secondary" : "primary", strand = gap_on_primary ? "upper_strand" : "lower_strand";
+  const WrapProfile other = wrap_profile(*r.wrap, gap_on_primary ? "secondary" : "primary");
+  const WrapProfile strand = wrap_profile(*r.wrap, gap_on_primary ? "upper_strand" : "lower_strand");
+  if (!other.running_speed.empty() && !strand.running_speed.empty()) {
     double exit_speed = std::nan(""), fastest = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < seg.size(); ++i) {
-      if (n[i] == 0) continue;
-      if (seg[i] == other) exit_speed = v[i];  // the rows run along the belt: the last is the exit
-      if (seg[i] == strand) fastest = std::max(fastest, v[i]);
+    for (std::size_t i = 0; i < other.samples.size(); ++i) {
+      if (other.samples[i] > 0) exit_speed = other.running_speed[i];  // bins run along the belt: the last is the exit
+    }
+    for (std::size_t i = 0; i < strand.samples.size(); ++i) {
+      if (strand.samples[i] > 0) fastest = std::max(fastest, strand.running_speed[i]);
     }
     if (exit_speed > 0 && std::isfinite(fastest)) m.strand_speedup = fastest / exit_speed - 1.0;
   }
   const BeltPath path = belt_path_for_ratio(r.scenario.variator_dims(), r.point->ratio);
   const double loss = std::fabs(r.averages->slip) * r.averages->omega_p.mean * path.Rp;
-  const double other = mean_tangential_sliding_speed(wrap_profile(*r.wrap, gap_on_primary ? "secondary" : "primary"));
-  if (loss > 0) m.other_sliding_share = other / loss;
+  if (loss > 0) m.other_sliding_share = mean_tangential_sliding_speed(other) / loss;
   return m;
 }
 
