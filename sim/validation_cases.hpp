@@ -36,6 +36,9 @@ struct PointResult {
   // Least-squares slope of Fp over the averaging stretch, times one belt revolution, over the mean
   // Fp: how far the primary clamping force still moves per revolution (NaN without data).
   double fp_drift_per_revolution = std::nan("");
+  // Why an output file of the run could not be used (empty when all could): the point is compared
+  // without it, and the report says so.
+  std::string unreadable;
   // A run that did not diverge and has averages: the comparisons use it.
   bool usable() const { return averages.has_value() && status != "diverged" && status != "missing"; }
 };

@@ -208,8 +208,17 @@ StrandMeans strand_means(const CsvColumns& wrap, const std::string& segment) {
   return m;
 }
 
+void check_wrap_segments(const CsvColumns& wrap, const std::string& what) {
+  for (const std::string& s : wrap.text("segment")) {
+    if (s != "primary" && s != "lower_strand" && s != "secondary" && s != "upper_strand") {
+      throw std::runtime_error(what + ": segment: unknown '" + s + "' (allowed: primary, lower_strand, secondary, upper_strand)");
+    }
+  }
+}
+
 PlayLocation play_location(const CsvColumns& wrap, int blocks) {
   if (blocks <= 0) throw std::invalid_argument("play_location: block count " + std::to_string(blocks) + " (allowed: > 0)");
+  check_wrap_segments(wrap, "wrap.csv");
   const std::vector<std::string>& seg = wrap.text("segment");
   const std::vector<double> gap = wrap.numbers("gap"), n = wrap.numbers("block_samples");
   PlayLocation p;
@@ -220,8 +229,7 @@ PlayLocation play_location(const CsvColumns& wrap, int blocks) {
     if (seg[i] == "primary") p.primary += g;
     else if (seg[i] == "secondary") p.secondary += g;
     else if (seg[i] == "lower_strand") p.lower_strand += g;
-    else if (seg[i] == "upper_strand") p.upper_strand += g;
-    else throw std::runtime_error("wrap.csv: unknown segment '" + seg[i] + "' (allowed: primary, lower_strand, secondary, upper_strand)");
+    else p.upper_strand += g;
   }
   const double snapshots = samples / blocks;
   if (snapshots <= 0) return p;

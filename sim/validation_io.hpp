@@ -96,6 +96,9 @@ struct PlayLocation {
   double total() const { return primary + lower_strand + secondary + upper_strand; }
 };
 PlayLocation play_location(const CsvColumns& wrap, int blocks);
+// Throws std::runtime_error naming `what` when a row of wrap.csv's segment column is none of the
+// four segments of the path.
+void check_wrap_segments(const CsvColumns& wrap, const std::string& what);
 
 // Mean tangential sliding speed of the blocks over one wrap [m/s], every block sample counted (the
 // stuck ones with zero): the sliding speed of each bin times the tangential share of its friction,

@@ -51,16 +51,19 @@ PointResult read_point_result(const Scenario& s, const OperatingPoint& p, const 
       const double from = std::max(p.ramp_time, r.summary->sim_time - p.average_length);
       if (columns.rows() > 0) r.averages = average_time_series(columns, from, path.Rs, std::cos(s.variator.wedge_angle));
       if (r.averages) r.fp_drift_per_revolution = drift_per_revolution(columns, "Fp", from, p.revolution_time);
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
       r.averages.reset();  // an unreadable time series: the point counts as without data
+      r.unreadable = e.what();
     }
   }
   const fs::path wrap = fs::path(dir) / "wrap.csv";
   if (r.summary && fs::exists(wrap)) {
     try {
       r.wrap = CsvColumns::read(wrap.string());
-    } catch (const std::exception&) {
-      r.wrap.reset();
+      check_wrap_segments(*r.wrap, wrap.string());
+    } catch (const std::exception& e) {
+      r.wrap.reset();  // compared without its distributions
+      r.unreadable += (r.unreadable.empty() ? "" : "; ") + std::string(e.what());
     }
   }
   return r;
@@ -85,11 +88,13 @@ std::string table_row(const std::vector<std::string>& cells) {
 }
 
 std::string status_note(const PointResult& r) {
-  if (r.status == "steady") return "steady";
-  if (r.status == "end_time") return "not steady at the cap";
-  if (r.status == "diverged") return "diverged: " + (r.summary ? r.summary->diagnosis : std::string());
-  if (r.status == "not run") return "not run (--report-only)";
-  return "no result";
+  std::string note = "no result";
+  if (r.status == "steady") note = "steady";
+  else if (r.status == "end_time") note = "not steady at the cap";
+  else if (r.status == "diverged") note = "diverged: " + (r.summary ? r.summary->diagnosis : std::string());
+  else if (r.status == "not run") note = "not run (--report-only)";
+  if (!r.unreadable.empty()) note += "; left out, unreadable: " + r.unreadable;
+  return note;
 }
 
 double radial_friction_use(const WrapProfile& w, double mu_static) {

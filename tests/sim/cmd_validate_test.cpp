@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 #include <set>
+#include <unistd.h>
 #include <sstream>
 
 #include "sim/reduced_scenario.hpp"
@@ -193,6 +194,27 @@ TEST(CmdValidate, ShiftingCaseReadsTheShiftExperimentAndChecksTheThesisTrends) {
   write_shift_summary(dir, 1.0);
   r = run_pushbelt("validate --cases shifting --out " + dir.string());
   EXPECT_EQ(r.status, 4) << r.out << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(ValidationPsi, AnUnreadableWrapIsLeftOutAndTheRunSaysWhy) {
+  // A finished run whose wrap.csv names a segment the path does not have: the point is compared
+  // without its distributions, and its status note names the file, the column and the allowed values.
+  const fs::path dir = fs::temp_directory_path() / ("pushbelt_unreadable_wrap_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{\n  \"status\": \"steady\",\n  \"Fs\": 20000,\n  \"energy_balance_error\": 0.001,\n"
+                                         "  \"blocks\": 361,\n  \"play\": 0.0002,\n  \"block_mass\": 0.0028,\n  \"sim_time\": 0.1,\n"
+                                         "  \"wall_time\": 50,\n  \"steady_since\": 0.08,\n  \"stage_seconds\": {}\n}\n";
+  std::ofstream(dir / "wrap.csv") << "segment,block_samples,gap\nprimary,4,0\nsideways,4,1e-5\n";
+  OperatingPoint p;
+  p.id = "bad_wrap";
+  const PointResult r = read_point_result(load_scenario(std::nullopt), p, dir.string());
+  EXPECT_EQ(r.status, "steady");
+  EXPECT_FALSE(r.wrap.has_value());
+  const std::string note = status_note(r);
+  EXPECT_NE(note.find((dir / "wrap.csv").string() + ": segment: unknown 'sideways' (allowed: primary, lower_strand, secondary, upper_strand)"),
+            std::string::npos)
+      << note;
   fs::remove_all(dir);
 }
 
