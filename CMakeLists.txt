@@ -30,8 +30,6 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 include(cmake/pushbelt.cmake)
 
-include_directories(${CMAKE_SOURCE_DIR})
-
 # One library per folder; a folder's path says what it owns.
 add_subdirectory(contact)
 add_subdirectory(pulleys)
@@ -40,9 +38,12 @@ add_subdirectory(sim)
 add_subdirectory(render)
 
 # The single executable, built to build/pushbelt.
-add_executable(pushbelt sim/main.cpp)
+add_executable(pushbelt sim/cli/main.cpp)
 target_link_libraries(pushbelt PRIVATE pb_cli)
 set_target_properties(pushbelt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The scenes the tests and the benchmarks share.
+add_subdirectory(tests/support)
 
 option(PUSHBELT_TESTS "Build the test suite" ON)
 if(PUSHBELT_TESTS)

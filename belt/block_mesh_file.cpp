@@ -6,12 +6,10 @@
 #include <filesystem>
 
 #include "contact/mesh_io.hpp"
-#include "sim/scenario_error.hpp"
 
 namespace pushbelt {
 namespace {
 
-constexpr const char* mesh_key = "belt.block.mesh";
 constexpr const char* allowed_text =
     "'parametric' or a closed, outward-oriented triangle mesh file (OBJ, STL, glTF) in metres in the block frame, "
     "relative paths from the scenario file's folder";
@@ -29,12 +27,11 @@ std::string resolve_block_mesh_path(const std::string& value, const std::string&
   return (base / p).lexically_normal().string();
 }
 
-BlockMeshFile load_block_mesh_file(const std::string& value, const BlockGeometry& geometry, const std::string& scenario_file,
-                                   int line) {
+BlockMeshFile load_block_mesh_file(const std::string& value, const BlockGeometry& geometry, const std::string& scenario_file) {
   BlockMeshFile out;
   out.path = resolve_block_mesh_path(value, scenario_file);
   auto fail = [&](const std::string& problem) -> void {
-    throw InputError(scenario_file, line, mesh_key, problem, allowed_text);
+    throw BlockMeshError(problem, allowed_text);
   };
   try {
     out.mesh = load_mesh(out.path);

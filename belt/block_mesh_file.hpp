@@ -3,6 +3,7 @@
 // researcher sees how far the two differ.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "belt/block_geometry.hpp"
@@ -33,12 +34,24 @@ struct BlockMeshFile {
 // command line or the embedded reference (written_in not an existing file's path).
 std::string resolve_block_mesh_path(const std::string& value, const std::string& written_in);
 
+// A block mesh that cannot be used: what is wrong with it and what is allowed (the scenario layer
+// turns it into an input error naming the file, line and key).
+class BlockMeshError : public std::runtime_error {
+ public:
+  BlockMeshError(const std::string& problem, std::string allowed)
+      : std::runtime_error(problem + " (allowed: " + allowed + ")"), problem_(problem), allowed_(std::move(allowed)) {}
+  const std::string& problem() const { return problem_; }
+  const std::string& allowed() const { return allowed_; }
+
+ private:
+  std::string problem_, allowed_;
+};
+
 // Loads and checks the block mesh: the file must exist and be readable, be a mesh format assimp
 // reads, form a closed consistently oriented surface, enclose a positive volume and be 1 mm to
-// 100 mm across. Any failure throws InputError naming `scenario_file` (and `line` when known), the
-// key belt.block.mesh and what is allowed (exit status 2).
-BlockMeshFile load_block_mesh_file(const std::string& value, const BlockGeometry& geometry, const std::string& scenario_file,
-                                   int line = 0);
+// 100 mm across. Relative paths are resolved from `scenario_file`'s folder. Any failure throws
+// BlockMeshError.
+BlockMeshFile load_block_mesh_file(const std::string& value, const BlockGeometry& geometry, const std::string& scenario_file);
 
 // One line for reports: "block mesh FILE: volume +0.12 %, centre of mass 0.3 %, inertia 0.5 % vs parametric".
 std::string block_mesh_comparison_text(const BlockMeshFile& m);

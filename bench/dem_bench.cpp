@@ -10,32 +10,26 @@
 #include <string>
 #include <thread>
 
-#include "sim/belt_assembly.hpp"
-#include "sim/model.hpp"
-#include "sim/step.hpp"
+#include "sim/engine/belt_assembly.hpp"
+#include "sim/engine/model.hpp"
+#include "sim/engine/step.hpp"
+#include "tests/support/scenes.hpp"
 
 namespace pushbelt {
 namespace {
 
-Model model_with(const std::vector<Override>& sets) { return build_model(load_scenario(std::nullopt, sets)); }
-
-// A loaded belt a few hundred steps in, so contacts are closed and friction works.
-Data warm_data(const Model& m) {
-  Data d = make_data(m);
-  assemble_belt(m, d);
-  for (int k = 0; k < 300; ++k) step(m, d);
-  return d;
-}
+using scenes::loaded_belt;
+using scenes::reference_model;
 
 void BM_ReferenceStep(benchmark::State& state) {
   omp_set_num_threads(int(state.range(0)));
-  const Model m = model_with({});
-  Data d = warm_data(m);
+  const Model m = reference_model({});
+  Data d = loaded_belt(m);
   for (auto _ : state) step(m, d);
   state.counters["blocks"] = m.block.count;
   state.counters["dt_us"] = m.opt.dt * 1e6;
   // Wall seconds per belt revolution at this step: L / (omega_p Rp) of simulated time.
-  const double revolution = m.scenario.belt.length / (m.pulley[primary].speed_target * m.path.Rp);
+  const double revolution = scenes::revolution_time(m);
   state.counters["steps_per_revolution"] = revolution / m.opt.dt;
 }
 BENCHMARK(BM_ReferenceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
@@ -44,8 +38,8 @@ BENCHMARK(BM_ReferenceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinT
 // against BM_ReferenceStep, the cost of the sheave deflection per step (target: under 25 % extra).
 void BM_DeformableSheavesStep(benchmark::State& state) {
   omp_set_num_threads(int(state.range(0)));
-  const Model m = model_with({{"variator.primary.sheave.model", "plate"}, {"variator.secondary.sheave.model", "plate"}});
-  Data d = warm_data(m);
+  const Model m = scenes::deformable_model();
+  Data d = loaded_belt(m);
   for (auto _ : state) step(m, d);
   state.counters["blocks"] = m.block.count;
   state.counters["sheave_faces"] = 4;
@@ -60,11 +54,11 @@ void BM_StepPerBlock(benchmark::State& state) {
   // Ring nodes stay at the reference 90 per layer (the least the model accepts at MED is 46), so
   // the cost growth is the blocks'.
   const int nodes = 90;
-  const Model m = model_with({{"belt.block.thickness", std::to_string(t)},
+  const Model m = reference_model({{"belt.block.thickness", std::to_string(t)},
                               {"belt.rings.nodes_per_layer", std::to_string(nodes)},
                               {"belt.block.bottom_thickness", std::to_string(t * 2.0 / 3.0)},
                               {"belt.block.nose_length", std::to_string(std::min(0.001, 0.5 * t))}});
-  Data d = warm_data(m);
+  Data d = loaded_belt(m);
   for (auto _ : state) step(m, d);
   state.counters["blocks"] = m.block.count;
   state.counters["ring_nodes"] = m.ring.node_count();

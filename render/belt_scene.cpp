@@ -76,7 +76,7 @@ std::vector<PulleyDrawing> pulley_drawings(const Scenario& s) {
 
 TriangleMesh scenario_block_mesh(const Scenario& s) {
   if (s.belt.block_mesh == "parametric") return block_surface_mesh(s.belt.block);
-  return load_block_mesh_file(s.belt.block_mesh, s.belt.block, s.source).mesh;
+  return load_block_mesh(s.belt.block_mesh, s.belt.block, s.source).mesh;
 }
 
 void set_scene_field(Scene& scene, Field field) {

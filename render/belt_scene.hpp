@@ -7,7 +7,7 @@
 #include "pulleys/sheave_mesh.hpp"
 #include "render/fields.hpp"
 #include "render/scene.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "render/belt_scene.hpp"
-#include "sim/measurement.hpp"
-#include "sim/scenario_error.hpp"
+#include "sim/engine/measurement.hpp"
+#include "sim/core/input_error.hpp"
 
 namespace pushbelt {
 namespace {
@@ -137,8 +137,8 @@ double number(const std::string& path, int row, const std::string& text) {
 
 }  // namespace
 
-Scene build_simulated_scene(const Model& m, const Data& d, Field field, CameraPreset camera) {
-  return scene_of(m.scenario, state_of(m, d), field, camera, d.time, "simulated");
+Scene build_simulated_scene(const Scenario& sc, const Model& m, const Data& d, Field field, CameraPreset camera) {
+  return scene_of(sc, state_of(m, d), field, camera, d.time, "simulated");
 }
 
 Scene build_run_directory_scene(const std::string& dir, Field field, CameraPreset camera) {

@@ -8,13 +8,15 @@
 
 #include "render/fields.hpp"
 #include "render/scene.hpp"
-#include "sim/data.hpp"
-#include "sim/model.hpp"
+#include "sim/engine/data.hpp"
+#include "sim/engine/model.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 
-// The belt as the run has it now.
-Scene build_simulated_scene(const Model& m, const Data& d, Field field, CameraPreset camera);
+// The belt as the run has it now; the scenario gives what the Model does not keep (the block
+// mesh, the sheave outlines).
+Scene build_simulated_scene(const Scenario& sc, const Model& m, const Data& d, Field field, CameraPreset camera);
 
 // The belt as a run directory saved it at its end. Throws InputError naming the file when one is
 // missing or not the format `pushbelt run` writes.

@@ -1,9 +1,14 @@
-# Model, Data, the step pipeline, scenario loading, measurement, outputs (pb_sim) and the CLI (pb_cli,
-# with the validation report, which drives `pushbelt run` processes and the reduced commands' tables).
-file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/validation_*.cpp)
-pushbelt_folder_library(pb_sim EXCLUDE main.cpp cli.cpp "cmd_[^/]*" "validation_[^/]*"
-                        DEPS pb_belt pb_pulleys pb_contact yaml-cpp OpenMP::OpenMP_CXX Eigen3::Eigen)
-pushbelt_embed_text(pb_sim ${CMAKE_SOURCE_DIR}/assets/scenarios/p811.yaml reference_scenario)
-add_library(pb_cli STATIC ${cli_sources})
-target_link_libraries(pb_cli PUBLIC pb_render pb_sim CLI11::CLI11)
+# The simulator's rooms, each its own library, lowest first. A room uses only the rooms below it
+# (tests/layering_check.cmake checks every #include against this order):
+#   core        CSV, JSON, input errors, the project's scripts
+#   engine      Model, Data, the step and its stages, health checks, measurement (reads only Model)
+#   scenario    scenario files, the schema, the reduced models' parameters, Scenario -> Model
+#   run         the run loop, the files of a run directory (writers and readers), the shift experiment
+#   validation  the validation plan, its runs, cases, metrics and report
+#   cli         main, the command table, one file per command
+add_subdirectory(core)
+add_subdirectory(engine)
+add_subdirectory(scenario)
+add_subdirectory(run)
+add_subdirectory(validation)
+add_subdirectory(cli)

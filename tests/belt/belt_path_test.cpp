@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 namespace {

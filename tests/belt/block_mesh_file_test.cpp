@@ -14,8 +14,8 @@
 #include "../support/process.hpp"
 #include "belt/block_surface_mesh.hpp"
 #include "pulleys/sheave_mesh.hpp"
-#include "sim/scenario.hpp"
-#include "sim/scenario_error.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/core/input_error.hpp"
 
 namespace pushbelt {
 namespace {
@@ -97,16 +97,17 @@ std::string cube_obj(double side, bool open = false, bool inward = false) {
   return s;
 }
 
-// The InputError of a bad mesh names the scenario file, the key and the problem.
+// The input error of a bad mesh names the scenario file, the line, the key and the problem.
 void expect_refused(const std::string& mesh_text, const std::string& problem_part) {
   test::TempFile f(mesh_text, ".obj");
   const Scenario s = load_scenario(std::nullopt);
   try {
-    load_block_mesh_file(f.path(), s.belt.block, "my_scenario.yaml", 7);
+    load_block_mesh(f.path(), s.belt.block, "my_scenario.yaml", 7);
     FAIL() << "accepted a bad mesh: " << problem_part;
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "belt.block.mesh");
     EXPECT_EQ(e.file(), "my_scenario.yaml");
+    EXPECT_EQ(e.line(), 7);
     EXPECT_NE(std::string(e.what()).find(problem_part), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("allowed"), std::string::npos);
   }
@@ -119,7 +120,8 @@ TEST(BlockMeshFile, UnusableFilesAreRefusedClearly) {
   expect_refused(cube_obj(1e-4), "not a block size");
   expect_refused("garbage that is no mesh\n", "");
   const Scenario s = load_scenario(std::nullopt);
-  EXPECT_THROW(load_block_mesh_file("/nonexistent/block.obj", s.belt.block, "x.yaml"), InputError);
+  EXPECT_THROW(load_block_mesh_file("/nonexistent/block.obj", s.belt.block, "x.yaml"), BlockMeshError);
+  EXPECT_THROW(load_block_mesh("/nonexistent/block.obj", s.belt.block, "x.yaml"), InputError);
 }
 
 TEST(BlockMeshFile, ScenarioResolvesRelativePathsFromItsFolder) {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 namespace {

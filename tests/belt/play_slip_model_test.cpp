@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "belt/pushbelt_model.hpp"
-#include "sim/reduced_scenario.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/reduced_scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "sim/reduced_scenario.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/reduced_scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 namespace {

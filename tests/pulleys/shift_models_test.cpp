@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 namespace {

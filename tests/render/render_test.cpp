@@ -11,7 +11,7 @@
 #include "belt/block_surface_mesh.hpp"
 #include "render/belt_scene.hpp"
 #include "render/overlay.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 namespace {

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "render/fields.hpp"
-#include "sim/measurement.hpp"
+#include "sim/engine/measurement.hpp"
 #include "tests/support/dem_fixture.hpp"
 #include "tests/support/process.hpp"
 
@@ -15,7 +15,8 @@ namespace pushbelt {
 namespace {
 
 TEST(SimulatedScene, BlocksSitWhereTheSimulatorHasThemWithItsValues) {
-  const Model m = test::reference_model({{"belt.rings.layers", "3"}, {"belt.rings.nodes_per_layer", "60"}});
+  const std::vector<Override> sets{{"belt.rings.layers", "3"}, {"belt.rings.nodes_per_layer", "60"}};
+  const Model m = test::reference_model(sets);
   Data d = make_data(m);
   assemble_belt(m, d);
   // Move and turn one block away from the path: the scene must follow the state, not the path.
@@ -23,7 +24,7 @@ TEST(SimulatedScene, BlocksSitWhereTheSimulatorHasThemWithItsValues) {
   d.blocks.q[17] = (d.blocks.q[17] * Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX()))).normalized();
   d.block_rot[17] = d.blocks.q[17].toRotationMatrix();
   d.face[5 * 4].normal_force = 123.0;  // compression of block 5 on block 6
-  const Scene scene = build_simulated_scene(m, d, Field::block_compression, CameraPreset::side);
+  const Scene scene = build_simulated_scene(load_scenario(std::nullopt, sets), m, d, Field::block_compression, CameraPreset::side);
   ASSERT_EQ(int(scene.blocks.size()), m.block.count);
   ASSERT_EQ(int(scene.rings.size()), m.ring.layer_count());
   const auto records = block_records(m, d);

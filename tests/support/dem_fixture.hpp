@@ -4,16 +4,15 @@
 
 #include <vector>
 
-#include "sim/belt_assembly.hpp"
-#include "sim/data.hpp"
-#include "sim/model.hpp"
-#include "sim/scenario.hpp"
+#include "sim/engine/belt_assembly.hpp"
+#include "sim/engine/data.hpp"
+#include "sim/engine/model.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "tests/support/scenes.hpp"
 
 namespace pushbelt::test {
 
-inline Model reference_model(const std::vector<Override>& overrides = {}) {
-  return build_model(load_scenario(std::nullopt, overrides));
-}
+using scenes::reference_model;
 
 // Every block upright (geometry frame = world frame), 0.1 m apart along z, 1 m above the
 // pulleys; every ring node further up; everything at rest, shafts at rest.

@@ -23,8 +23,8 @@
 #include <optional>
 #include <sstream>
 
-#include "sim/measurement.hpp"
-#include "sim/shift_experiment.hpp"
+#include "sim/engine/measurement.hpp"
+#include "sim/run/shift_experiment.hpp"
 
 namespace pushbelt {
 namespace {

@@ -12,9 +12,9 @@
 #include <map>
 #include <memory>
 
-#include "sim/measurement.hpp"
-#include "sim/run.hpp"
-#include "sim/step.hpp"
+#include "sim/engine/measurement.hpp"
+#include "sim/run/run.hpp"
+#include "sim/engine/step.hpp"
 #include "tests/support/dem_fixture.hpp"
 
 namespace pushbelt {

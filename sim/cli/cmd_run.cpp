@@ -1,0 +1,139 @@
+// `pushbelt run`: the element-level simulation of a scenario, written to a run directory.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "render/camera.hpp"
+#include "render/fields.hpp"
+#include "render/frame_sequence.hpp"
+#include "render/renderer.hpp"
+#include "render/simulated_scene.hpp"
+#include "sim/engine/belt_assembly.hpp"
+#include "sim/cli/cli.hpp"
+#include "sim/engine/model.hpp"
+#include "sim/scenario/build_model.hpp"
+#include "sim/run/run.hpp"
+
+namespace pushbelt {
+namespace {
+
+// Exit status of a run that diverged (its files stay, summary.json says why).
+constexpr int exit_diverged = 3;
+
+struct RunOptions {
+  ScenarioArgs scenario;
+  std::string out;
+  std::optional<int> threads;
+  bool quiet = false;
+  int render_every = 0;  // samples between frames
+  std::string render_field = "compression";
+  std::string render_camera = "side";
+  int render_width = 960, render_height = 540;
+  std::string video;
+};
+
+// Frames of the run: every frame with the colour range of the first, so they compare.
+struct FrameWriter {
+  Scenario scenario;
+  Field field;
+  CameraPreset camera;
+  RenderOptions options;
+  FrameSequence frames;
+  std::optional<FieldRange> range;
+
+  void operator()(const Model& m, const Data& d) {
+    Scene scene = build_simulated_scene(scenario, m, d, field, camera);
+    if (!range) {
+      range = field_range(scene);
+      // Room for the field to grow past its first value.
+      if (range) range->hi += 0.5 * (range->hi - range->lo);
+    }
+    if (range) {
+      scene.field_min = range->lo;
+      scene.field_max = range->hi;
+    }
+    frames.write(render_scene(scene, options));
+  }
+};
+
+void print_summary(const Model& m, const RunReport& r, const std::string& out) {
+  const Sample& a = r.average;
+  std::printf("pushbelt run: %s, %d blocks, %d ring layers x %d nodes, dt %.3g s (critical %.3g s)\n", m.source.c_str(),
+              m.block.count, m.ring.layer_count(), m.ring.nodes, m.opt.dt, m.opt.critical_dt);
+  std::printf("  status %s%s%s\n", r.status.c_str(), r.diagnosis.empty() ? "" : ": ", r.diagnosis.c_str());
+  std::printf("  averages %s\n", r.status == "steady" ? "over the steady state" : "over the last window (not steady)");
+  std::printf("  Tp %9.3f N m    Ts %9.3f N m    Fp %9.1f N    Fs %9.1f N    Psi %.4f\n", a.Tp, a.Ts, a.Fp, a.Fs, a.psi);
+  std::printf("  wp %9.3f rad/s  ws %9.3f rad/s  rg %.5f  rs %.5f  slip %.4f %%\n", a.omega_p, a.omega_s, a.ratio_geometric,
+              a.ratio_speed, 100 * a.slip);
+  std::printf("  traction %.4f   efficiency %.4f   band tension %.1f N   energy balance error %.3g\n", a.traction, a.efficiency,
+              a.band_tension, r.last.energy_balance_error);
+  if (r.samples == 0) std::printf("  (no sample was taken: the run stopped before the first sample interval)\n");
+  std::printf("  simulated %.4f s in %.1f s wall\n", r.last.time, r.wall_time);
+  if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
+}
+
+int run_command(const RunOptions& o) {
+  std::vector<Override> sets = o.scenario.overrides();
+  if (o.threads) {
+    if (*o.threads < 0 || *o.threads > 256) bad_option("--threads", "out of range", "0 <= value <= 256 (0: one per core)");
+    sets.push_back({"simulation.threads", std::to_string(*o.threads)});
+  }
+  if (o.render_every < 0) bad_option("--render-every", "must not be negative", "value >= 1 (samples between frames), 0 for none");
+  if (!o.video.empty() && o.render_every == 0) bad_option("--video", "a video needs frames", "--render-every N with --video");
+  for (int size : {o.render_width, o.render_height}) {
+    if (size < 16 || size > 8192) bad_option("--render-size", std::to_string(size) + " px is out of range", "16 <= value <= 8192");
+  }
+  const Scenario s = load_scenario(o.scenario.file_or_reference(), sets);
+  if (o.out.empty()) bad_option("--out", "a run needs an output directory", "a writable directory path");
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec || !std::filesystem::is_directory(o.out)) bad_option("--out", "cannot create the directory '" + o.out + "'", "a writable directory path");
+
+  const Model m = build_model(s);
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  RunConfig cfg;
+  cfg.out_dir = o.out;
+  cfg.progress = !o.quiet;
+  cfg.scenario_yaml = resolved_scenario_yaml(o.scenario.file_or_reference(), sets);
+  std::shared_ptr<FrameWriter> writer;
+  if (o.render_every > 0) {
+    const auto field = field_from_name(o.render_field);
+    if (!field) bad_option("--render-field", "unknown field '" + o.render_field + "'", field_names_text());
+    const auto camera = camera_preset_from_name(o.render_camera);
+    if (!camera) bad_option("--render-camera", "unknown camera '" + o.render_camera + "'", camera_preset_names_text());
+    RenderOptions ro;
+    ro.width = o.render_width;
+    ro.height = o.render_height;
+    writer = std::make_shared<FrameWriter>(FrameWriter{s, *field, *camera, ro, FrameSequence((std::filesystem::path(o.out) / "frames").string()), {}});
+    cfg.frame_every = o.render_every;
+    cfg.on_frame = [writer](const Model& mm, const Data& dd, int) { (*writer)(mm, dd); };
+  }
+  const RunReport r = run_simulation(m, d, cfg);
+  print_summary(m, r, o.out);
+  if (writer) {
+    std::printf("  frames: %d in %s\n", writer->frames.count(), writer->frames.directory().c_str());
+    if (!o.video.empty()) std::printf("  video: %s\n", assemble_video(writer->frames.directory(), o.video, 25.0).message.c_str());
+  }
+  return r.status == "diverged" ? exit_diverged : 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& parent) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* app = parent.add_subcommand("run", "Element-level simulation of every block and ring layer; writes a run directory");
+  o->scenario.add_to(app);
+  app->add_option("--out", o->out, "Output directory (summary.json, timeseries.csv, blocks.csv, rings.csv, wrap.csv)");
+  app->add_option("--threads", o->threads, "OpenMP threads (0: one per core); results are identical for any count");
+  app->add_flag("--quiet", o->quiet, "No progress bar");
+  app->add_option("--render-every", o->render_every, "Write a picture every N samples (simulation.sample_interval) to DIR/frames");
+  app->add_option("--render-field", o->render_field, "Field of the frames: " + field_names_text() + " (default compression)");
+  app->add_option("--render-camera", o->render_camera, "Camera of the frames: " + camera_preset_names_text() + " (default side)");
+  app->add_option("--render-width", o->render_width, "Frame width [px] (default 960)");
+  app->add_option("--render-height", o->render_height, "Frame height [px] (default 540)");
+  app->add_option("--video", o->video, "Assemble the frames into this MP4 with ffmpeg (when installed)");
+  return {app, [o] { return run_command(*o); }};
+}
+
+}  // namespace pushbelt

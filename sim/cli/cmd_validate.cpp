@@ -1,0 +1,181 @@
+// `pushbelt validate`: the element-level simulator against the reduced models at the same
+// operating points, as a report (DIR/report.md with plots, DIR/metrics.json, CSV per case, one run
+// directory per operating point under DIR/runs/). docs/validation.md describes the cases.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "sim/cli/cli.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/validation/report.hpp"
+
+namespace pushbelt {
+namespace {
+
+// Exit status when the report was written but a check failed without a known cause.
+constexpr int exit_check_failed = 4;
+
+struct ValidateOptions {
+  ScenarioArgs scenario;
+  std::string out;
+  bool quick = false;
+  std::optional<int> jobs;
+  std::string cases;
+  bool list = false;
+  bool report_only = false;
+};
+
+// --list: the plan's runs, what each sets and how much motion it simulates at most.
+int list_plan(const ValidationPlan& plan) {
+  double total = 0;
+  std::printf("%-34s %-7s %6s %8s %10s %9s  %s\n", "run", "mode", "ratio", "wp", "tau/slip", "cap [s]", "cases");
+  for (const OperatingPoint& p : plan.points) {
+    std::string used;
+    for (ValidationCase c : p.used_by) used += (used.empty() ? "" : ",") + validation_case_name(c);
+    std::printf("%-34s %-7s %6.3g %8.4g %10.4g %9.4f  %s\n", p.id.c_str(), p.mode == PointMode::torque ? "torque" : "speed", p.ratio,
+                p.primary_speed, p.mode == PointMode::torque ? p.tau : p.slip, p.end_time, used.c_str());
+    total += p.end_time;
+  }
+  std::printf("%zu runs, at most %.3f s of motion in all\n", plan.points.size(), total);
+  return 0;
+}
+
+void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p);
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+  f << text;
+}
+
+// The output directory, created and proven writable before any run starts.
+void prepare_output(const std::string& out) {
+  if (out.empty()) bad_option("--out", "the validation needs an output directory", "a writable directory path");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  const std::filesystem::path probe = std::filesystem::path(out) / ".pushbelt_write_test";
+  if (ec || !std::filesystem::is_directory(out) || !std::ofstream(probe)) {
+    bad_option("--out", "cannot write to the directory '" + out + "'", "a writable directory path");
+  }
+  std::filesystem::remove(probe, ec);
+}
+
+std::string local_time() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M", std::localtime(&t));
+  return buf;
+}
+
+std::vector<Override> joined(const std::vector<Override>& a, const std::vector<Override>& b) {
+  std::vector<Override> out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+int validate_command(const ValidateOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string started = local_time();
+  const int jobs = o.jobs.value_or(std::max(1, omp_get_num_procs()));
+  if (jobs < 1 || jobs > 256) bad_option("--jobs", std::to_string(jobs) + " is out of range", "1 <= value <= 256");
+  const std::vector<ValidationCase> cases = o.cases.empty() ? all_validation_cases() : parse_validation_cases(o.cases);
+  const std::optional<std::string> file = o.scenario.file_or_reference();
+  const std::vector<Override> user_sets = o.scenario.overrides();
+  const Scenario base = load_scenario(file, user_sets);
+  const ValidationPlan plan = make_validation_plan(base, o.quick, cases);
+  if (o.list) return list_plan(plan);
+  prepare_output(o.out);
+
+  RunnerConfig rc;
+  rc.binary = current_executable();
+  rc.scenario_file = file;
+  rc.user_sets = user_sets;
+  rc.runs_dir = (std::filesystem::path(o.out) / "runs").string();
+  rc.jobs = jobs;
+  rc.run_missing = !o.report_only;
+  std::vector<RunRequest> requests;
+  for (const OperatingPoint& p : plan.points) requests.push_back({p.id, joined(plan.common, p.sets), p.end_time});
+  const std::vector<RunOutcome> outcomes = run_points(rc, requests, std::cerr);
+  for (const RunOutcome& r : outcomes) {
+    // Bad input in a run is a bug of the plan or a scenario the runs refuse: nothing to compare.
+    if (r.exit_code == exit_bad_input) {
+      throw InputError(base.source, 0, "validate", "the run " + r.id + " refused its input (see " + r.dir + "/run.log)");
+    }
+  }
+
+  const Scenario with_common = load_scenario(file, joined(user_sets, plan.common));
+  ValidationContext c;
+  c.scenario = &with_common;
+  c.plan = &plan;
+  c.out_dir = o.out;
+  for (const RunOutcome& r : outcomes) {
+    const OperatingPoint& p = *plan.find(r.id);
+    if (r.status == "not run") {
+      PointResult missing;
+      missing.point = &p;
+      missing.dir = r.dir;
+      missing.status = r.status;
+      c.results.emplace(r.id, missing);
+      continue;
+    }
+    const Scenario ps = load_scenario(file, joined(user_sets, joined(plan.common, p.sets)));
+    c.results.emplace(r.id, read_point_result(ps, p, r.dir));
+  }
+
+  std::vector<ReportSection> sections;
+  if (plan.has(ValidationCase::psi)) {
+    sections.push_back(validate_psi(c));
+    sections.push_back(validate_band_slip(c));
+  }
+  if (plan.has(ValidationCase::distribution)) sections.push_back(validate_distribution(c));
+  if (plan.has(ValidationCase::traction)) sections.push_back(validate_traction(c));
+  if (plan.has(ValidationCase::play)) sections.push_back(validate_play(c));
+  if (plan.has(ValidationCase::efficiency)) sections.push_back(validate_efficiency(c));
+  if (plan.has(ValidationCase::shifting)) sections.push_back(validate_shifting(c));
+
+  ReportFacts facts;
+  facts.scenario_source = base.source;
+  facts.quick = o.quick;
+  facts.jobs = jobs;
+  facts.started = started;
+  facts.runs = outcomes;
+  facts.warnings = draw_plots(sections);
+  if (plan.has(ValidationCase::psi)) sections.push_back(render_section(c, rc.binary, facts.warnings));
+  facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_file(std::filesystem::path(o.out) / "metrics.json", c.metrics.json());
+  write_file(std::filesystem::path(o.out) / "report.md", report_markdown(c, sections, facts));
+
+  const int failed = c.metrics.failed_count(), unexplained = c.metrics.unexplained_count();
+  std::cout << "pushbelt validate: " << (c.metrics.checked_count() - failed) << " of " << c.metrics.checked_count() << " checks pass, "
+            << (failed - unexplained) << " fail with a known modelling difference, " << unexplained << " fail unexplained; " << outcomes.size()
+            << " runs, " << int(facts.wall_time + 0.5) << " s wall\n  report: " << o.out << "/report.md\n  metrics: " << o.out << "/metrics.json\n";
+  for (const Metric& m : c.metrics.all()) {
+    if (m.passed()) continue;
+    std::cout << "  " << (m.explained() ? "FAIL (explained) " : "FAIL ") << m.key << " = " << format_value(m.value) << " (tolerance "
+              << (m.upper ? "<= " + format_value(*m.upper) : ">= " + format_value(*m.lower)) << ")\n";
+  }
+  for (const std::string& w : facts.warnings) std::cerr << "pushbelt validate: warning: " << w << "\n";
+  return unexplained == 0 ? 0 : exit_check_failed;
+}
+
+}  // namespace
+
+Command add_validate_command(CLI::App& parent) {
+  auto o = std::make_shared<ValidateOptions>();
+  CLI::App* app = parent.add_subcommand("validate", "Element-level runs against the reduced models at the same operating points: a report (docs/validation.md)");
+  o->scenario.add_to(app);
+  app->add_option("--out", o->out, "Output directory: report.md, metrics.json, one folder per case, runs/ (resumed when present)");
+  app->add_flag("--quick", o->quick, "The reduced plan for CI: fewer points, shorter runs, 3 ring layers of 60 nodes per pack");
+  app->add_option("--jobs", o->jobs, "Element-level runs at a time, one thread each (default: one per core)");
+  app->add_flag("--list", o->list, "Print the plan's runs and exit");
+  app->add_flag("--report-only", o->report_only,
+                "Write the report from the runs finished so far; the others are listed as not run (a partial report of a long plan)");
+  app->add_option("--cases", o->cases, "Comma-separated cases: psi, distribution, traction, play, efficiency, shifting (default: all)");
+  return {app, [o] { return validate_command(*o); }};
+}
+
+}  // namespace pushbelt

@@ -1,0 +1,2 @@
+# CSV, JSON, input errors and the project's scripts: what several rooms share.
+pushbelt_folder_library(pb_core)

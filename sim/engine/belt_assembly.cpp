@@ -1,0 +1,147 @@
+#include "sim/engine/belt_assembly.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "contact/ring_spline.hpp"
+
+namespace pushbelt {
+namespace {
+
+// Angular velocity of something moving at `speed` along the path point: about +z on the arcs
+// (counter-clockwise), zero on the strands.
+Vec3 path_angular_velocity(const Model& m, const PathPoint& p, double speed, double offset) {
+  if (p.segment == PathSegment::primary_arc) return Vec3(0, 0, speed / (m.path.Rp + offset));
+  if (p.segment == PathSegment::secondary_arc) return Vec3(0, 0, speed / (m.path.Rs + offset));
+  return Vec3::Zero();
+}
+
+// Nearest node of a layer to a point: used once at assembly to seed the walking searches.
+int nearest_node(const Vec3* nodes, int n, const Vec3& p) {
+  int best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const double dd = (nodes[i] - p).squaredNorm();
+    if (dd < best_d) {
+      best_d = dd;
+      best = i;
+    }
+  }
+  return best;
+}
+
+SplineHint seed_hint(const Vec3* nodes, int n, const Vec3& p) {
+  const int i = nearest_node(nodes, n, p);
+  const SplinePoint sp = closest_on_spline({nodes, nullptr, n}, p, i, 0.0, 20);
+  return {sp.segment, sp.u};
+}
+
+}  // namespace
+
+BeltCurve pitch_curve(const Model& m) {
+  const double zp = m.pulley[primary].belt_plane_z(m.pulley[primary].c_target);
+  const double zs = m.pulley[secondary].belt_plane_z(m.pulley[secondary].c_target);
+  return BeltCurve(m.path, m.dims.center_distance, 0.0, zp, zs);
+}
+
+BeltCurve ring_layer_curve(const Model& m, int k) {
+  const double zp = m.pulley[primary].belt_plane_z(m.pulley[primary].c_target);
+  const double zs = m.pulley[secondary].belt_plane_z(m.pulley[secondary].c_target);
+  return BeltCurve(m.path, m.dims.center_distance, m.ring.offset[k], zp, zs);
+}
+
+Mat3 block_geometry_frame(const PathPoint& p) {
+  Mat3 r;
+  r.col(0) = p.tangent;
+  r.col(1) = p.normal;
+  r.col(2) = p.tangent.cross(p.normal);
+  return r;
+}
+
+void assemble_belt(const Model& m, Data& d) {
+  const BeltCurve pitch = pitch_curve(m);
+  const double belt_speed = m.pulley[primary].speed_target * m.path.Rp;
+  const int nb = m.block.count;
+  const double spacing = pitch.length() / nb;
+
+  for (int b = 0; b < nb; ++b) {
+    const PathPoint p = pitch.at(b * spacing);
+    const Mat3 R_wg = block_geometry_frame(p);
+    const Mat3 R_wb = R_wg * m.block.R_gb;
+    d.blocks.q[b] = Quat(R_wb).normalized();
+    d.blocks.pos[b] = p.position + R_wg * m.block.com_geom;
+    d.blocks.vel[b] = belt_speed * p.tangent;
+    const Vec3 omega = path_angular_velocity(m, p, belt_speed, 0.0);
+    d.blocks.omega_body[b] = R_wb.transpose() * omega;
+    // The centre of mass is off the rocking edge, so it moves with omega x offset on the arcs.
+    d.blocks.vel[b] += omega.cross(R_wg * m.block.com_geom);
+    d.block_rot[b] = R_wb;
+  }
+
+  // Ring layers: nodes evenly spaced on the offset curve, each layer as fast as needed to go
+  // round in the blocks' time (L + 2 pi h over L), shifted across the belt to its pack.
+  const int n = m.ring.nodes;
+  for (int pack = 0; pack < m.ring.packs; ++pack) {
+    for (int k = 0; k < m.ring.layers; ++k) {
+      const BeltCurve curve = ring_layer_curve(m, k);
+      const double speed = belt_speed * curve.length() / pitch.length();
+      const std::size_t base = std::size_t(m.ring.layer_index(pack, k)) * n;
+      for (int i = 0; i < n; ++i) {
+        const PathPoint p = curve.at(i * curve.length() / n);
+        const Vec3 across = p.tangent.cross(p.normal) * m.ring.pack_z[pack];
+        d.rings.pos[base + i] = p.position + across;
+        d.rings.vel[base + i] = speed * p.tangent;
+      }
+    }
+  }
+
+  // Shafts at speed, moveable sheaves at the ratio; a force-controlled sheave starts closed by
+  // the flank compression that carries its force (half the clamping force per flank side over
+  // the blocks in its wrap), so the start is not a hammer blow.
+  for (int pi = 0; pi < 2; ++pi) {
+    const PulleyModel& pm = m.pulley[pi];
+    PulleyState& ps = d.pulley[pi];
+    ps.angle = 0;
+    ps.omega = pi == primary ? pm.speed_target : m.pulley[primary].speed_target * m.path.Rp / m.path.Rs;
+    ps.c = pm.c_target;
+    ps.mean_speed = ps.omega;
+    if (pm.sheave_control == SheaveControl::force) {
+      const double R = pi == primary ? m.path.Rp : m.path.Rs;
+      const double wrap = pi == primary ? m.path.wrap_primary : m.path.wrap_secondary;
+      const double blocks_in_wrap = nb * R * wrap / pitch.length();
+      const double flank_force = pm.clamping_force / (blocks_in_wrap * pm.cos_beta);
+      const double per_point = 2.0 * flank_force / m.block.flank_points.size();
+      const double penetration = per_point / m.block_pulley.stiffness;
+      ps.c += -pm.moveable_side() * 2.0 * penetration / pm.cos_beta;
+      ps.clamping_force_applied = pm.clamping_force;
+    }
+  }
+
+  // Seed the walking searches: every saddle and head finds its layer once here.
+  for (int b = 0; b < nb; ++b) {
+    for (int pack = 0; pack < 2; ++pack) {
+      const Vec3 saddle = d.blocks.pos[b] + d.block_rot[b] * m.block.saddle_points[pack];
+      const Vec3 head = d.blocks.pos[b] + d.block_rot[b] * m.block.head_points[pack];
+      const Vec3* inner = &d.rings.pos[std::size_t(m.ring.layer_index(pack, 0)) * n];
+      const Vec3* outer = &d.rings.pos[std::size_t(m.ring.layer_index(pack, m.ring.layers - 1)) * n];
+      d.saddle_hint[b * 2 + pack] = seed_hint(inner, n, saddle);
+      d.head_hint[b * 2 + pack] = seed_hint(outer, n, head);
+    }
+  }
+  for (int pack = 0; pack < m.ring.packs; ++pack) {
+    for (int k = 1; k < m.ring.layers; ++k) {
+      const std::size_t base = std::size_t(m.ring.layer_index(pack, k)) * n;
+      const Vec3* below = &d.rings.pos[std::size_t(m.ring.layer_index(pack, k - 1)) * n];
+      SplineHint h = seed_hint(below, n, d.rings.pos[base]);
+      for (int i = 0; i < n; ++i) {
+        const SplinePoint sp = closest_on_spline({below, nullptr, n}, d.rings.pos[base + i], h.segment, h.u, 20);
+        h = {sp.segment, sp.u};
+        d.ring_hint[base + i] = h;
+      }
+    }
+  }
+  d.time = 0;
+  d.step = 0;
+}
+
+}  // namespace pushbelt

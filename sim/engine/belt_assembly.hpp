@@ -1,0 +1,27 @@
+// Assembly and start-up state of the element-level simulator: blocks and ring nodes on the rigid
+// path at the operating ratio, moving at the belt speed, rings pretensioned to carry the clamping
+// force, shafts at their speeds and the sheaves at the ratio.
+#pragma once
+
+#include "belt/belt_path.hpp"
+#include "sim/engine/data.hpp"
+#include "sim/engine/model.hpp"
+
+namespace pushbelt {
+
+// The pitch-line curve of the assembled belt (with the misalignment of the two belt planes).
+BeltCurve pitch_curve(const Model& m);
+
+// The curve of ring layer k (mid-surface, outside the pitch line), without the pack's axial shift.
+BeltCurve ring_layer_curve(const Model& m, int k);
+
+// Fills the state of d. Blocks sit evenly spaced along the pitch line (the play shared equally
+// between them), their rocking edges on it; ring nodes evenly spaced on their offset curves; the
+// force-controlled moveable sheaves start closed by the flank compression expected at their force.
+void assemble_belt(const Model& m, Data& d);
+
+// The frame of a block whose rocking edge sits at a path point: geometry axes x = tangent,
+// y = outward normal, z = x cross y, as a rotation geometry -> world.
+Mat3 block_geometry_frame(const PathPoint& p);
+
+}  // namespace pushbelt

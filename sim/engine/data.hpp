@@ -1,0 +1,183 @@
+// The Data of the element-level simulator (MuJoCo's mjData idea): the state of every body, the
+// contact history and records, force accumulators, measurements and timers, all preallocated
+// when the run starts so the step allocates nothing. Fields are grouped by the stage that writes
+// them; hot per-body arrays are kept apart from cold bookkeeping.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/engine/model.hpp"
+#include "sim/engine/work_partition.hpp"
+
+namespace pushbelt {
+
+using Quat = Eigen::Quaterniond;
+
+// Per-block state (structure of arrays). Positions are of the centre of mass; q turns body into
+// world coordinates; omega_body is the angular velocity in the body (principal) frame.
+struct BlockState {
+  std::vector<Vec3> pos, vel, omega_body;
+  std::vector<Quat> q;
+};
+
+struct RingState {
+  std::vector<Vec3> pos, vel;  // node l * nodes + i
+};
+
+struct PulleyState {
+  double angle = 0, omega = 0;         // shaft rotation about +z
+  double c = 0, c_rate = 0;            // moveable sheave face constant and its rate
+  double drive_torque = 0;             // torque the motor applies to the shaft (+ along +z)
+  double speed_error_integral = 0;     // PI state
+  double mean_speed = 0;               // slowly tracked speed the load damping works around
+  double clamping_force_applied = 0;   // actuator force on the moveable sheave [N]
+  // Belt reaction on this pulley (stage: sheave contacts).
+  double belt_torque = 0;              // about +z [N m]
+  double axial_force_moveable = 0;     // blocks pushing the moveable sheave outward [N]
+  double axial_force_fixed = 0;        // blocks pushing the fixed sheave outward [N]
+};
+
+// Where a point found its partner on a ring layer: segment (node index in the layer) and the
+// spline parameter, carried from step to step so the search walks instead of searching.
+struct SplineHint {
+  int segment = 0;
+  double u = 0.5;
+};
+
+// Contact history and the last result of one contact point.
+struct ContactPoint {
+  Vec3 xi = Vec3::Zero();        // spring-slider elastic displacement (world)
+  Vec3 normal = Vec3::Zero();    // from the first body to the second (force on the second)
+  Vec3 friction = Vec3::Zero();  // friction force on the first body
+  double normal_force = 0;
+  double penetration = 0;
+  double slip_speed = 0;
+  double power = 0;    // dissipation rate of this contact (normal damping and friction) [W]
+  double elastic = 0;  // elastic energy in its normal and tangential springs [J]
+  bool active = false;
+  bool sliding = false;
+};
+
+// A force on a ring layer at a spline point, spread over the four support nodes of its segment
+// (contact/ring_spline.hpp) by the spline weights; written in parallel per contact, added to the
+// nodes in a fixed order afterwards. One cache line each: the thread that writes it and the one
+// that gathers it are often on different cores, and a line moves between them as a whole.
+struct alignas(64) RingCoupling {
+  std::array<double, 4> weight{};
+  Vec3 force = Vec3::Zero();
+  int segment = 0;  // in the layer the force acts on
+};
+
+// What one block's flank contacts did to the pulley it touches.
+struct SheaveReaction {
+  int pulley = -1;
+  double torque = 0;          // about the pulley axis (+z) [N m]
+  double axial_fixed = 0;     // force on the fixed sheave along +z [N]
+  double axial_moveable = 0;  // force on the moveable sheave along +z [N]
+};
+
+// The axial load one flank point put on a deformable sheave face this step (read by the sheave
+// deflection stage, in point order).
+struct FlankLoad {
+  int face = -1;           // face_index(pulley, side); -1: no load
+  double radius = 0;       // from the pulley axis [m]
+  double cos_t = 1, sin_t = 0;  // direction of the point about the axis
+  double axial = 0;        // pushing the face away from the belt [N]
+};
+
+// Forces and torques gathered per body (stage outputs, cleared each step).
+struct Accumulators {
+  std::vector<Vec3> block_force, block_torque;  // world frame
+  std::vector<Vec3> node_force;
+  // Per-pair results of the block-block and nose contacts (pair b: block b and b+1), gathered by
+  // both neighbours: force and torque on block b; block b+1 gets -force and its own torque.
+  std::vector<Vec3> pair_force, pair_torque_front, pair_torque_back;
+  // Per saddle and head (pack p, block b: p * blocks + b, so each pack's are contiguous) and per
+  // outer-node contact (the node's index).
+  std::vector<RingCoupling> saddle, head, layer;
+  std::vector<SheaveReaction> sheave;             // per block
+};
+
+// Dissipation rate of each body's contacts this step [W], summed by the body's own thread, so the
+// energy bookkeeping adds a few hundred numbers in a fixed order instead of reading every contact.
+struct ContactPowers {
+  std::vector<double> flank;       // block b's flank points
+  std::vector<double> pair;        // front faces and nose of pair b (block b with b+1)
+  std::vector<double> block_ring;  // saddles and heads of block b
+  std::vector<double> ring_ring;   // node of layer k >= 1 on the layer beneath (0 for k = 0)
+};
+
+// Energy bookkeeping: works in and out, dissipation by where it happens, and stored energy.
+struct Energy {
+  double input_work = 0;        // motors and clamping actuators on the system [J]
+  double output_work = 0;       // taken out by the load [J]
+  double dissipated_block_pulley = 0, dissipated_block_block = 0, dissipated_block_ring = 0,
+         dissipated_ring_ring = 0, dissipated_ring_damping = 0, dissipated_sheave_damping = 0,
+         dissipated_sheave_deflection = 0;  // the relaxation (or modal damping) of deformable sheaves
+  double kinetic = 0, elastic = 0;  // at the last evaluation [J]
+  double initial_stored = 0;        // kinetic + elastic after assembly [J]
+  double total_dissipated() const {
+    return dissipated_block_pulley + dissipated_block_block + dissipated_block_ring + dissipated_ring_ring +
+           dissipated_ring_damping + dissipated_sheave_damping + dissipated_sheave_deflection;
+  }
+};
+
+struct StageTimers {
+  static constexpr int count = 9;
+  std::array<double, count> seconds{};
+  static const char* name(int i);
+};
+
+struct Data {
+  double time = 0;
+  long long step = 0;
+  BlockState blocks;
+  RingState rings;
+  std::array<PulleyState, 2> pulley;
+
+  // Contact history (one entry per contact point, fixed layout).
+  std::vector<ContactPoint> flank;       // block b, point j: b * flank_points + j
+  std::vector<ContactPoint> face;        // block b (front face, with block b+1), point j: b * 4 + j
+  std::vector<ContactPoint> nose;        // block b with block b+1
+  std::vector<ContactPoint> saddle;      // block b, pack p: b * 2 + p (inner layer)
+  std::vector<ContactPoint> head;        // block b, pack p (outer layer)
+  std::vector<ContactPoint> ring_ring;   // node of layer k >= 1 on layer k-1: index of the outer node
+  std::vector<SplineHint> saddle_hint, head_hint, ring_hint;
+  std::vector<int> block_pulley;         // which pulley a block touches this step: -1 none
+
+  // Deformable sheaves: every flank point's load (only when a pulley is deformable) and the
+  // deflection of each face, face_index(pulley, side).
+  std::vector<FlankLoad> flank_load;
+  std::array<SheaveFaceState, 4> sheave_face;
+
+  // Scratch: world positions of block features, ring segment tensions.
+  std::vector<Mat3> block_rot;           // body to world
+  std::vector<Vec3> block_omega;         // angular velocity in the world frame
+  std::vector<double> segment_tension;   // per ring segment (node i to i+1) [N]
+  std::vector<double> segment_rate;      // its elongation rate [m/s]
+  std::vector<double> ring_scale;        // arc-correcting tangent factor of every node (contact/ring_spline.hpp)
+  std::vector<Vec3> segment_dir;         // unit vector from node i to node i+1
+  std::vector<double> segment_power;     // damping dissipation of the segment [W]
+  std::vector<double> segment_elastic;   // elastic energy of the segment [J]
+  Accumulators acc;
+  ContactPowers power;
+  WorkPartition partition;  // which thread takes which bodies (sim/work_partition.hpp)
+
+  Energy energy;
+  StageTimers timers;
+  std::string diagnosis;  // why a run stopped early (empty while healthy)
+};
+
+// Allocates every array of Data for the Model (no state yet: see assemble_belt).
+Data make_data(const Model& m);
+
+// Total kinetic energy of blocks, ring nodes, shafts and moveable sheaves [J].
+double kinetic_energy(const Model& m, const Data& d);
+
+}  // namespace pushbelt

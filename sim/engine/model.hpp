@@ -1,0 +1,152 @@
+// The immutable Model of the element-level simulator (MuJoCo's mjModel idea): geometry,
+// materials, contact parameters, actuation and options, all SI. sim/scenario/build_model.hpp derives
+// it from a Scenario; the engine reads only the Model. What changes during a run lives in Data
+// (sim/engine/data.hpp).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "belt/block_geometry.hpp"
+#include "contact/friction.hpp"
+#include "contact/point_contact.hpp"
+#include "pulleys/sheave_deflection.hpp"
+#include "pulleys/variator_geometry.hpp"
+
+namespace pushbelt {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+enum PulleyIndex { primary = 0, secondary = 1 };
+
+// One contact pair type: penalty normal law, spring-slider or direct friction (per point).
+using ContactModel = PointContactLaw;
+
+// The rigid block: mass properties and every contact feature, in its principal body frame
+// (origin at the centre of mass). Geometry-frame points g map to body points R_gb^T (g - com).
+struct BlockModel {
+  BlockGeometry geom;
+  MassProperties mass_props;      // in the geometry frame
+  std::string mass_source;        // "parametric", or the block mesh's comparison with it
+  double mass = 0;
+  Vec3 principal_inertia = Vec3::Zero();
+  Mat3 R_gb = Mat3::Identity();   // body axes in the geometry frame (columns)
+  Vec3 com_geom = Vec3::Zero();   // centre of mass in the geometry frame
+  Vec3 running_axis, radial_axis, axial_axis;  // geometry x, y, z in the body frame
+
+  // Flank contact levels: a point on the flank at mid-thickness (body frame), which side it is on
+  // (+1: the +z geometry flank), and how far it may move along the running axis within the
+  // block (negative: back, positive: front), so the contact sits where the flat flank touches the
+  // cone across the thickness.
+  std::vector<Vec3> flank_points;
+  std::vector<int> flank_side;
+  std::vector<double> flank_back, flank_front;
+  std::array<Vec3, 4> front_points;
+  Vec3 back_plane_point;           // a point of the back face (geometry x = -thickness)
+  std::array<Vec3, 2> saddle_points;  // per pack: saddle surface under the pack centre
+  std::array<Vec3, 2> head_points;    // per pack: head underside over the pack centre
+  Vec3 nose_point;                 // centre of the protruding nose
+  Vec3 hole_axis_point;            // on the axis of the hole (back face)
+
+  int count = 0;                   // blocks in the belt
+  double play = 0;                 // pitch length minus the block stack [m]
+
+  // Body-frame point of a geometry-frame point.
+  Vec3 body_point(const Vec3& geometry_point) const { return R_gb.transpose() * (geometry_point - com_geom); }
+};
+
+// Both ring packs, every layer a closed loop of nodes. Layer index l = pack * layers + k, node
+// index l * nodes + i; k = 0 is the innermost layer, on the saddles.
+struct RingModel {
+  int packs = 2;
+  int layers = 0;  // per pack
+  int nodes = 0;   // per layer
+  double thickness = 0, width = 0, youngs_modulus = 0, density = 0;
+  double EA = 0;                      // axial stiffness of one layer [N]
+  std::vector<double> offset;         // per layer k: mid-surface outside the pitch line [m]
+  std::vector<double> free_length;    // per layer k: unstretched loop length [m]
+  std::vector<double> segment_rest;   // per layer k: unstretched node spacing [m]
+  std::vector<double> node_mass;      // per layer k [kg]
+  std::vector<double> axial_damping;  // per layer k, per segment [N s/m]
+  std::array<double, 2> pack_z;       // pack centre across the belt, geometry z of the blocks [m]
+  double assembly_tension = 0;        // both packs together at assembly [N]
+
+  int layer_count() const { return packs * layers; }
+  int node_count() const { return packs * layers * nodes; }
+  int layer_index(int pack, int k) const { return pack * layers + k; }
+};
+
+enum class SheaveControl { position, force };
+enum class ShaftControl { speed, torque };
+
+// One pulley set: shaft, fixed and moveable sheave. Sheave faces are the cones
+//   z = c_face + side r tan(beta), side = +1 for the face on the +z side of the belt,
+// the fixed one at c_fixed, the moveable one at c (a state in Data).
+struct PulleyModel {
+  Vec3 axis = Vec3::Zero();            // axis position (x, y, 0), direction +z
+  double tan_beta = 0, sin_beta = 0, cos_beta = 0;
+  int fixed_side = +1;                 // side of the fixed sheave; the moveable one is opposite
+  double c_fixed = 0;
+  double pitch_width = 0;              // block width at the rocking edge
+  double min_radius = 0, max_radius = 0, outer_radius = 0, shaft_radius = 0;
+  double shaft_inertia = 0, sheave_mass = 0, sheave_damping = 0;
+
+  SheaveControl sheave_control = SheaveControl::position;
+  double clamping_force = 0;           // target [N] (force control)
+  double c_target = 0;                 // moveable face position (position control, and assembly)
+  ShaftControl shaft_control = ShaftControl::speed;
+  double speed_target = 0;             // [rad/s]; secondary: from the slip target and primary speed
+  double torque_target = 0;            // drive torque (primary, +drives) or load torque (secondary, +brakes)
+  double torque_limit = 0;
+  double kp = 0, ki = 0;               // speed PI gains
+  double load_damping = 0;             // torque control: damping around the mean speed [N m s/rad]
+  double load_damping_time = 0;        // [s]
+
+  // Deformable sheaves (variator.<pulley>.sheave.*, sim/model_sheaves.cpp): the response of each
+  // face, [0] the +z face and [1] the -z face; rigid cones when not deformable.
+  bool deformable = false;
+  std::array<SheaveDeflectionModel, 2> face_deflection;
+  double sheave_critical_dt = std::numeric_limits<double>::infinity();  // modal response on the blocks
+
+  int moveable_side() const { return -fixed_side; }
+  // Moveable face constant for a running (pitch) radius R.
+  double c_for_radius(double R) const { return c_fixed - fixed_side * (pitch_width - 2.0 * R * tan_beta); }
+  // Running radius from the face constants (where the groove is as wide as the block's pitch width).
+  double radius_for_c(double c_moveable) const;
+  // Belt-plane z at this pulley.
+  double belt_plane_z(double c_moveable) const { return 0.5 * (c_fixed + c_moveable); }
+};
+
+struct Options {
+  double dt = 0;              // time step [s]
+  double critical_dt = 0;     // estimate [s]
+  std::string critical_what;  // which pair sets it
+  std::vector<std::pair<std::string, double>> step_limits;  // every estimate, for the summary
+  double end_time = 0, ramp_time = 0, average_window = 0, steady_tolerance = 0, sample_interval = 0;
+  bool stop_at_steady_state = false;
+  int wrap_bins = 0;
+  int threads = 0;
+  double slip_target = 0;     // secondary speed control
+  double ratio = 0;           // operating ratio rg = Rp / Rs of the rigid path
+};
+
+struct Model {
+  std::string source;       // where the scenario came from (file or "reference"), for outputs
+  VariatorDims dims;
+  BeltPath path;            // rigid path at the operating ratio
+  BlockModel block;
+  RingModel ring;
+  std::array<PulleyModel, 2> pulley;
+  ContactModel block_pulley, block_block, block_ring, ring_ring, nose;
+  Options opt;
+};
+
+// Index of a sheave face: two per pulley, the +z face first.
+inline int face_index(int pulley, int side) { return 2 * pulley + (side > 0 ? 0 : 1); }
+
+}  // namespace pushbelt

@@ -1,0 +1,75 @@
+// The stages of one time step, each a function stage(const Model&, Data&). sim/step.cpp runs
+// them in order with a timer each; this header is the list.
+//
+// Contact stages compute per-contact results in parallel (each contact writes only its own
+// record and its own body's accumulator), then every body gathers its own forces; nothing is
+// summed with atomics, so the result is the same for any number of threads.
+#pragma once
+
+#include "sim/engine/data.hpp"
+#include "sim/engine/model.hpp"
+
+namespace pushbelt {
+
+// Clears the blocks' accumulators of the step and turns their angular velocities into the world.
+void stage_clear(const Model& m, Data& d);
+// Every ring segment's axial spring and damper, and every node's tangent factor from them.
+void stage_ring_geometry(const Model& m, Data& d);
+// Block flanks against the sheave faces; reactions per block on its pulley.
+void stage_block_sheave(const Model& m, Data& d);
+// Front face of each block against the back face of the next, and the nose in the next hole.
+void stage_block_block(const Model& m, Data& d);
+// Saddles against the inner layer and head undersides against the outer layer of each pack.
+void stage_block_ring(const Model& m, Data& d);
+// Every ring node of layer k >= 1 on layer k - 1.
+void stage_ring_ring(const Model& m, Data& d);
+// Every ring node gathers its forces: contact couplings, its own layer contact, segment tensions.
+void stage_ring_gather(const Model& m, Data& d);
+// Shaft drives and loads, sheave actuators, reactions of the belt on the pulleys, work done.
+void stage_pulleys(const Model& m, Data& d);
+// Deformable sheaves: each face's deflection field from this step's flank loads (used next step).
+void stage_sheave_deflection(const Model& m, Data& d);
+// Elastic (and modal kinetic) energy stored in the deformable sheaves [J].
+double sheave_stored_energy(const Model& m, const Data& d);
+// Symplectic Euler for every body; free rotation of the blocks by the symmetric splitting of the
+// rigid-body Hamiltonian into its three principal parts.
+void stage_integrate(const Model& m, Data& d);
+
+// Ramp of load torque from assembly to the operating point: smooth, 0 at t = 0, 1 after the ramp.
+double load_ramp(const Model& m, double t);
+
+// The calling thread's blocks, ring nodes and ring layers in the step's loops.
+inline Range my_blocks(const Model& m, const Data& d) { return my_range(d.partition, d.partition.block_cut, m.block.count); }
+inline Range my_nodes(const Model& m, const Data& d) { return my_range(d.partition, d.partition.node_cut, m.ring.node_count()); }
+inline Range my_layers(const Model& m, const Data& d) { return my_range(d.partition, d.partition.layer_cut, 2 * m.ring.layers); }
+
+// Velocity of a world point x of block b.
+inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {
+  return d.blocks.vel[b] + d.block_omega[b].cross(x - d.blocks.pos[b]);
+}
+
+// Keeps the result of a contact point in its record.
+inline void record_contact(ContactPoint& cp, const Vec3& n, double penetration, const PointContactResult& r) {
+  cp.normal = n;
+  cp.normal_force = r.normal_force;
+  cp.friction = r.friction;
+  cp.penetration = penetration;
+  cp.slip_speed = r.slip_speed;
+  cp.power = r.power;
+  cp.elastic = r.elastic;
+  cp.active = r.normal_force > 0 || penetration > 0;
+  cp.sliding = r.sliding;
+}
+
+// A contact point fixed to a body of rotation R: its spring-slider displacement is kept in the
+// body frame, so it turns with the body; evaluated, recorded, and the result returned.
+inline PointContactResult body_contact(const PointContactLaw& law, const Mat3& R, const Vec3& n, double penetration,
+                                       const Vec3& v_rel, double dt, ContactPoint& cp) {
+  Vec3 xi = R * cp.xi;
+  const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi);
+  cp.xi = R.transpose() * xi;
+  record_contact(cp, n, penetration, r);
+  return r;
+}
+
+}  // namespace pushbelt

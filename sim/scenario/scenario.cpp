@@ -1,0 +1,479 @@
+#include "sim/scenario/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "belt/block_mesh_file.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/scenario/schema.hpp"
+
+namespace pushbelt::embedded {
+extern const std::string_view reference_scenario;
+}
+
+namespace pushbelt {
+namespace {
+
+constexpr const char* reference_name = "<reference p811>";
+
+// One value as written, with where it was written.
+struct Entry {
+  std::string text;   // the scalar as written
+  bool null = false;  // "key:" with nothing after it
+  std::string file;
+  int line = 0;
+};
+
+using Entries = std::map<std::string, Entry>;
+
+std::string join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+[[noreturn]] void unknown_key(const std::string& file, int line, const std::string& path) {
+  const std::string hint = suggest_key(path);
+  throw InputError(file, line, path, "unknown key" + (hint.empty() ? std::string() : "; did you mean '" + hint + "'?"),
+                   "the keys listed in docs/scenario.md");
+}
+
+// Walks a YAML mapping, checking every key against the schema, and records the leaf values.
+void flatten(const YAML::Node& node, const std::string& prefix, const std::string& file, Entries& out,
+             std::set<std::string>& seen) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const int line = it->first.Mark().line + 1;
+    if (!it->first.IsScalar()) throw InputError(file, line, prefix, "a key must be a plain name");
+    const std::string path = join(prefix, it->first.Scalar());
+    if (!seen.insert(path).second) throw InputError(file, line, path, "key given twice");
+    const YAML::Node& value = it->second;
+    if (find_key(path) != nullptr) {
+      if (value.IsMap() || value.IsSequence()) {
+        throw InputError(file, line, path, std::string("expected a single value, got a ") + (value.IsMap() ? "section" : "list"));
+      }
+      Entry e;
+      e.null = !value.IsDefined() || value.IsNull();
+      if (!e.null) e.text = value.Scalar();
+      e.file = file;
+      e.line = line;
+      out[path] = e;
+    } else if (is_section(path)) {
+      if (value.IsNull()) continue;  // an empty section changes nothing
+      if (!value.IsMap()) throw InputError(file, line, path, "expected a section of keys, got a single value");
+      flatten(value, path, file, out, seen);
+    } else {
+      unknown_key(file, line, path);
+    }
+  }
+}
+
+void overlay_text(const std::string& text, const std::string& file, Entries& out) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line + 1, "", "not valid YAML: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) return;  // an empty file changes nothing
+  if (!root.IsMap()) throw InputError(file, 1, "", "a scenario must be a mapping of sections (variator:, belt:, ...)");
+  std::set<std::string> seen;
+  flatten(root, "", file, out, seen);
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot read the scenario file (missing or not readable)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Entries collect(const std::optional<std::string>& file, const std::vector<Override>& overrides) {
+  Entries entries;
+  overlay_text(std::string(embedded::reference_scenario), reference_name, entries);
+  if (file) overlay_text(read_file(*file), *file, entries);
+  for (const Override& o : overrides) {
+    if (find_key(o.key) == nullptr) {
+      if (is_section(o.key)) throw InputError("--set", 0, o.key, "is a section; --set takes a single key", "key.path=value");
+      unknown_key("--set", 0, o.key);
+    }
+    Entry e;
+    e.file = "--set";
+    try {
+      const YAML::Node v = YAML::Load(o.value);
+      if (v.IsMap() || v.IsSequence()) throw InputError("--set", 0, o.key, "expected a single value");
+      e.null = !v.IsDefined() || v.IsNull();
+      if (!e.null) e.text = v.Scalar();
+    } catch (const YAML::Exception&) {
+      e.text = o.value;
+    }
+    entries[o.key] = e;
+  }
+  return entries;
+}
+
+// Strict number parsing: the whole scalar must be a finite number ("1e-3", "0.155"), nothing else.
+bool parse_real(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return errno == 0 && end == text.c_str() + text.size() && std::isfinite(out);
+}
+
+bool parse_int(const std::string& text, int& out) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || end != text.c_str() + text.size() || v < -1000000000L || v > 1000000000L) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+std::string choices_text(const std::string& choices) {
+  std::string out = choices;
+  for (char& c : out) {
+    if (c == '|') c = ',';
+  }
+  std::string spaced;
+  for (char c : out) {
+    spaced += c;
+    if (c == ',') spaced += ' ';
+  }
+  return spaced;
+}
+
+bool in_choices(const std::string& value, const std::string& choices) {
+  std::size_t start = 0;
+  while (start <= choices.size()) {
+    const std::size_t bar = choices.find('|', start);
+    const std::string option = choices.substr(start, bar == std::string::npos ? std::string::npos : bar - start);
+    if (option == value) return true;
+    if (bar == std::string::npos) break;
+    start = bar + 1;
+  }
+  return false;
+}
+
+// Converts one entry by its schema row and stores it in the scenario.
+void assign(const KeySpec& key, const Entry& e, Scenario& s) {
+  if (e.null) throw InputError(e.file, e.line, key.path, "missing value", key.range.describe(key.unit));
+  std::visit(
+      [&](const auto& field) {
+        using F = std::decay_t<decltype(field)>;
+        if constexpr (std::is_same_v<F, RealField>) {
+          double v = 0;
+          if (!parse_real(e.text, v)) {
+            throw InputError(e.file, e.line, key.path, "expected a number, got '" + e.text + "'", key.range.describe(key.unit));
+          }
+          if (!key.range.contains(v)) {
+            throw InputError(e.file, e.line, key.path, e.text + " is out of range", key.range.describe(key.unit));
+          }
+          field(s) = v * key.to_si;
+        } else if constexpr (std::is_same_v<F, IntField>) {
+          int v = 0;
+          if (!parse_int(e.text, v)) {
+            throw InputError(e.file, e.line, key.path, "expected a whole number, got '" + e.text + "'", key.range.describe(key.unit));
+          }
+          if (!key.range.contains(v)) {
+            throw InputError(e.file, e.line, key.path, e.text + " is out of range", key.range.describe(key.unit));
+          }
+          field(s) = v;
+        } else if constexpr (std::is_same_v<F, TextField>) {
+          if (!key.choices.empty() && !in_choices(e.text, key.choices)) {
+            throw InputError(e.file, e.line, key.path, "'" + e.text + "' is not a known choice", choices_text(key.choices));
+          }
+          field(s) = e.text;
+        } else if constexpr (std::is_same_v<F, AutoRealField>) {
+          double v = 0;
+          if (e.text == "auto") {
+            field(s) = std::nullopt;
+          } else if (!parse_real(e.text, v)) {
+            throw InputError(e.file, e.line, key.path, "expected 'auto' or a number, got '" + e.text + "'",
+                             "auto or " + key.range.describe(key.unit));
+          } else if (!key.range.contains(v)) {
+            throw InputError(e.file, e.line, key.path, e.text + " is out of range", "auto or " + key.range.describe(key.unit));
+          } else {
+            field(s) = v * key.to_si;
+          }
+        } else {
+          if (e.text == "true") {
+            field(s) = true;
+          } else if (e.text == "false") {
+            field(s) = false;
+          } else {
+            throw InputError(e.file, e.line, key.path, "expected true or false, got '" + e.text + "'", "true, false");
+          }
+        }
+      },
+      key.field);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// Checks between keys: each error names the key whose value is the one to change, at the place
+// that value was written.
+void check_consistency(const Scenario& s, const Entries& entries) {
+  auto fail = [&](const std::string& key, const std::string& problem, const std::string& allowed) {
+    const Entry& e = entries.at(key);
+    throw InputError(e.file, e.line, key, problem, allowed);
+  };
+  const auto& v = s.variator;
+  if (v.primary.min_running_radius >= v.primary.max_running_radius) {
+    fail("variator.primary.max_running_radius", "must exceed variator.primary.min_running_radius",
+         "value > " + number(v.primary.min_running_radius) + " m");
+  }
+  if (v.secondary.min_running_radius >= v.secondary.max_running_radius) {
+    fail("variator.secondary.max_running_radius", "must exceed variator.secondary.min_running_radius",
+         "value > " + number(v.secondary.min_running_radius) + " m");
+  }
+  if (v.primary.max_running_radius + v.secondary.min_running_radius >= v.center_distance ||
+      v.secondary.max_running_radius + v.primary.min_running_radius >= v.center_distance) {
+    fail("variator.center_distance", "the pulleys overlap: a largest radius plus the other pulley's smallest reaches the centre distance",
+         "value > " + number(std::max(v.primary.max_running_radius + v.secondary.min_running_radius,
+                                      v.secondary.max_running_radius + v.primary.min_running_radius)) + " m");
+  }
+
+  const VariatorDims dims = s.variator_dims();
+  const LengthRange lengths = feasible_belt_lengths(dims);
+  if (s.belt.length < lengths.min) {
+    fail("belt.length", "belt too short for the centre distance and the smallest running radii",
+         number(lengths.min) + " m <= value <= " + number(lengths.max) + " m");
+  }
+  if (s.belt.length > lengths.max) {
+    fail("belt.length", "belt too long for the centre distance and the largest running radii",
+         number(lengths.min) + " m <= value <= " + number(lengths.max) + " m");
+  }
+  const RatioRange ratios = ratio_limits(dims);
+  if (s.operation.ratio < ratios.min || s.operation.ratio > ratios.max) {
+    fail("operation.ratio", number(s.operation.ratio) + " is outside the reachable range of this variator",
+         number(ratios.min) + " <= value <= " + number(ratios.max));
+  }
+  if (v.aligned_ratio < ratios.min || v.aligned_ratio > ratios.max) {
+    fail("variator.aligned_ratio", number(v.aligned_ratio) + " is outside the reachable range of this variator",
+         number(ratios.min) + " <= value <= " + number(ratios.max));
+  }
+  if (s.belt.play >= s.belt.length) fail("belt.play", "play must be less than the belt length", "0 <= value < belt.length");
+  if (const std::string problem = block_geometry_problem(s.belt.block); !problem.empty()) {
+    // The message starts with the parameter's key name.
+    const std::string leaf = problem.substr(0, problem.find(' '));
+    fail("belt.block." + leaf, problem.substr(leaf.size() + 1), "see docs/scenario.md, belt.block");
+  }
+  if (s.belt.block_mesh != "parametric") {
+    const Entry& e = entries.at("belt.block.mesh");
+    load_block_mesh(s.belt.block_mesh, s.belt.block, e.file, e.line);  // InputError when unusable
+  }
+  const double pack = s.belt.rings.layers * s.belt.rings.thickness;
+  if (pack >= s.belt.block.slot_height) {
+    fail("belt.rings.layers", "the ring pack (" + number(pack * 1e3) + " mm) does not fit the slot height (" +
+                                  number(s.belt.block.slot_height * 1e3) + " mm)",
+         "layers * thickness < belt.block.slot_height");
+  }
+  if (s.belt.rings.width > s.belt.block.saddle_width()) {
+    fail("belt.rings.width", "a ring pack is wider than the saddle (" + number(s.belt.block.saddle_width() * 1e3) + " mm)",
+         "value <= " + number(s.belt.block.saddle_width()) + " m");
+  }
+  if (s.belt.block.thickness >= s.belt.length / 10) {
+    fail("belt.block.thickness", "a belt needs at least ten blocks", "0 < value < " + number(s.belt.length / 10) + " m");
+  }
+  auto check_friction = [&](const std::string& pair, const FrictionParams& f) {
+    if (f.mu_static < f.mu) {
+      fail(pair + ".mu_static", "static friction below sliding friction (" + pair + ".mu = " + number(f.mu) + ")",
+           "value >= " + number(f.mu));
+    }
+  };
+  check_friction("friction.block_pulley", s.friction.block_pulley);
+  check_friction("friction.block_ring", s.friction.block_ring);
+  check_friction("friction.ring_ring", s.friction.ring_ring);
+  check_friction("friction.block_block", s.friction.block_block);
+  auto check_pulley = [&](const std::string& p, const PulleySetParams& set) {
+    const double flank_top = set.max_running_radius + s.belt.block.saddle_height;
+    if (set.sheave_outer_radius <= flank_top) {
+      fail(p + ".sheave_outer_radius", "the block flanks run off the sheaves at the largest running radius",
+           "value > " + number(flank_top) + " m");
+    }
+    const double bottom = set.min_running_radius + s.belt.block.bottom_y();
+    if (set.shaft_radius >= bottom) {
+      fail(p + ".shaft_radius", "the block bottoms hit the shaft at the smallest running radius", "value < " + number(bottom) + " m");
+    }
+  };
+  check_pulley("variator.primary", v.primary);
+  check_pulley("variator.secondary", v.secondary);
+  auto check_sheaves = [&](const std::string& p, const PulleySetParams& set) {
+    const SheaveParams& sh = set.sheave;
+    if (sh.model == "none") return;
+    if (sh.hub_radius < set.shaft_radius || sh.hub_radius >= set.sheave_outer_radius) {
+      fail(p + ".sheave.hub_radius", "the hub must lie between the shaft and the rim of the sheave",
+           number(set.shaft_radius) + " m <= value < " + number(set.sheave_outer_radius) + " m");
+    }
+    if (sh.model == "table" && sh.table.empty()) fail(p + ".sheave.table", "model 'table' needs an influence table file", "a CSV file path");
+    if (sh.response == "modal" && sh.model != "plate") {
+      fail(p + ".sheave.response", "modal response needs the plate model's modes", "quasi-static (or model: plate)");
+    }
+    if ((sh.fixed_tilt_stiffness > 0 || sh.moveable_tilt_stiffness > 0) && sh.fourier_order < 1) {
+      fail(p + ".sheave.fourier_order", "a tilt of the sheave is a first-order Fourier term", "value >= 1, or both tilt stiffnesses 0");
+    }
+  };
+  check_sheaves("variator.primary", v.primary);
+  check_sheaves("variator.secondary", v.secondary);
+  if (s.operation.primary_drive == "torque" && s.operation.secondary_load == "torque") {
+    fail("operation.secondary_load", "with a torque-driven primary the secondary must be speed-controlled (else nothing sets the speed)",
+         "speed");
+  }
+}
+
+}  // namespace
+
+FrictionLaw friction_law(const FrictionParams& p) {
+  FrictionLaw law;
+  law.model = friction_model_from_name(p.model).value();
+  law.mu = p.mu;
+  law.mu_static = p.mu_static;
+  law.stribeck_velocity = p.stribeck_velocity;
+  law.viscous_slope = p.viscous_slope;
+  law.viscous_damping = p.viscous_damping;
+  law.regularization_velocity = p.regularization_velocity;
+  return law;
+}
+
+VariatorDims Scenario::variator_dims() const {
+  VariatorDims d;
+  d.center_distance = variator.center_distance;
+  d.belt_length = belt.length;
+  d.wedge_angle = variator.wedge_angle;
+  d.primary_min_radius = variator.primary.min_running_radius;
+  d.primary_max_radius = variator.primary.max_running_radius;
+  d.secondary_min_radius = variator.secondary.min_running_radius;
+  d.secondary_max_radius = variator.secondary.max_running_radius;
+  d.aligned_ratio = variator.aligned_ratio;
+  return d;
+}
+
+Override parse_override(const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set", 0, arg, "expected key.path=value", "key.path=value, keys as in docs/scenario.md");
+  }
+  return {arg.substr(0, eq), arg.substr(eq + 1)};
+}
+
+Scenario load_scenario(const std::optional<std::string>& file, const std::vector<Override>& overrides) {
+  const Entries entries = collect(file, overrides);
+  Scenario s;
+  for (const KeySpec& key : scenario_schema()) {
+    const auto it = entries.find(key.path);
+    if (it == entries.end()) throw InputError(reference_name, 0, key.path, "key missing from the reference scenario");
+    assign(key, it->second, s);
+  }
+  check_consistency(s, entries);
+  // An influence table named in a scenario file lives next to it.
+  for (const auto& [key, set] : {std::pair{"variator.primary.sheave.table", &s.variator.primary},
+                                 std::pair{"variator.secondary.sheave.table", &s.variator.secondary}}) {
+    const Entry& e = entries.at(key);
+    if (!set->sheave.table.empty() && e.file != "--set" && e.file != reference_name &&
+        std::filesystem::path(set->sheave.table).is_relative()) {
+      set->sheave.table = (std::filesystem::path(e.file).parent_path() / set->sheave.table).string();
+    }
+  }
+  if (s.belt.block_mesh != "parametric") s.belt.block_mesh = resolve_block_mesh_path(s.belt.block_mesh, entries.at("belt.block.mesh").file);
+  s.source = file ? *file : std::string(reference_name);
+  return s;
+}
+
+std::string resolved_scenario_yaml(const std::optional<std::string>& file, const std::vector<Override>& overrides) {
+  load_scenario(file, overrides);  // the same checks as every command
+  const Entries entries = collect(file, overrides);
+  std::ostringstream out;
+  out << "# Resolved scenario: every key, with where its value came from.\n";
+  std::vector<std::string> open;  // the section path currently open, segment by segment
+  for (const KeySpec& key : scenario_schema()) {
+    std::vector<std::string> parts;
+    std::stringstream ss(key.path);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    std::size_t common = 0;
+    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common]) ++common;
+    open.resize(common);
+    for (std::size_t i = common; i + 1 < parts.size(); ++i) {
+      out << std::string(2 * i, ' ') << parts[i] << ":\n";
+      open.push_back(parts[i]);
+    }
+    const Entry& e = entries.at(key.path);
+    std::string where = e.file;
+    if (e.line > 0) where += ":" + std::to_string(e.line);
+    std::string text = e.text;
+    if (std::holds_alternative<TextField>(key.field)) text = "'" + text + "'";
+    out << std::string(2 * (parts.size() - 1), ' ') << parts.back() << ": " << text << "  # " << where;
+    if (!key.unit.empty() && key.unit != "-") out << ", " << key.unit;
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string scenario_documentation() {
+  const Scenario ref = load_scenario(std::nullopt);
+  const Entries entries = collect(std::nullopt, {});
+  std::ostringstream out;
+  out << "# Scenario files\n\n"
+         "A scenario is a YAML file that describes a variator, a belt and an operating point. It states only\n"
+         "what differs from the embedded reference scenario, the P811 beltbox of the thesis\n"
+         "(`assets/scenarios/p811.yaml`, compiled into `pushbelt`); every command works without a file.\n"
+         "`pushbelt scenario [FILE] [--set key=value ...]` prints the resolved scenario with the origin of\n"
+         "every value. Every command takes `--set key.path=value` (repeatable) to override a key; an override\n"
+         "is checked like a value in a file.\n\n"
+         "Units are SI. Angles are in degrees at the file edge and their keys end in `_deg`; inside the\n"
+         "program everything is SI with angles in radians.\n\n"
+         "Bad input stops the command with exit status 2 and one message naming the file, the line, the key\n"
+         "and the allowed range: unknown keys (with a suggestion), wrong types, missing values, values out of\n"
+         "range, and combinations that cannot be built (a belt too short or too long for the centre distance\n"
+         "and running radii, a ratio outside the reachable range, static friction below sliding friction).\n\n"
+         "This file is generated by `pushbelt scenario --doc`; a test keeps it equal to the program.\n";
+  std::string current_top;
+  for (const KeySpec& key : scenario_schema()) {
+    const std::string section = key.path.substr(0, key.path.rfind('.'));
+    if (section != current_top) {
+      current_top = section;
+      out << "\n## `" << section << "`\n\n";
+      for (const SectionDoc& sd : scenario_sections()) {
+        if (sd.path == section) out << sd.doc << "\n\n";
+      }
+      out << "| key | unit | allowed | reference | meaning |\n|---|---|---|---|---|\n";
+    }
+    std::string allowed;
+    if (std::holds_alternative<TextField>(key.field)) {
+      allowed = key.choices.empty() ? "any text" : choices_text(key.choices);
+    } else if (std::holds_alternative<BoolField>(key.field)) {
+      allowed = "true, false";
+    } else if (std::holds_alternative<AutoRealField>(key.field)) {
+      allowed = "auto or " + key.range.describe("");
+    } else {
+      allowed = key.range.describe("");
+    }
+    out << "| `" << key.path.substr(section.size() + 1) << "` | " << (key.unit.empty() ? "-" : key.unit) << " | " << allowed
+        << " | " << entries.at(key.path).text << " | " << key.doc << " |\n";
+  }
+  return out.str();
+}
+
+std::string_view reference_scenario_text() { return embedded::reference_scenario; }
+
+BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geometry, const std::string& file, int line) {
+  try {
+    return load_block_mesh_file(value, geometry, file);
+  } catch (const BlockMeshError& e) {
+    throw InputError(file, line, "belt.block.mesh", e.problem(), e.allowed());
+  }
+}
+
+}  // namespace pushbelt

@@ -1,0 +1,200 @@
+// Scenario files: the researcher's description of a variator, a belt and an operating point.
+//
+// A scenario file is YAML. It states what differs from the embedded reference scenario (the P811
+// beltbox, assets/scenarios/p811.yaml, compiled into the binary); every key is checked against the
+// schema in scenario_schema.cpp for type and range, and `pushbelt scenario` prints the resolved
+// values with where each came from. At this edge angles are in degrees and named *_deg; inside the
+// program everything is SI, angles in radians.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "belt/block_geometry.hpp"
+#include "belt/block_mesh_file.hpp"
+#include "contact/friction.hpp"
+#include "pulleys/sheave_deflection.hpp"
+#include "pulleys/variator_geometry.hpp"
+
+namespace pushbelt {
+
+// Parameters of one friction law of thesis fig 2.4 (see contact/friction.hpp for the laws).
+struct FrictionParams {
+  std::string model;                 // coulomb|static|viscous|viscoplastic|stribeck|continuous-stribeck
+  double mu = 0;                     // Coulomb (sliding) coefficient mu_c, a0 of eq 2.13 [-]
+  double mu_static = 0;              // static coefficient mu_s = a0 + a1 of eq 2.13 [-]
+  double stribeck_velocity = 0;      // v1 of eq 2.13 [m/s]
+  double viscous_slope = 0;          // c0 of eq 2.13/2.15, friction per normal force per speed [s/m]
+  double viscous_damping = 0;        // c0 of eqs 2.11/2.12, force per speed [N s/m]
+  double regularization_velocity = 0;  // arctan smoothing of eq 2.15: 2/pi atan(v / v_reg) [m/s]
+};
+
+// The law these parameters describe (the model name was checked when the scenario loaded).
+FrictionLaw friction_law(const FrictionParams& p);
+
+struct PulleySetParams {
+  double min_running_radius = 0;       // [m]
+  double max_running_radius = 0;       // [m]
+  double cylinder_area = 0;            // hydraulic piston area [m^2]
+  double shaft_inertia = 0;            // shaft with both sheaves, about its axis [kg m^2]
+  double moveable_sheave_mass = 0;     // axially moving mass [kg]
+  double moveable_sheave_damping = 0;  // axial damping of the moveable sheave (hydraulics) [N s/m]
+  double sheave_outer_radius = 0;      // [m]
+  double shaft_radius = 0;             // [m]
+  SheaveParams sheave;                 // deformable sheaves (pulleys/sheave_deflection.hpp)
+};
+
+// Penalty contact of one pair type of the element-level simulator.
+struct ContactParams {
+  double stiffness = 0;             // normal stiffness per contact point [N/m]
+  double damping_ratio = 0;         // normal damping as a fraction of critical [-]
+  double tangential_stiffness = 0;  // stick stiffness of the spring-slider per point [N/m]
+};
+
+struct Scenario {
+  struct Variator {
+    double center_distance = 0;  // a [m]
+    double wedge_angle = 0;      // beta [rad] (file: wedge_angle_deg)
+    double aligned_ratio = 1;    // ratio without belt misalignment [-]
+    PulleySetParams primary;
+    PulleySetParams secondary;
+  } variator;
+
+  struct Belt {
+    double length = 0;  // pitch length L [m]
+    double play = 0;    // total play between the blocks of the unloaded belt [m]
+    BlockGeometry block;      // the belt.block.* keys (belt/block_geometry.hpp)
+    std::string block_mesh;   // "parametric" or a mesh file for the block's mass properties
+    struct Rings {
+      int layers = 0;                  // layers per pack
+      double thickness = 0;            // one layer [m]
+      double width = 0;                // one pack [m]
+      double youngs_modulus = 0;       // [Pa]
+      double density = 0;              // [kg/m^3]
+      int nodes_per_layer = 0;         // nodes of each layer's closed loop
+      double fit_clearance = 0;        // length of a layer over 2 pi t plus the one beneath [m]
+      double axial_damping_ratio = 0;  // of the axial springs between nodes [-]
+    } rings;
+  } belt;
+
+  struct Friction {
+    FrictionParams block_pulley;  // mu2 of the thesis
+    FrictionParams block_ring;    // mu1 of the thesis
+    FrictionParams ring_ring;
+    FrictionParams block_block;   // front face against back face of neighbours
+  } friction;
+
+  struct Contact {
+    ContactParams block_pulley;
+    ContactParams block_block;
+    ContactParams block_ring;     // saddles and head underside against the packs
+    ContactParams ring_ring;
+    ContactParams nose;           // nose in the neighbour's hole, beyond the clearance
+    std::string tangential;       // "spring-slider" or "law"
+    int flank_points = 0;         // contact points per flank, over its height
+  } contact;
+
+  struct Operation {
+    double ratio = 1;                     // geometric ratio rg = Rp/Rs [-]
+    double secondary_clamping_force = 0;  // Fs [N]
+    double primary_speed = 0;             // omega_p [rad/s]
+    double primary_torque = 0;            // Tp [N m], positive when the primary drives
+    std::string primary_drive;            // "speed" (PI to primary_speed) or "torque" (primary_torque)
+    double primary_torque_limit = 0;      // of the speed controller [N m]
+    double speed_control_bandwidth = 0;   // of the speed controllers [Hz]
+    std::string secondary_load;           // "torque" (primary_torque / ratio) or "speed"
+    double slip = 0;                      // target slip when the secondary is speed-controlled [-]
+    std::string primary_sheave;           // "position" (ratio held) or "force"
+    std::string secondary_sheave;         // "force" or "position"
+    double primary_clamping_force = 0;    // Fp when the primary sheave is force-controlled [N]
+    double load_damping = 0;              // of a torque-controlled shaft around its mean speed [N m s/rad]
+    double load_damping_time = 0;         // time constant of that mean speed [s]
+  } operation;
+
+  struct Simulation {
+    double end_time = 0;                 // [s]
+    std::optional<double> time_step;     // nullopt: automatic (critical-step estimate) [s]
+    double time_step_safety = 0;         // fraction of the critical step the automatic step uses [-]
+    double ramp_time = 0;                // load and clamping force ramp from assembly [s]
+    double average_window = 0;           // sliding-average window of the measurements [s]
+    double steady_tolerance = 0;         // relative change between windows that counts as steady [-]
+    bool stop_at_steady_state = false;   // end the run once steady (after the ramp)
+    double sample_interval = 0;          // time series sampling [s]
+    int wrap_bins = 0;                   // bins per pulley for the distributions along the wrap
+    int threads = 0;                     // OpenMP threads, 0: all cores
+  } simulation;
+
+  // Parameters of the reduced (lumped) models that are not friction laws (docs/reduced_models.md).
+  struct Reduced {
+    struct Continuous {
+      double mu = 0;               // fitted Coulomb coefficient of the continuous belt model [-]
+      double slip_angle = 0;       // gamma [rad] (file: gamma_deg)
+      double axial_stiffness = 0;  // AE [N]
+    } continuous;
+    struct Pushbelt {
+      double ratio_low = 0, ratio_od = 0;                          // where the fitted gammas hold [-]
+      double slip_angle_low = 0, slip_angle_med = 0, slip_angle_od = 0;  // gamma [rad] (file: *_deg)
+      std::string band_slip;                                       // faster|slower
+    } pushbelt;
+    struct Shift {
+      double ide_gain = 0;             // kappa_ide [1/N]
+      double shafai_damping = 0;       // c_r [N s/m]
+      double cmm_gain = 0;             // kappa_cmm [-]
+      double cmm_force_exponent = 0;   // [-]
+      double cmm_reference_force = 0;  // [N]
+    } shift;
+    struct Dynamics {
+      double primary_inertia = 0, secondary_inertia = 0;  // Je, Js [kg m^2]
+    } dynamics;
+    struct Traction {
+      double knee_slip = 0, peak_slip = 0;                           // [-]
+      double micro_slope = 0, transition_slope = 0, macro_slope = 0;  // M_nu per piece [-]
+    } traction;
+    struct Efficiency {
+      double torque_loss_constant = 0, torque_loss_per_clamping = 0, torque_loss_per_speed = 0;
+    } efficiency;
+    struct Pump {
+      double displacement = 0, friction_torque = 0, speed_ratio = 0;
+    } pump;
+    struct Clamping {
+      std::string strategy;  // factor|torque
+      double safety_factor = 0, safety_torque = 0;
+    } clamping;
+  } reduced;
+
+  // Where the scenario came from: "<reference>" or the file path, for messages and outputs.
+  std::string source;
+
+  // The rigid-path geometry inputs of this scenario.
+  VariatorDims variator_dims() const;
+};
+
+// One `--set key.path=value` override from the command line.
+struct Override {
+  std::string key;
+  std::string value;
+};
+
+// Parses "key.path=value"; throws InputError naming the argument when there is no '='.
+Override parse_override(const std::string& arg);
+
+// Loads the reference scenario, overlays `file` (when given) and the overrides, checks every key
+// and the consistency between keys. Throws InputError (file, line, key, allowed range) on any
+// problem; the first problem found is reported.
+Scenario load_scenario(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});
+
+// The resolved scenario as YAML, every key with its value and a comment saying where it came from.
+std::string resolved_scenario_yaml(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});
+
+// Markdown documentation of every key (docs/scenario.md is this text; a test keeps them equal).
+std::string scenario_documentation();
+
+// The embedded reference scenario text (assets/scenarios/p811.yaml at build time).
+std::string_view reference_scenario_text();
+
+// The block mesh a scenario names (belt.block.mesh), loaded and checked; an unusable one throws
+// InputError naming `file` and `line` (where the key was written) and the key.
+BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geometry, const std::string& file, int line = 0);
+
+}  // namespace pushbelt

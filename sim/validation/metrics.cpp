@@ -1,0 +1,180 @@
+#include "sim/validation/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "sim/core/json.hpp"
+
+namespace pushbelt {
+
+DifferenceStats difference_stats(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("difference_stats: unequal lengths");
+  DifferenceStats s;
+  s.count = int(a.size());
+  if (a.empty()) return s;
+  double sum = 0, sum2 = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double d = a[i] - b[i];
+    s.max_abs = std::max(s.max_abs, std::fabs(d));
+    sum += d;
+    sum2 += d * d;
+  }
+  s.mean = sum / s.count;
+  s.rms = std::sqrt(sum2 / s.count);
+  return s;
+}
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq) {
+  if (x.empty() || x.size() != y.size()) throw std::invalid_argument("interpolate: empty or unequal tables");
+  if (xq <= x.front()) return y.front();
+  if (xq >= x.back()) return y.back();
+  const auto hi = std::upper_bound(x.begin(), x.end(), xq);
+  const std::size_t i = std::size_t(hi - x.begin());
+  const double t = (xq - x[i - 1]) / (x[i] - x[i - 1]);
+  return y[i - 1] + t * (y[i] - y[i - 1]);
+}
+
+MeanWithError batch_mean(const std::vector<double>& values, int batches) {
+  MeanWithError r;
+  r.count = int(values.size());
+  if (values.empty()) return r;
+  double sum = 0;
+  for (double v : values) sum += v;
+  r.mean = sum / r.count;
+  if (r.count < 2) return r;
+  // Too few samples for batches of at least two: the spread of the samples themselves.
+  if (batches < 2 || r.count < 2 * batches) {
+    double ss = 0;
+    for (double v : values) ss += (v - r.mean) * (v - r.mean);
+    r.standard_error = std::sqrt(ss / (r.count - 1));
+    return r;
+  }
+  const int per = r.count / batches;
+  double ss = 0;
+  for (int b = 0; b < batches; ++b) {
+    double m = 0;
+    for (int i = 0; i < per; ++i) m += values[std::size_t(b * per + i)];
+    m /= per;
+    ss += (m - r.mean) * (m - r.mean);
+  }
+  r.standard_error = std::sqrt(ss / (batches - 1) / batches);
+  return r;
+}
+
+double ratio_standard_error(const MeanWithError& a, const MeanWithError& b) {
+  if (b.mean == 0) return 0;
+  const double q = a.mean / b.mean;
+  const double ra = a.mean != 0 ? a.standard_error / a.mean : 0.0;
+  const double rb = b.standard_error / b.mean;
+  return std::fabs(q) * std::sqrt(ra * ra + rb * rb);
+}
+
+double deviation_over_tolerance(double deviation, double tolerance) {
+  if (deviation == 0) return 0.0;
+  if (!(tolerance > 0)) return std::numeric_limits<double>::infinity();
+  return std::fabs(deviation) / tolerance;
+}
+
+Metric largest_deviation(const std::string& key, const std::vector<double>& deviations, const std::string& reason) {
+  if (deviations.empty()) return {key, std::nan(""), "-", {}, {}, "nothing to compare: no usable point in the model's range"};
+  return {key, *std::max_element(deviations.begin(), deviations.end()), "-", {}, 1.0, reason};
+}
+
+bool Metric::passed() const {
+  if (!std::isfinite(value)) return !checked();
+  if (lower && value < *lower) return false;
+  if (upper && value > *upper) return false;
+  return true;
+}
+
+void MetricSet::add(Metric m) {
+  if (find(m.key)) throw std::logic_error("metric '" + m.key + "' added twice");
+  metrics_.push_back(std::move(m));
+}
+
+const Metric* MetricSet::find(const std::string& key) const {
+  for (const Metric& m : metrics_) {
+    if (m.key == key) return &m;
+  }
+  return nullptr;
+}
+
+int MetricSet::checked_count() const {
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return m.checked(); }));
+}
+
+int MetricSet::failed_count() const {
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return !m.passed(); }));
+}
+
+int MetricSet::unexplained_count() const {
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return !m.passed() && m.explanation.empty(); }));
+}
+
+int MetricSet::explain(const std::string& prefix, const std::string& explanation) {
+  int n = 0;
+  for (Metric& m : metrics_) {
+    if (m.key.rfind(prefix, 0) == 0 && !m.passed()) {
+      m.explanation = explanation;
+      ++n;
+    }
+  }
+  return n;
+}
+
+std::string MetricSet::json() const {
+  JsonWriter j;
+  j.begin_object();
+  j.field("checked", checked_count()).field("failed", failed_count()).field("unexplained", unexplained_count());
+  j.key("metrics").begin_object();
+  for (const Metric& m : metrics_) {
+    j.key(m.key).begin_object();
+    // A comparison without data (a diverged run) keeps its key, with the value left out.
+    if (std::isfinite(m.value)) j.field("value", m.value);
+    j.field("unit", m.unit);
+    if (m.lower) j.field("lower", *m.lower);
+    if (m.upper) j.field("upper", *m.upper);
+    j.field("checked", m.checked()).field("passed", m.passed());
+    if (!m.reason.empty()) j.field("reason", m.reason);
+    if (!m.explanation.empty()) j.field("explanation", m.explanation);
+    j.end_object();
+  }
+  j.end_object();
+  j.end_object();
+  return j.str();
+}
+
+std::string format_value(double v) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[32];
+  // Four significant digits; large values (forces, powers) whole, without an exponent.
+  if (std::fabs(v) >= 1e3 && std::fabs(v) < 1e9) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+  }
+  return buf;
+}
+
+std::string MetricSet::markdown_table(const std::string& prefix) const {
+  std::string out = "| metric | value | unit | tolerance | result |\n|---|---|---|---|---|\n";
+  for (const Metric& m : metrics_) {
+    if (m.key.rfind(prefix, 0) != 0) continue;
+    std::string tol = "reported";
+    if (m.lower && m.upper) {
+      tol = format_value(*m.lower) + " .. " + format_value(*m.upper);
+    } else if (m.upper) {
+      tol = "<= " + format_value(*m.upper);
+    } else if (m.lower) {
+      tol = ">= " + format_value(*m.lower);
+    }
+    const std::string result = !m.checked() ? "-" : m.passed() ? "pass" : m.explained() ? "**FAIL** (explained)" : "**FAIL**";
+    out += "| `" + m.key + "` | " + format_value(m.value) + " | " + m.unit + " | " + tol + " | " + result + " |\n";
+  }
+  return out;
+}
+
+}  // namespace pushbelt

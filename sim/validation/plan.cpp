@@ -1,0 +1,237 @@
+#include "sim/validation/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/core/csv.hpp"
+#include "sim/core/tools.hpp"
+#include "sim/scenario/reduced_scenario.hpp"
+#include "sim/core/input_error.hpp"
+
+namespace pushbelt {
+namespace {
+
+// Primary speeds: about 10 m/s of belt speed at each ratio, so a revolution takes about 60 ms
+// everywhere (the run length is what the element-level simulator costs). The second speed of
+// the traction curves doubles it (thesis fig 3.2 spans 150-300 rad/s at OD).
+double base_speed(const std::string& ratio) {
+  if (ratio == "low") return 300.0;
+  if (ratio == "med") return 200.0;
+  return 150.0;
+}
+
+// How long the runs are, in belt revolutions (see the header): the load ramps up over the first
+// part, the steady-state check compares windows after it, and the averages of the validation
+// cover the last stretch of the run.
+struct RunLength {
+  double ramp = 0, window = 0, cap = 0, average = 0;
+};
+RunLength run_length(bool quick) { return quick ? RunLength{0.75, 0.25, 1.75, 0.5} : RunLength{1.0, 0.25, 3.0, 1.0}; }
+
+// The grids of each case. Full: the thesis's figures point by point; quick: the points that carry
+// each check (both torque directions and zero, micro- and macro-slip, both speeds at OD).
+struct Grids {
+  std::vector<double> taus;
+  std::vector<double> slips;             // traction curves at the base speed, every ratio
+  std::vector<double> fast_slips;        // at twice the speed
+  std::vector<std::string> fast_ratios;  // where the second speed is run
+  std::vector<double> play_slips;        // MED with one block removed
+};
+Grids grids(bool quick) {
+  if (quick) return {{-0.5, 0.0, 0.5}, {0.01}, {0.01, 0.04}, {"od"}, {0.03}};
+  return {{-0.9, -0.6, -0.3, 0.0, 0.3, 0.6, 0.9}, {0.005, 0.01, 0.02, 0.03, 0.05}, {0.01, 0.03, 0.05}, {"low", "med", "od"},
+          {0.01, 0.02, 0.03, 0.05}};
+}
+
+std::string number(double v, const char* fmt) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+std::string text(double v) { return number(v, "%.10g"); }
+
+void add_use(OperatingPoint& p, ValidationCase c) {
+  if (std::find(p.used_by.begin(), p.used_by.end(), c) == p.used_by.end()) p.used_by.push_back(c);
+}
+
+// A point of the plan, or the one already there with the same id (shared between cases).
+OperatingPoint& add_point(ValidationPlan& plan, OperatingPoint p, ValidationCase c) {
+  for (OperatingPoint& q : plan.points) {
+    if (q.id == p.id) {
+      add_use(q, c);
+      return q;
+    }
+  }
+  add_use(p, c);
+  plan.points.push_back(std::move(p));
+  return plan.points.back();
+}
+
+// Run control and operating keys of one point.
+void finish_point(const Scenario& s, bool quick, OperatingPoint& p) {
+  const BeltPath path = belt_path_for_ratio(s.variator_dims(), p.ratio);
+  p.revolution_time = s.belt.length / (p.primary_speed * path.Rp);
+  const RunLength len = run_length(quick);
+  p.ramp_time = len.ramp * p.revolution_time;
+  p.end_time = len.cap * p.revolution_time;
+  p.average_length = len.average * p.revolution_time;
+  p.sets = {{"operation.ratio", text(p.ratio)},
+            {"operation.primary_speed", text(p.primary_speed)},
+            {"operation.primary_drive", "speed"},
+            {"operation.primary_sheave", "position"},
+            {"operation.secondary_sheave", "force"},
+            {"simulation.ramp_time", text(p.ramp_time)},
+            {"simulation.average_window", text(len.window * p.revolution_time)},
+            {"simulation.end_time", text(p.end_time)}};
+  if (p.mode == PointMode::torque) {
+    p.sets.push_back({"operation.secondary_load", "torque"});
+    p.sets.push_back({"operation.primary_torque", text(p.primary_torque)});
+  } else {
+    p.sets.push_back({"operation.secondary_load", "speed"});
+    p.sets.push_back({"operation.slip", text(p.slip)});
+  }
+  if (p.extra_play > 0) p.sets.push_back({"belt.play", text(s.belt.play + p.extra_play)});
+}
+
+OperatingPoint torque_point(const Scenario& s, const NamedRatio& r, double tau) {
+  OperatingPoint p;
+  p.mode = PointMode::torque;
+  p.ratio = r.ratio;
+  p.primary_speed = base_speed(r.name);
+  p.tau = tau;
+  const PsiSolver model = belt_solver(s, BeltModelKind::pushbelt, r.ratio);
+  p.torque_capacity = model.reference_torque(s.operation.secondary_clamping_force, tau >= 0 ? 1 : -1);
+  p.primary_torque = tau * p.torque_capacity;
+  p.id = "psi_" + r.name + "_tau" + number(tau, "%+.2f");
+  return p;
+}
+
+OperatingPoint speed_point(const NamedRatio& r, double speed, double slip, double extra_play) {
+  OperatingPoint p;
+  p.mode = PointMode::speed;
+  p.ratio = r.ratio;
+  p.primary_speed = speed;
+  p.slip = slip;
+  p.extra_play = extra_play;
+  p.id = std::string(extra_play > 0 ? "play_" : "traction_") + r.name + "_w" + number(speed, "%.0f") + "_nu" + number(slip, "%.3f");
+  return p;
+}
+
+}  // namespace
+
+const std::vector<ValidationCase>& all_validation_cases() {
+  static const std::vector<ValidationCase> all = {ValidationCase::psi,  ValidationCase::distribution, ValidationCase::traction,
+                                                  ValidationCase::play, ValidationCase::efficiency,   ValidationCase::shifting};
+  return all;
+}
+
+std::string validation_case_name(ValidationCase c) {
+  switch (c) {
+    case ValidationCase::psi: return "psi";
+    case ValidationCase::distribution: return "distribution";
+    case ValidationCase::traction: return "traction";
+    case ValidationCase::play: return "play";
+    case ValidationCase::efficiency: return "efficiency";
+    case ValidationCase::shifting: return "shifting";
+  }
+  return "?";
+}
+
+std::vector<ValidationCase> parse_validation_cases(const std::string& list) {
+  std::string names;
+  for (ValidationCase c : all_validation_cases()) names += (names.empty() ? "" : ", ") + validation_case_name(c);
+  std::vector<ValidationCase> out;
+  for (const std::string& item : split_list(list)) {
+    const auto& all = all_validation_cases();
+    const auto it = std::find_if(all.begin(), all.end(), [&](ValidationCase c) { return validation_case_name(c) == item; });
+    if (it == all.end()) throw InputError("command line", 0, "--cases", "unknown case '" + item + "'", names);
+    if (std::find(out.begin(), out.end(), *it) == out.end()) out.push_back(*it);
+  }
+  if (out.empty()) throw InputError("command line", 0, "--cases", "empty list", names);
+  return out;
+}
+
+const std::vector<NamedRatio>& validation_ratios() {
+  static const std::vector<NamedRatio> r = {{"low", 0.45}, {"med", 1.0}, {"od", 2.25}};
+  return r;
+}
+
+std::string ratio_name(double ratio) {
+  for (const NamedRatio& r : validation_ratios()) {
+    if (std::fabs(r.ratio - ratio) < 1e-9) return r.name;
+  }
+  return number(ratio, "%g");
+}
+
+bool ValidationPlan::has(ValidationCase c) const { return std::find(cases.begin(), cases.end(), c) != cases.end(); }
+
+const OperatingPoint* ValidationPlan::find(const std::string& id) const {
+  for (const OperatingPoint& p : points) {
+    if (p.id == id) return &p;
+  }
+  return nullptr;
+}
+
+std::vector<const OperatingPoint*> ValidationPlan::points_of(ValidationCase c) const {
+  std::vector<const OperatingPoint*> out;
+  for (const OperatingPoint& p : points) {
+    if (std::find(p.used_by.begin(), p.used_by.end(), c) != p.used_by.end()) out.push_back(&p);
+  }
+  return out;
+}
+
+ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::vector<ValidationCase>& cases) {
+  const RatioRange range = ratio_limits(s.variator_dims());
+  for (const NamedRatio& r : validation_ratios()) {
+    if (!(r.ratio >= range.min && r.ratio <= range.max)) {
+      throw InputError(s.source, 0, "variator", "the validation's ratio " + r.name + " (rg = " + number(r.ratio, "%g") + ") is outside the reachable range",
+                       number(range.min, "%.4g") + " <= rg <= " + number(range.max, "%.4g"));
+    }
+  }
+  ValidationPlan plan;
+  plan.quick = quick;
+  plan.cases = cases;
+  plan.common = {{"simulation.stop_at_steady_state", "true"}, {"simulation.threads", "1"}};
+  if (quick) {
+    plan.common.push_back({"belt.rings.layers", "3"});
+    plan.common.push_back({"belt.rings.nodes_per_layer", "60"});
+  }
+  const Grids g = grids(quick);
+
+  // Psi(tau) at the three ratios; the distributions use the same runs at +-0.5 (full: +-0.6),
+  // the torque ratio where both compression regimes are well inside their range.
+  const double regime_tau = quick ? 0.5 : 0.6;
+  for (const NamedRatio& r : validation_ratios()) {
+    for (double tau : g.taus) {
+      const bool for_distribution = r.name != "med" && std::fabs(std::fabs(tau) - regime_tau) < 1e-9;
+      if (plan.has(ValidationCase::psi)) add_point(plan, torque_point(s, r, tau), ValidationCase::psi);
+      if (plan.has(ValidationCase::distribution) && for_distribution) add_point(plan, torque_point(s, r, tau), ValidationCase::distribution);
+    }
+  }
+  // Traction curves; the efficiency case reads the same runs at the base speed.
+  for (const NamedRatio& r : validation_ratios()) {
+    for (double nu : g.slips) {
+      if (plan.has(ValidationCase::traction)) add_point(plan, speed_point(r, base_speed(r.name), nu, 0), ValidationCase::traction);
+      if (plan.has(ValidationCase::efficiency)) add_point(plan, speed_point(r, base_speed(r.name), nu, 0), ValidationCase::efficiency);
+    }
+    if (std::find(g.fast_ratios.begin(), g.fast_ratios.end(), r.name) == g.fast_ratios.end()) continue;
+    for (double nu : g.fast_slips) {
+      if (plan.has(ValidationCase::traction)) {
+        add_point(plan, speed_point(r, base_speed(r.name), nu, 0), ValidationCase::traction);
+        add_point(plan, speed_point(r, 2 * base_speed(r.name), nu, 0), ValidationCase::traction);
+      }
+      if (plan.has(ValidationCase::efficiency)) add_point(plan, speed_point(r, base_speed(r.name), nu, 0), ValidationCase::efficiency);
+    }
+  }
+  // One block removed: the play grows by one block thickness (thesis fig 3.6, 1.8 mm).
+  if (plan.has(ValidationCase::play)) {
+    const NamedRatio med = validation_ratios()[1];
+    for (double nu : g.play_slips) add_point(plan, speed_point(med, base_speed(med.name), nu, s.belt.block.thickness), ValidationCase::play);
+  }
+  for (OperatingPoint& p : plan.points) finish_point(s, quick, p);
+  return plan;
+}
+
+}  // namespace pushbelt

@@ -1,0 +1,266 @@
+// Case 1, Psi(tau) at LOW, MED, OD (thesis figs 2.12, 2.19), and what every case shares: reading
+// a point's results, the model families that set the tolerances.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/core/csv.hpp"
+#include "sim/core/tools.hpp"
+#include "sim/scenario/reduced_scenario.hpp"
+#include "sim/validation/cases.hpp"
+#include "sim/validation/family.hpp"
+
+namespace pushbelt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Least-squares slope of a column over time from `from` on, times `period`, over its mean.
+double drift_per_revolution(const CsvColumns& ts, const std::string& column, double from, double period) {
+  const std::vector<double> t = ts.numbers("time"), y = ts.numbers(column);
+  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+  for (std::size_t i = 0; i < t.size() && i < y.size(); ++i) {
+    if (t[i] < from || !std::isfinite(y[i])) continue;
+    n += 1;
+    st += t[i];
+    sy += y[i];
+    stt += t[i] * t[i];
+    sty += t[i] * y[i];
+  }
+  const double var = stt - st * st / std::max(n, 1.0);
+  if (n < 3 || var <= 0 || sy == 0) return std::nan("");
+  const double slope = (sty - st * sy / n) / var;
+  return slope * period / (sy / n);
+}
+
+}  // namespace
+
+PointResult read_point_result(const Scenario& s, const OperatingPoint& p, const std::string& dir) {
+  PointResult r;
+  r.point = &p;
+  r.scenario = s;
+  r.dir = dir;
+  r.summary = read_run_summary((fs::path(dir) / "summary.json").string());
+  r.status = r.summary ? r.summary->status : "missing";
+  const fs::path ts = fs::path(dir) / "timeseries.csv";
+  if (r.summary && fs::exists(ts)) {
+    try {
+      const BeltPath path = belt_path_for_ratio(s.variator_dims(), p.ratio);
+      const CsvColumns columns = CsvColumns::read(ts.string());
+      const double from = std::max(p.ramp_time, r.summary->sim_time - p.average_length);
+      if (columns.rows() > 0) r.averages = average_time_series(columns, from, path.Rs, std::cos(s.variator.wedge_angle));
+      if (r.averages) r.fp_drift_per_revolution = drift_per_revolution(columns, "Fp", from, p.revolution_time);
+    } catch (const std::exception& e) {
+      r.averages.reset();  // an unreadable time series: the point counts as without data
+      r.unreadable = e.what();
+    }
+  }
+  const fs::path wrap = fs::path(dir) / "wrap.csv";
+  if (r.summary && fs::exists(wrap)) {
+    try {
+      r.wrap = CsvColumns::read(wrap.string());
+      check_wrap_segments(*r.wrap, wrap.string());
+    } catch (const std::exception& e) {
+      r.wrap.reset();  // compared without its distributions
+      r.unreadable += (r.unreadable.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  return r;
+}
+
+std::string ValidationContext::case_dir(const std::string& name) const {
+  const fs::path d = fs::path(out_dir) / name;
+  fs::create_directories(d);
+  return d.string();
+}
+
+double belt_mass_per_length(const Scenario& s, const RunSummary& summary) {
+  const auto& r = s.belt.rings;
+  const double rings = 2.0 * r.layers * r.thickness * r.width * r.density;
+  return summary.blocks * summary.block_mass / s.belt.length + rings;
+}
+
+std::string table_row(const std::vector<std::string>& cells) {
+  std::string out = "|";
+  for (const std::string& c : cells) out += " " + c + " |";
+  return out + "\n";
+}
+
+std::string status_note(const PointResult& r) {
+  std::string note = "no result";
+  if (r.status == "steady") note = "steady";
+  else if (r.status == "end_time") note = "not steady at the cap";
+  else if (r.status == "diverged") note = "diverged: " + (r.summary ? r.summary->diagnosis : std::string());
+  else if (r.status == "not run") note = "not run (--report-only)";
+  if (!r.unreadable.empty()) note += "; left out, unreadable: " + r.unreadable;
+  return note;
+}
+
+double radial_friction_use(const WrapProfile& w, double mu_static) {
+  double inward = 0, normal = 0;
+  for (std::size_t i = 0; i < w.theta.size(); ++i) {
+    inward -= w.friction_radial[i] * w.samples[i];
+    normal += w.flank_normal_force[i] * w.samples[i];
+  }
+  return normal > 0 ? inward / (mu_static * normal) : 0.0;
+}
+
+double wedge_factor(double use, double mu_static, double wedge_angle) {
+  // In-plane radial friction over normal force; the measured radial friction is its component
+  // along the block's radial axis, cos(beta) of it.
+  const double x = use * mu_static / std::cos(wedge_angle);
+  const double sb = std::sin(wedge_angle), cb = std::cos(wedge_angle);
+  return (cb + x * sb) / (sb - x * cb) * (sb / cb);
+}
+
+namespace {
+
+constexpr int curve_points = 37;  // model curves over tau in [-0.9, 0.9], step 0.05
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << text;
+}
+
+}  // namespace
+
+ReportSection validate_psi(ValidationContext& c) {
+  const Scenario& s = *c.scenario;
+  const std::string dir = c.case_dir("psi");
+  const double Fs_nominal = s.operation.secondary_clamping_force;
+  CsvTable curves({"ratio_name", "ratio", "model", "tau", "psi"});
+  CsvTable points({"ratio_name", "ratio", "id", "status", "tau", "Tp", "Fs", "psi", "psi_error", "psi_pushbelt", "psi_pushbelt_slower",
+                   "psi_continuous", "tolerance", "slip", "compression_lower", "compression_upper", "radial_friction_use_primary",
+                   "radial_friction_use_secondary", "psi_pushbelt_wedged"});
+  std::string rows;
+
+  for (const NamedRatio& r : validation_ratios()) {
+    const ModelFamily family = pushbelt_family(s, r.ratio);
+    const PsiSolver slower = pushbelt_with_band_slip(s, r.ratio, "slower");
+    const PsiSolver continuous = belt_solver(s, BeltModelKind::continuous, r.ratio);
+    const std::vector<std::pair<std::string, const PsiSolver*>> models = {
+        {"pushbelt", &family.fit}, {"pushbelt_slower", &slower}, {"continuous", &continuous}};
+    for (const auto& [name, solver] : models) {
+      const PsiCurve curve = psi_curve(*solver, Fs_nominal, linspace(-0.9, 0.9, curve_points));
+      for (const PsiPoint& p : curve.points) curves.add({r.name, r.ratio, name, p.tau, p.forces.psi});
+    }
+
+    std::vector<double> dem, pushbelt, cont, slow, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
+    const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
+    for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
+      if (p->ratio != r.ratio) continue;
+      const PointResult& res = c.result(*p);
+      if (!res.usable()) {
+        rows += table_row({r.name, format_value(p->tau), "-", "-", "-", "-", "-", "-", status_note(res)});
+        continue;
+      }
+      const RunAverages& a = *res.averages;
+      const double Tp = a.Tp.mean, Fs = a.Fs.mean;
+      const double tau = Tp / family.fit.reference_torque(Fs, Tp >= 0 ? 1 : -1);
+      const double psi_pb = psi_at(family.fit, Tp, Fs), psi_slow = psi_at(slower, Tp, Fs), psi_cont = psi_at(continuous, Tp, Fs);
+      const double tol = family_spread(family, [&](const PsiSolver& m) { return psi_at(m, Tp, Fs); }) + 3.0 * a.psi_error;
+      // How much of the sheaves' static friction the blocks use radially inward: the wedging of the blocks in the groove.
+      const double wp = res.wrap ? radial_friction_use(wrap_profile(*res.wrap, "primary"), mu_s) : std::nan("");
+      const double ws = res.wrap ? radial_friction_use(wrap_profile(*res.wrap, "secondary"), mu_s) : std::nan("");
+      if (std::isfinite(wp)) use_p.push_back(wp);
+      if (std::isfinite(ws)) use_s.push_back(ws);
+      // The pushbelt model without radial friction (mu2 = mu, gamma = 0), its axial forces scaled by
+      // the wedge factors the run measured on each pulley: what the measured wedging alone does.
+      const double beta = s.variator.wedge_angle;
+      const double psi_wedged = std::isfinite(wp) && std::isfinite(ws)
+                                    ? psi_at(family.variants.front(), Tp, Fs) * wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta)
+                                    : std::nan("");
+      if (std::isfinite(psi_wedged) && std::isfinite(psi_pb)) {
+        wedged_to_tol.push_back(deviation_over_tolerance(a.psi - psi_wedged, tol));
+        wedged.push_back(psi_wedged);
+        dem_w.push_back(a.psi);
+        pb_w.push_back(psi_pb);
+      }
+      points.add({r.name, r.ratio, p->id, res.status, tau, Tp, Fs, a.psi, a.psi_error, cell(psi_pb), cell(psi_slow),
+                  cell(psi_cont), tol, a.slip, a.compression_lower.mean, a.compression_upper.mean, cell(wp), cell(ws), cell(psi_wedged)});
+      rows += table_row({r.name, format_value(tau), format_value(a.psi) + " ± " + format_value(a.psi_error), format_value(psi_pb),
+                         format_value(psi_slow), format_value(psi_cont), format_value(tol), format_value(wp) + " / " + format_value(ws),
+                         format_value(psi_wedged), status_note(res)});
+      if (std::isfinite(psi_pb)) {
+        dem.push_back(a.psi);
+        pushbelt.push_back(psi_pb);
+        ratio_to_tol.push_back(deviation_over_tolerance(a.psi - psi_pb, tol));
+      }
+      if (std::isfinite(psi_cont)) cont.push_back(psi_cont);
+      if (std::isfinite(psi_slow)) slow.push_back(psi_slow);
+    }
+    const std::string key = "psi." + r.name;
+    if (dem.empty()) {  // no usable run at this ratio: no numbers (never a difference of 0)
+      c.metrics.add(largest_deviation(key + ".pushbelt.max_dev_over_tol", {}, ""));
+      continue;
+    }
+    const DifferenceStats pb = difference_stats(dem, pushbelt);
+    c.metrics.add({key + ".pushbelt.max_abs_diff", pb.max_abs, "-", {}, {}, "largest |Psi_dem - Psi_pushbelt| over tau"});
+    c.metrics.add({key + ".pushbelt.rms_diff", pb.rms, "-", {}, {}, "RMS of Psi_dem - Psi_pushbelt over tau"});
+    c.metrics.add(largest_deviation(key + ".pushbelt.max_dev_over_tol", ratio_to_tol,
+                                    "per point: the pushbelt model's spread over mu2 in [mu, mu_static] and gamma in [0, the largest fitted "
+                                    "gamma], plus 3 standard errors of the element-level average"));
+    if (cont.size() == dem.size()) {
+      const DifferenceStats ct = difference_stats(dem, cont);
+      c.metrics.add({key + ".continuous.max_abs_diff", ct.max_abs, "-", {}, {},
+                     "reported: the continuous model is a belt without blocks, fitted to measurements (mu 0.1, gamma 0.8)"});
+      c.metrics.add({key + ".continuous.rms_diff", ct.rms, "-", {}, {}, "reported"});
+    }
+    auto mean_of = [](const std::vector<double>& v) {
+      double sum = 0;
+      for (double x : v) sum += x;
+      return v.empty() ? std::nan("") : sum / double(v.size());
+    };
+    c.metrics.add({key + ".radial_friction_use.primary", mean_of(use_p), "-", {}, {},
+                   "reported: inward radial flank friction over mu_static times the normal force on the primary wrap (the blocks' "
+                   "wedging; 0 in the reduced models, 1 at the friction limit), mean over the points"});
+    c.metrics.add({key + ".radial_friction_use.secondary", mean_of(use_s), "-", {}, {}, "reported: the same on the secondary"});
+    const Metric wedged_dev = largest_deviation(key + ".pushbelt_wedged.max_dev_over_tol", wedged_to_tol,
+                                                "reported: as pushbelt.max_dev_over_tol, against the pushbelt model without radial friction "
+                                                "whose axial forces are scaled by the wedge factors the run measured on each pulley");
+    c.metrics.add({wedged_dev.key, wedged_dev.value, wedged_dev.unit, {}, {}, wedged_dev.reason});
+    const double rms_pb = difference_stats(dem_w, pb_w).rms, rms_wedged = difference_stats(dem_w, wedged).rms;
+    c.metrics.add({key + ".pushbelt_wedged.rms_diff", rms_wedged, "-", {}, {}, "reported: RMS of Psi_dem - Psi_pushbelt_wedged over tau"});
+    // The disagreement is the wedging when the measured wedge factors remove at least half of it.
+    const Metric* checked = c.metrics.find(key + ".pushbelt.max_dev_over_tol");
+    if (checked && !checked->passed() && !dem_w.empty() && dem_w.size() == dem.size() && rms_wedged <= 0.5 * rms_pb) {
+      c.metrics.explain(key + ".pushbelt.max_dev_over_tol",
+                        "the blocks' radial friction in the groove (wedging), which the pushbelt model has only through its slip angle: "
+                        "the runs measured a radial friction use of " + format_value(mean_of(use_p)) + " (primary) and " +
+                            format_value(mean_of(use_s)) + " (secondary) of mu_static N, inward positive, mean over the points. The "
+                            "model without radial friction with its axial forces scaled by these measured wedge factors is within RMS " +
+                            format_value(rms_wedged) + " of the element level against " + format_value(rms_pb) +
+                            " for the pushbelt model (largest deviation " + format_value(wedged_dev.value) +
+                            " of the tolerance); the rest is what the wedge factor leaves out (the radial loads themselves differ).");
+    }
+    if (slow.size() == dem.size()) {
+      const DifferenceStats sl = difference_stats(dem, slow);
+      c.metrics.add({key + ".pushbelt_slower.rms_diff", sl.rms, "-", {}, {}, "reported: the pushbelt model with the bands slower on the slipping pulley"});
+    }
+  }
+  write_text(dir + "/psi_models.csv", curves.text());
+  write_text(dir + "/psi_points.csv", points.text());
+
+  ReportSection sec;
+  sec.heading = "1. Clamping force ratio Psi(tau) (thesis figs 2.12, 2.19)";
+  sec.plot_kind = "psi";
+  sec.plot_dir = dir;
+  sec.markdown =
+      "Ratio held (primary sheave in position), secondary clamping force " + format_value(Fs_nominal) +
+      " N, primary speed-controlled, secondary load torque Tp / rg. tau = Tp / Tmax with Tmax the pushbelt model's torque capacity at "
+      "the run's measured Fs in the direction of Tp (Coulomb friction with mu2 = friction.block_pulley.mu, eq 2.35). Each reduced model "
+      "is evaluated at the torque and clamping force the run measured. Lines: the pushbelt model (bands faster on the slipping pulley, "
+      "the default), the pushbelt model with the bands slower, the continuous belt model (thesis fit); markers: element level with 3 "
+      "standard errors.\n\n![Psi over tau](psi/psi.png)\n\n"
+      "| ratio | tau | Psi element level | pushbelt | pushbelt (slower) | continuous | tolerance | radial friction use p / s | pushbelt, "
+      "measured wedging | run |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n" +
+      rows + "\n" + c.metrics.markdown_table("psi.") +
+      "\nTables: `psi/psi_points.csv` (element level and models at each run), `psi/psi_models.csv` (model curves).\n";
+  return sec;
+}
+
+}  // namespace pushbelt

@@ -1,0 +1,269 @@
+// `pushbelt validate` as a user meets it, without running the simulator: bad input stops with exit
+// status 2 and one message; a run directory that holds a finished run of the same scenario is not
+// run again (resume), which also lets the whole report be made from synthetic runs whose answers
+// are known: element-level Psi equal to the pushbelt model's gives a difference of exactly zero,
+// Psi 0.1 above it a difference of 0.1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <unistd.h>
+#include <sstream>
+
+#include "sim/scenario/reduced_scenario.hpp"
+#include "sim/validation/cases.hpp"
+#include "sim/validation/family.hpp"
+#include "sim/validation/io.hpp"
+#include "sim/validation/plan.hpp"
+#include "sim/validation/runner.hpp"
+#include "tests/support/process.hpp"
+
+namespace pushbelt {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_pushbelt;
+
+void expect_refused(const std::string& args, const std::string& needle) {
+  const auto r = run_pushbelt(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\nstderr: " << r.err;
+}
+
+TEST(CmdValidate, BadInputExitsTwoWithAClearMessage) {
+  expect_refused("validate --quick --cases psi,wobble --out /tmp/pushbelt_validate_never", "unknown case 'wobble'");
+  expect_refused("validate --quick --jobs 0 --out /tmp/pushbelt_validate_never", "--jobs");
+  expect_refused("validate --quick --out /proc/pushbelt_validate", "cannot write to the directory");
+  expect_refused("validate --quick", "--out");
+  expect_refused("validate --quick --out /tmp/pushbelt_validate_never --set operation.ratio=7", "operation.ratio");
+  EXPECT_FALSE(fs::exists("/tmp/pushbelt_validate_never"));
+}
+
+TEST(CmdValidate, ListShowsThePlanWithoutRunning) {
+  const auto r = run_pushbelt("validate --quick --list");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("psi_med_tau+0.50"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("play_med_w200_nu0.030"), std::string::npos) << r.out;
+}
+
+// The plan as `validate --quick --cases psi` makes it, with the runner configuration it uses.
+struct QuickPsi {
+  Scenario scenario = load_scenario(std::nullopt);
+  ValidationPlan plan = make_validation_plan(scenario, true, {ValidationCase::psi});
+  RunnerConfig runner(const std::string& out) const {
+    RunnerConfig c;
+    c.runs_dir = out + "/runs";
+    return c;
+  }
+  RunRequest request(const OperatingPoint& p) const {
+    std::vector<Override> sets = plan.common;
+    sets.insert(sets.end(), p.sets.begin(), p.sets.end());
+    return {p.id, sets, p.end_time};
+  }
+};
+
+// A finished run as `pushbelt run` leaves it: constant forces whose ratio is `psi`.
+void write_synthetic_run(const std::string& dir, const std::string& scenario_yaml, const OperatingPoint& p, double Fs, double psi) {
+  fs::create_directories(dir);
+  std::ofstream(dir + "/scenario.yaml") << scenario_yaml;
+  std::ofstream ts(dir + "/timeseries.csv");
+  ts << "time,Tp,Ts,Fp,Fs,omega_p,omega_s,ratio_geometric,band_tension,compression_lower,compression_upper,input_work,output_work,stored\n";
+  ts.precision(17);
+  const int n = 200;
+  for (int i = 0; i <= n; ++i) {
+    const double t = p.end_time * i / n;
+    ts << t << "," << p.primary_torque << "," << p.primary_torque / p.ratio << "," << psi * Fs << "," << Fs << "," << p.primary_speed << ","
+       << 0.99 * p.ratio * p.primary_speed << "," << p.ratio << ",2500,0,0," << t << "," << t << ",1\n";
+  }
+  std::ofstream(dir + "/summary.json") << "{\n  \"status\": \"steady\",\n  \"Fs\": " << Fs
+                                        << ",\n  \"energy_balance_error\": 0,\n  \"blocks\": 361,\n  \"play\": 0.0002,\n"
+                                           "  \"block_mass\": 0.0028,\n  \"sim_time\": "
+                                        << p.end_time << ",\n  \"wall_time\": 1,\n  \"steady_since\": 0,\n  \"stage_seconds\": {}\n}\n";
+}
+
+double metric_value(const std::string& json, const std::string& key) {
+  const auto k = json.find("\"" + key + "\"");
+  if (k == std::string::npos) return std::nan("");
+  const auto v = json.find("\"value\": ", k);
+  return std::stod(json.substr(v + 9));
+}
+
+// Writes the synthetic runs with Psi = the pushbelt model's + offset, runs validate on them.
+std::string validate_synthetic(const std::string& out, double offset) {
+  const QuickPsi q;
+  const RunnerConfig rc = q.runner(out);
+  for (const OperatingPoint& p : q.plan.points) {
+    const PsiSolver model = belt_solver(q.scenario, BeltModelKind::pushbelt, p.ratio);
+    const double Fs = q.scenario.operation.secondary_clamping_force;
+    write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, model.solve(p.primary_torque, Fs)->psi + offset);
+  }
+  // No plots: matplotlib takes seconds and is not what this test checks.
+  setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
+  const auto r = run_pushbelt("validate --quick --cases psi --jobs 1 --out " + out);
+  unsetenv("PUSHBELT_VALIDATION_PLOT_SCRIPT");
+  EXPECT_NE(r.err.find("9 finished before, 0 to run"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/report.md"));
+  EXPECT_TRUE(fs::exists(out + "/psi/psi_points.csv"));
+  std::ifstream in(out + "/metrics.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(CmdValidate, ResumesFromFinishedRunsAndComparesThem) {
+  const std::string out = "/tmp/pushbelt_validate_test_" + std::to_string(::getpid());
+  const std::string equal = validate_synthetic(out + "_equal", 0.0);
+  for (const char* r : {"low", "med", "od"}) {
+    EXPECT_NEAR(metric_value(equal, std::string("psi.") + r + ".pushbelt.max_abs_diff"), 0.0, 1e-9) << equal;
+    EXPECT_NEAR(metric_value(equal, std::string("psi.") + r + ".pushbelt.max_dev_over_tol"), 0.0, 1e-9) << equal;
+  }
+  const std::string above = validate_synthetic(out + "_above", 0.1);
+  for (const char* r : {"low", "med", "od"}) {
+    EXPECT_NEAR(metric_value(above, std::string("psi.") + r + ".pushbelt.max_abs_diff"), 0.1, 1e-9) << above;
+    EXPECT_NEAR(metric_value(above, std::string("psi.") + r + ".pushbelt.rms_diff"), 0.1, 1e-9) << above;
+  }
+  if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
+    fs::remove_all(out + "_equal");
+    fs::remove_all(out + "_above");
+  }
+}
+
+// --report-only writes the report of what has finished and starts nothing: here nothing has, so
+// every run is listed as not run and no comparison has a number.
+TEST(CmdValidate, ReportOnlyRunsNothing) {
+  const std::string out = "/tmp/pushbelt_validate_report_only_" + std::to_string(::getpid());
+  setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
+  const auto r = run_pushbelt("validate --quick --cases psi --report-only --out " + out);
+  unsetenv("PUSHBELT_VALIDATION_PLOT_SCRIPT");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("9 to run, none run (--report-only)"), std::string::npos) << r.err;
+  std::ifstream in(out + "/report.md");
+  std::stringstream report;
+  report << in.rdbuf();
+  EXPECT_NE(report.str().find("not run (--report-only)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/runs/psi_med_tau+0.50/summary.json"));
+  fs::remove_all(out);
+}
+
+TEST(CmdValidate, ARunIsFinishedOnlyWithACompleteSummaryOfTheSameScenario) {
+  const QuickPsi q;
+  const std::string out = "/tmp/pushbelt_validate_resume_" + std::to_string(::getpid());
+  const RunnerConfig rc = q.runner(out);
+  const OperatingPoint& p = q.plan.points.front();
+  const std::string dir = rc.runs_dir + "/" + p.id, yaml = point_scenario_yaml(rc, q.request(p));
+  write_synthetic_run(dir, yaml, p, 20000, 1.0);
+  EXPECT_TRUE(run_is_finished(dir, yaml));
+  EXPECT_FALSE(run_is_finished(dir, yaml + "# another scenario\n"));
+  // A summary cut short (the run was killed while writing it) is not finished.
+  std::ofstream(dir + "/summary.json") << "{\n  \"status\": \"steady\",\n";
+  EXPECT_FALSE(run_is_finished(dir, yaml));
+  fs::remove_all(out);
+}
+
+// A block held in a groove of wedge angle b by friction at the angle phi (tan phi = F / N in the
+// flank plane) needs the axial force of a frictionless groove of angle b - phi: cot(b - phi) per
+// radial load instead of cot(b). Outward friction (negative use) gives cot(b + phi).
+// Case 6 from a shift experiment's summary: a rate that doubles with speed and is linear in
+// ln(Fp/Fs) passes; a rate that does not follow the speed (the CMM law says it must) fails the
+// validation (exit 4); without an experiment the section says it was not run and checks nothing.
+void write_shift_summary(const fs::path& dir, double speed_factor) {
+  fs::create_directories(dir / "shift");
+  std::ofstream(dir / "shift" / "summary.json")
+      << "{\"shifts\": 8, \"cmm_kappa_psi_zero_shift\": 0.012, \"cmm_r2_psi_zero_shift\": 0.95, \"speed_doubling_factor\": "
+      << speed_factor << ", \"clamping_force_factor_30_over_20kN\": 1.4, \"cmm_by_ratio\": [{\"ratio\": 1.0, \"shifts\": 8, "
+      << "\"cmm_kappa_psi_zero_shift\": 0.012, \"cmm_r2_psi_zero_shift\": 0.95}]}\n";
+}
+
+TEST(CmdValidate, ShiftingCaseReadsTheShiftExperimentAndChecksTheThesisTrends) {
+  const fs::path dir = fs::temp_directory_path() / "pushbelt_validate_shifting";
+  fs::remove_all(dir);
+  auto r = run_pushbelt("validate --cases shifting --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::stringstream report;
+  report << std::ifstream(dir / "report.md").rdbuf();
+  EXPECT_NE(report.str().find("Shifting (thesis figs 2.20, 2.21): not run"), std::string::npos);
+
+  write_shift_summary(dir, 1.95);
+  r = run_pushbelt("validate --cases shifting --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("3 of 3 checks pass"), std::string::npos) << r.out;
+
+  write_shift_summary(dir, 1.0);
+  r = run_pushbelt("validate --cases shifting --out " + dir.string());
+  EXPECT_EQ(r.status, 4) << r.out << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(ValidationPsi, AnUnreadableWrapIsLeftOutAndTheRunSaysWhy) {
+  // A finished run whose wrap.csv names a segment the path does not have: the point is compared
+  // without its distributions, and its status note names the file, the column and the allowed values.
+  const fs::path dir = fs::temp_directory_path() / ("pushbelt_unreadable_wrap_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{\n  \"status\": \"steady\",\n  \"Fs\": 20000,\n  \"energy_balance_error\": 0.001,\n"
+                                         "  \"blocks\": 361,\n  \"play\": 0.0002,\n  \"block_mass\": 0.0028,\n  \"sim_time\": 0.1,\n"
+                                         "  \"wall_time\": 50,\n  \"steady_since\": 0.08,\n  \"stage_seconds\": {}\n}\n";
+  std::ofstream(dir / "wrap.csv") << "segment,block_samples,gap\nprimary,4,0\nsideways,4,1e-5\n";
+  OperatingPoint p;
+  p.id = "bad_wrap";
+  const PointResult r = read_point_result(load_scenario(std::nullopt), p, dir.string());
+  EXPECT_EQ(r.status, "steady");
+  EXPECT_FALSE(r.wrap.has_value());
+  const std::string note = status_note(r);
+  EXPECT_NE(note.find((dir / "wrap.csv").string() + ": segment: unknown 'sideways' (allowed: primary, lower_strand, secondary, upper_strand)"),
+            std::string::npos)
+      << note;
+  fs::remove_all(dir);
+}
+
+TEST(ValidationPsi, WedgeFactorIsTheFrictionAngleAddedToTheWedge) {
+  const double b = 11.0 * std::numbers::pi / 180.0, phi = 5.0 * std::numbers::pi / 180.0, mu = 0.12;
+  const double use = std::tan(phi) * std::cos(b) / mu;  // the measured radial component is cos(b) of the in-plane friction
+  EXPECT_NEAR(wedge_factor(0.0, mu, b), 1.0, 1e-12);
+  EXPECT_NEAR(wedge_factor(use, mu, b), std::tan(b) / std::tan(b - phi), 1e-12);
+  EXPECT_NEAR(wedge_factor(-use, mu, b), std::tan(b) / std::tan(b + phi), 1e-12);
+}
+
+TEST(ValidationFamily, TheWedgedModelCarriesTheRadialLoadOfFsOverTheWedgeFactor) {
+  // Coulomb friction makes every force of the pushbelt model proportional to Fs (fig 2.18), so the
+  // model at Fs / k has the torque capacity, and the primary clamping force at the same torque
+  // measure, of the model at Fs divided by k: the basis of the traction case's wedged band. The
+  // band slip direction measured from the strands picks the nearer of the two model variants.
+  const Scenario s = load_scenario(std::nullopt);
+  const double k = 1.4, Fs = 20000.0;
+  const PsiSolver m = pushbelt_without_radial_friction(s, 0.45, "faster", s.friction.block_pulley.mu);
+  EXPECT_NEAR(m.reference_torque(Fs / k, 1), m.reference_torque(Fs, 1) / k, 1e-9 * m.reference_torque(Fs, 1));
+  const double Tp = 0.4 * m.reference_torque(Fs, 1);
+  const std::optional<VariatorForces> full = m.solve(Tp, Fs), wedged = m.solve(Tp / k, Fs / k);
+  ASSERT_TRUE(full && wedged);
+  EXPECT_NEAR(wedged->Fp, full->Fp / k, 1e-6 * full->Fp);
+  EXPECT_EQ(nearer_band_slip(-66.0, 179.0, -191.0), "slower");
+  EXPECT_EQ(nearer_band_slip(150.0, 179.0, -191.0), "faster");
+}
+
+TEST(ValidationPlan, PointsAreSharedBetweenCasesAndTorquesFollowTau) {
+  const Scenario s = load_scenario(std::nullopt);
+  const ValidationPlan plan = make_validation_plan(s, true, all_validation_cases());
+  std::set<std::string> ids;
+  for (const OperatingPoint& p : plan.points) {
+    EXPECT_TRUE(ids.insert(p.id).second) << "duplicate run " << p.id;
+    if (p.mode == PointMode::torque) {
+      EXPECT_DOUBLE_EQ(p.primary_torque, p.tau * p.torque_capacity);
+    }
+    EXPECT_GT(p.end_time, p.ramp_time + p.average_length - 1e-12);
+  }
+  // The distributions reuse the Psi runs at LOW and OD: four regimes, no run of their own.
+  EXPECT_EQ(plan.points_of(ValidationCase::distribution).size(), 4u);
+  for (const OperatingPoint* p : plan.points_of(ValidationCase::distribution)) {
+    EXPECT_NE(std::find(p->used_by.begin(), p->used_by.end(), ValidationCase::psi), p->used_by.end()) << p->id;
+  }
+  // A revolution: the belt length at the belt speed omega_p Rp.
+  const OperatingPoint* med = plan.find("psi_med_tau+0.50");
+  ASSERT_TRUE(med);
+  EXPECT_NEAR(med->revolution_time, 0.650 / (200.0 * 0.054113), 1e-5);
+}
+
+}  // namespace
+}  // namespace pushbelt

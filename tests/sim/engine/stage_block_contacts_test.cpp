@@ -1,0 +1,107 @@
+// Block contacts against independent answers: a block pressed into the groove carries the
+// clamping force through the wedge (radial = 2 tan(beta) axial), and two blocks meeting in free
+// space exchange no force before they touch and keep their total momentum through the impact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/engine/stages.hpp"
+#include "tests/support/dem_fixture.hpp"
+
+namespace pushbelt {
+namespace {
+
+TEST(BlockSheave, ClampedBlockBalancesTheClampingForceThroughTheWedge) {
+  const Model m = test::reference_model();
+  Data d = make_data(m);
+  test::park_everything(m, d);
+  // Block 0 on the secondary, at the middle of the wrap, pushed radially inward by dr: every
+  // flank contact line then penetrates its sheave by dr sin(beta) (at the thickness where the
+  // flat flank is tangent to the cone, its mid-plane radial here).
+  const BeltCurve curve = pitch_curve(m);
+  const PathPoint p = curve.at(curve.segment_start(PathSegment::secondary_arc) + 0.5 * curve.segment_length(PathSegment::secondary_arc));
+  const double dr = 2e-6;
+  const double zb = m.pulley[secondary].belt_plane_z(d.pulley[secondary].c);
+  // Rocking edge half a thickness ahead of the path point, so the block's mid-plane is radial.
+  const Vec3 edge = p.position + 0.5 * m.block.geom.thickness * p.tangent - dr * p.normal;
+  test::place_block(m, d, 0, Vec3(edge.x(), edge.y(), zb), block_geometry_frame(p));
+  stage_clear(m, d);
+  stage_block_sheave(m, d);
+
+  const PulleyModel& pm = m.pulley[secondary];
+  const double delta = dr * pm.sin_beta;
+  const int np = int(m.block.flank_points.size());
+  double total_normal = 0;
+  for (int j = 0; j < np; ++j) {
+    const ContactPoint& c = d.flank[j];
+    ASSERT_TRUE(c.active) << "point " << j;
+    EXPECT_NEAR(c.penetration, delta, 1e-4 * delta) << "point " << j;
+    EXPECT_NEAR(c.normal_force, m.block_pulley.stiffness * delta, 1e-3 * m.block_pulley.stiffness * delta);
+    total_normal += c.normal_force;
+  }
+  const SheaveReaction& r = d.acc.sheave[0];
+  EXPECT_EQ(r.pulley, secondary);
+  // Axial: each sheave takes half the normal force times cos(beta), the two in opposite senses.
+  const double axial = 0.5 * total_normal * pm.cos_beta;
+  EXPECT_NEAR(std::fabs(r.axial_moveable), axial, 1e-6 * axial);
+  EXPECT_NEAR(r.axial_fixed, -r.axial_moveable, 1e-6 * axial);
+  // Radial: the sheaves push the block outward with 2 tan(beta) times the clamping force.
+  const Vec3 radial_dir = (p.position - pm.axis).normalized();
+  EXPECT_NEAR(d.acc.block_force[0].dot(radial_dir), 2.0 * std::tan(std::atan(pm.tan_beta)) * axial, 1e-6 * axial);
+  EXPECT_NEAR(d.acc.block_force[0].z(), 0.0, 1e-9 * axial);
+  // No motion, no friction, no torque on the shaft.
+  EXPECT_NEAR(r.torque, 0.0, 1e-9);
+}
+
+TEST(BlockSheave, BlockOutsideTheGrooveFeelsNothing) {
+  const Model m = test::reference_model();
+  Data d = make_data(m);
+  test::park_everything(m, d);
+  const BeltCurve curve = pitch_curve(m);
+  const PathPoint p = curve.at(curve.segment_start(PathSegment::primary_arc) + 0.3 * curve.segment_length(PathSegment::primary_arc));
+  const double zb = m.pulley[primary].belt_plane_z(d.pulley[primary].c);
+  // 5 um outward: the groove is wider there than the block.
+  test::place_block(m, d, 0, Vec3(p.position.x(), p.position.y(), zb) + 5e-6 * p.normal, block_geometry_frame(p));
+  stage_clear(m, d);
+  stage_block_sheave(m, d);
+  EXPECT_EQ(d.acc.block_force[0].norm(), 0.0);
+  EXPECT_EQ(d.acc.sheave[0].pulley, primary);
+}
+
+TEST(BlockBlock, NoForceBeforeContactAndMomentumKeptThroughTheImpact) {
+  const Model m = test::reference_model();
+  Data d = make_data(m);
+  test::park_everything(m, d);
+  // Block 1 at rest, block 0 behind it with a 20 um gap closing at 0.5 m/s, far from everything.
+  const Mat3 frame = Mat3::Identity();
+  const double t = m.block.geom.thickness, gap = 20e-6;
+  test::place_block(m, d, 1, Vec3(0.0, 0.5, 0.0), frame);
+  test::place_block(m, d, 0, Vec3(-t - gap, 0.5, 0.0), frame);
+  d.blocks.vel[0] = Vec3(0.5, 0.0, 0.0);
+  const Vec3 p0 = m.block.mass * (d.blocks.vel[0] + d.blocks.vel[1]);
+  bool touched = false;
+  double first_contact_time = -1;
+  for (int k = 0; k < 400000 && d.time < 2e-4; ++k) {
+    stage_clear(m, d);
+    stage_block_block(m, d);
+    const bool force = d.acc.block_force[0].norm() > 0 || d.acc.block_force[1].norm() > 0;
+    if (force && !touched) {
+      touched = true;
+      first_contact_time = d.time;
+    }
+    stage_integrate(m, d);
+  }
+  ASSERT_TRUE(touched);
+  // Closing 20 um at 0.5 m/s takes 40 us: no force before (within one step).
+  EXPECT_NEAR(first_contact_time, gap / 0.5, 2 * m.opt.dt);
+  const Vec3 p1 = m.block.mass * (d.blocks.vel[0] + d.blocks.vel[1]);
+  EXPECT_LT((p1 - p0).norm(), 1e-12 * p0.norm());
+  // After the impact they separate; the damper keeps the restitution below one.
+  const double v_rel = d.blocks.vel[1].x() - d.blocks.vel[0].x();
+  EXPECT_GT(v_rel, 0.0);
+  EXPECT_LT(v_rel, 0.5);
+  EXPECT_EQ(d.acc.block_force[2].norm(), 0.0);  // parked blocks never took part
+}
+
+}  // namespace
+}  // namespace pushbelt

@@ -1,0 +1,160 @@
+// Building the Model: mass properties and counts from the geometry, the critical step against an
+// independent single-spring estimate, and the refusals (unstable step override, zero clamping
+// force, a belt that cannot be assembled), each naming its key.
+#include "sim/engine/model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/core/input_error.hpp"
+#include "tests/support/dem_fixture.hpp"
+#include "tests/support/process.hpp"
+
+namespace pushbelt {
+namespace {
+
+TEST(Model, ReferenceBeltHasAbout360BlocksAndTheRingsNest) {
+  const Model m = test::reference_model();
+  EXPECT_EQ(m.block.count, 361);
+  EXPECT_NEAR(m.block.play, 0.650 - 361 * 0.0018, 1e-12);
+  EXPECT_EQ(m.ring.layer_count(), 24);
+  // Each layer about 2 pi t longer than the one beneath (equal strain at assembly).
+  for (int k = 1; k < m.ring.layers; ++k) {
+    EXPECT_NEAR(m.ring.free_length[k] - m.ring.free_length[k - 1], 2 * M_PI * m.ring.thickness, 1e-6);
+  }
+  // Pretension from the clamping force: S = 2 Fs tan(beta) / wrap_s.
+  EXPECT_NEAR(m.ring.assembly_tension, 2 * 20000 * std::tan(11 * M_PI / 180) / m.path.wrap_secondary, 1e-9);
+}
+
+TEST(Model, CriticalStepIsBelowTheStiffestSingleSpring) {
+  const Model m = test::reference_model();
+  // Whatever the coupling, the step cannot exceed 2 / omega of one ring segment's axial spring on
+  // its node, nor of one block on all its face springs.
+  const double k_axial = m.ring.EA / m.ring.segment_rest[0];
+  EXPECT_LT(m.opt.critical_dt, 2.0 / std::sqrt(2 * k_axial / m.ring.node_mass[0]));
+  EXPECT_LT(m.opt.critical_dt, 2.0 / std::sqrt(4 * m.block_block.stiffness / m.block.mass));
+  EXPECT_GT(m.opt.critical_dt, 1e-8);
+  EXPECT_LE(m.opt.dt, m.opt.critical_dt);
+  EXPECT_FALSE(m.opt.step_limits.empty());
+}
+
+TEST(Model, UnstableStepOverrideIsRefused) {
+  try {
+    test::reference_model({{"simulation.time_step", "1e-5"}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "simulation.time_step");
+    EXPECT_NE(std::string(e.what()).find("exceeds the critical step"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(test::reference_model({{"simulation.time_step", "1e-7"}}));
+}
+
+TEST(Model, ZeroClampingForceIsRefused) {
+  EXPECT_THROW(load_scenario(std::nullopt, {{"operation.secondary_clamping_force", "0"}}), InputError);
+  const auto r = test::run_pushbelt("run --out /tmp/pushbelt_refused --set operation.secondary_clamping_force=0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("operation.secondary_clamping_force"), std::string::npos) << r.err;
+}
+
+TEST(Model, BeltThatCannotBeAssembledIsRefused) {
+  // Ring pack too thick for the slot, blocks too thick for the belt, a torque-driven primary
+  // with nothing to hold the speed: each names its key.
+  const auto cases = std::vector<std::pair<Override, std::string>>{
+      {{"belt.rings.layers", "15"}, "belt.rings.layers"},
+      {{"belt.block.thickness", "0.07"}, "belt.block.thickness"},
+      {{"operation.primary_drive", "torque"}, "operation.secondary_load"},
+      {{"belt.block.bottom_thickness", "0.0019"}, "belt.block.bottom_thickness"}};
+  for (const auto& [set, key] : cases) {
+    try {
+      test::reference_model({set});
+      ADD_FAILURE() << set.key << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  }
+}
+
+TEST(Model, RingTooCoarseForTheSmallRadiusIsRefusedWithTheCountThatWorks) {
+  // The spline through l-spaced nodes misses an arc-strand junction by about 0.3 l^2/(8R): at
+  // 30 nodes on a 0.7 m belt that is several layer thicknesses. The message names the count
+  // that keeps the miss under the layer thickness, and that count is accepted.
+  std::string needed;
+  try {
+    test::reference_model({{"belt.rings.nodes_per_layer", "30"}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "belt.rings.nodes_per_layer");
+    const std::string what = e.what();
+    const auto at = what.find("value >= ");
+    ASSERT_NE(at, std::string::npos) << what;
+    needed = what.substr(at + 9, what.find(' ', at + 9) - at - 9);
+  }
+  const Model m = test::reference_model({{"belt.rings.nodes_per_layer", needed}});
+  const double l = m.ring.free_length[0] / m.ring.nodes;
+  EXPECT_LT(0.3 * l * l / (8.0 * std::min(m.path.Rp, m.path.Rs)), m.ring.thickness);
+}
+
+TEST(Model, BlockMeshGivesTheBlockItsMassAndInertia) {
+  // A box of a x b x c at density rho: mass rho a b c, principal inertias m (b^2 + c^2) / 12 and
+  // cyclic. The simulated block takes these from the mesh, not from the parametric outline.
+  const double a = 0.0018, b = 0.015, c = 0.030;
+  const std::string path = (std::filesystem::temp_directory_path() / "pushbelt_box_block.obj").string();
+  {
+    std::ofstream f(path);
+    f.precision(17);
+    for (int i = 0; i < 8; ++i) f << "v " << ((i & 1) ? 0.0 : -a) << ' ' << ((i & 2) ? b : 0.0) << ' ' << ((i & 4) ? 0.5 * c : -0.5 * c) << "\n";
+    // Outward faces of the cube with vertex index bits (x, y, z) -> 1 + x + 2y + 4z.
+    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  }
+  const Model parametric = test::reference_model();
+  const Model m = test::reference_model({{"belt.block.mesh", path}});
+  const double rho = load_scenario(std::nullopt, {}).belt.block.density;
+  const double mass = rho * a * b * c;
+  // assimp reads vertices in single precision: 1e-7 relative per coordinate.
+  EXPECT_NEAR(m.block.mass, mass, 1e-6 * mass);
+  EXPECT_GT(std::abs(m.block.mass - parametric.block.mass), 0.01 * mass);
+  std::array<double, 3> expected{mass * (b * b + c * c) / 12, mass * (a * a + c * c) / 12, mass * (a * a + b * b) / 12};
+  std::array<double, 3> got{m.block.principal_inertia.x(), m.block.principal_inertia.y(), m.block.principal_inertia.z()};
+  std::sort(expected.begin(), expected.end());
+  std::sort(got.begin(), got.end());
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], expected[i], 3e-6 * expected[i]) << i;
+  EXPECT_NE(m.block.mass_source.find("pushbelt_box_block.obj"), std::string::npos) << m.block.mass_source;
+  EXPECT_EQ(parametric.block.mass_source, "parametric");
+  std::filesystem::remove(path);
+}
+
+TEST(Model, RunCommandNeedsAnOutputDirectory) {
+  const auto r = test::run_pushbelt("run --set simulation.end_time=1e-5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  const auto t = test::run_pushbelt("run --out /tmp/pushbelt_refused --threads -1");
+  EXPECT_EQ(t.status, 2);
+}
+
+}  // namespace
+}  // namespace pushbelt
+
+namespace pushbelt {
+namespace {
+
+TEST(Run, DivergingRunStopsWithADiagnosisAndKeepsItsFiles) {
+  // Three meganewtons of clamping crush the contacts at once: the run must say where and stop.
+  const std::string dir = "/tmp/pushbelt_diverged_test";
+  const auto r = test::run_pushbelt("run --quiet --out " + dir +
+                                    " --set operation.secondary_clamping_force=3e6 --set simulation.end_time=0.001");
+  EXPECT_EQ(r.status, 3) << r.err;
+  const std::string summary = test::slurp(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"diverged\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("block "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("penetration"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("nan"), std::string::npos);
+  EXPECT_FALSE(test::slurp(dir + "/timeseries.csv").empty());
+}
+
+}  // namespace
+}  // namespace pushbelt

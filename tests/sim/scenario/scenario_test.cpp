@@ -1,0 +1,159 @@
+// Scenario loading: the reference is complete and consistent with the thesis, overlays and --set
+// work, and every class of bad input is refused with file, line, key and allowed range.
+#include "sim/scenario/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/core/input_error.hpp"
+#include "sim/scenario/schema.hpp"
+#include "tests/support/process.hpp"
+
+namespace pushbelt {
+namespace {
+
+using test::TempFile;
+
+const std::string scenarios = std::string(PUSHBELT_SOURCE_DIR) + "/assets/scenarios/";
+
+// The InputError a scenario text raises; fails the test when it loads.
+InputError error_of(const std::string& text, const std::vector<Override>& sets = {}) {
+  TempFile f(text);
+  try {
+    load_scenario(f.path(), sets);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "scenario was accepted:\n" << text;
+  return InputError("", 0, "", "");
+}
+
+TEST(Scenario, ReferenceIsTheP811Beltbox) {
+  const Scenario s = load_scenario(std::nullopt);
+  EXPECT_DOUBLE_EQ(s.variator.center_distance, 0.155);
+  EXPECT_DOUBLE_EQ(s.belt.length, 0.650);
+  EXPECT_NEAR(s.variator.wedge_angle, 11.0 * std::numbers::pi / 180.0, 1e-15);  // degrees at the edge only
+  EXPECT_DOUBLE_EQ(s.belt.block.thickness, 0.0018);
+  EXPECT_DOUBLE_EQ(s.variator.primary.cylinder_area, 259.8e-4);
+  EXPECT_DOUBLE_EQ(s.variator.secondary.cylinder_area, 124.0e-4);
+  EXPECT_DOUBLE_EQ(s.operation.ratio, 1.0);
+  EXPECT_EQ(s.source, "<reference p811>");
+}
+
+TEST(Scenario, ReferenceFileAndEmbeddedCopyAreTheSame) {
+  EXPECT_EQ(test::slurp(scenarios + "p811.yaml"), std::string(reference_scenario_text()));
+}
+
+TEST(Scenario, RatioVariantsLoad) {
+  EXPECT_DOUBLE_EQ(load_scenario(scenarios + "p811_low.yaml").operation.ratio, 0.45);
+  EXPECT_DOUBLE_EQ(load_scenario(scenarios + "p811_med.yaml").operation.ratio, 1.0);
+  EXPECT_DOUBLE_EQ(load_scenario(scenarios + "p811_od.yaml").operation.ratio, 2.25);
+  EXPECT_DOUBLE_EQ(load_scenario(scenarios + "p811.yaml").operation.ratio, 1.0);
+}
+
+TEST(Scenario, FileOverlaysReferenceAndSetOverridesFile) {
+  TempFile f("operation:\n  ratio: 2.0\n  primary_torque: -20\n");
+  const Scenario s = load_scenario(f.path(), {{"operation.ratio", "0.6"}});
+  EXPECT_DOUBLE_EQ(s.operation.ratio, 0.6);
+  EXPECT_DOUBLE_EQ(s.operation.primary_torque, -20.0);
+  EXPECT_DOUBLE_EQ(s.belt.length, 0.650);
+}
+
+TEST(Scenario, UnknownKeySuggestsTheNearestKey) {
+  const InputError e = error_of("variator:\n  center_distanse: 0.155\n");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.key(), "variator.center_distanse");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'variator.center_distance'"), std::string::npos) << e.what();
+  // A right name under the wrong section.
+  const InputError e2 = error_of("operation:\n  wedge_angle_deg: 11\n");
+  EXPECT_NE(std::string(e2.what()).find("variator.wedge_angle_deg"), std::string::npos) << e2.what();
+}
+
+TEST(Scenario, WrongTypeIsRefused) {
+  const InputError e = error_of("belt:\n  length: long\n");
+  EXPECT_EQ(e.key(), "belt.length");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(std::string(e.what()).find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of("belt:\n  rings:\n    layers: 12.5\n").key(), "");
+  EXPECT_NE(std::string(error_of("belt:\n  length:\n    x: 1\n").what()).find("expected a single value"), std::string::npos);
+  EXPECT_NE(std::string(error_of("belt: 3\n").what()).find("expected a section"), std::string::npos);
+  EXPECT_NE(std::string(error_of("friction:\n  block_pulley:\n    model: lugre\n").what()).find("coulomb"), std::string::npos);
+}
+
+TEST(Scenario, MissingValueIsRefused) {
+  const InputError e = error_of("\n\noperation:\n  ratio:\n");
+  EXPECT_EQ(e.key(), "operation.ratio");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_NE(std::string(e.what()).find("missing value"), std::string::npos);
+}
+
+TEST(Scenario, OutOfRangeValuesNameTheAllowedRange) {
+  const InputError neg = error_of("belt:\n  length: -0.65\n");
+  EXPECT_NE(std::string(neg.what()).find("allowed: value > 0 m"), std::string::npos) << neg.what();
+  for (const char* angle : {"0", "45", "-3", "60"}) {
+    const InputError e = error_of(std::string("variator:\n  wedge_angle_deg: ") + angle + "\n");
+    EXPECT_EQ(e.key(), "variator.wedge_angle_deg");
+    EXPECT_NE(std::string(e.what()).find("0 < value < 45 deg"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(error_of("belt:\n  block:\n    thickness: 0\n").key(), "belt.block.thickness");
+  EXPECT_EQ(error_of("operation:\n  secondary_clamping_force: -1\n").key(), "operation.secondary_clamping_force");
+}
+
+TEST(Scenario, BeltThatCannotBeBuiltIsRefused) {
+  const InputError short_belt = error_of("belt:\n  length: 0.45\n");
+  EXPECT_EQ(short_belt.key(), "belt.length");
+  EXPECT_NE(std::string(short_belt.what()).find("too short"), std::string::npos);
+  const InputError long_belt = error_of("belt:\n  length: 0.9\n");
+  EXPECT_NE(std::string(long_belt.what()).find("too long"), std::string::npos);
+  EXPECT_EQ(error_of("variator:\n  center_distance: 0.09\n").key(), "variator.center_distance");
+}
+
+TEST(Scenario, UnreachableRatioIsRefused) {
+  const InputError e = error_of("operation:\n  ratio: 3.0\n");
+  EXPECT_EQ(e.key(), "operation.ratio");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(std::string(e.what()).find("reachable range"), std::string::npos);
+  EXPECT_NE(std::string(e.what()).find("<= value <="), std::string::npos);
+}
+
+TEST(Scenario, StaticFrictionBelowSlidingIsRefused) {
+  EXPECT_EQ(error_of("friction:\n  block_pulley:\n    mu_static: 0.05\n").key(), "friction.block_pulley.mu_static");
+}
+
+TEST(Scenario, BadSetOverridesAreRefused) {
+  EXPECT_THROW(parse_override("operation.ratio"), InputError);
+  try {
+    load_scenario(std::nullopt, {{"operation.rato", "1"}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_NE(std::string(e.what()).find("operation.ratio"), std::string::npos);
+  }
+  EXPECT_THROW(load_scenario(std::nullopt, {{"operation", "1"}}), InputError);
+  EXPECT_THROW(load_scenario(std::nullopt, {{"operation.ratio", ""}}), InputError);
+}
+
+TEST(Scenario, MissingAndBrokenFilesAreRefused) {
+  EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), InputError);
+  const InputError e = error_of("variator: [1, 2\n");
+  EXPECT_NE(std::string(e.what()).find("not valid YAML"), std::string::npos);
+  EXPECT_NE(std::string(error_of("operation:\n  ratio: 1\n  ratio: 2\n").what()).find("twice"), std::string::npos);
+}
+
+TEST(Scenario, DocumentationFileIsCurrent) {
+  EXPECT_EQ(test::slurp(std::string(PUSHBELT_SOURCE_DIR) + "/docs/scenario.md"), scenario_documentation())
+      << "run `make docs` to regenerate docs/scenario.md";
+}
+
+TEST(Scenario, EverySchemaKeyIsDocumentedWithAUnit) {
+  for (const KeySpec& k : scenario_schema()) {
+    EXPECT_FALSE(k.doc.empty()) << k.path;
+    if (!std::holds_alternative<TextField>(k.field)) EXPECT_FALSE(k.unit.empty()) << k.path;
+    if (k.path.ends_with("_deg")) EXPECT_NEAR(k.to_si, std::numbers::pi / 180, 1e-18) << k.path;
+  }
+}
+
+}  // namespace
+}  // namespace pushbelt
