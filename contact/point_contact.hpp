@@ -16,6 +16,7 @@ struct PointContactLaw {
   double tangential_stiffness = 0, tangential_damping = 0;
   FrictionLaw law;
   bool spring_slider = true;
+  bool friction = true;  // false: a frictionless contact (the ablation switches of sim/engine)
 };
 
 struct PointContactResult {
@@ -43,9 +44,13 @@ struct PointContactResult {
   const NormalContactResult nc = normal_contact(c.stiffness, c.damping, penetration, -vn);
   const Eigen::Vector3d slip = v_rel - vn * n;
   xi -= xi.dot(n) * n;
-  const TangentialResult t = c.spring_slider
-                                 ? spring_slider(c.law, c.tangential_stiffness, c.tangential_damping, nc.force, slip, dt, xi)
-                                 : direct_friction(c.law, nc.force, slip);
+  TangentialResult t;
+  if (!c.friction) {
+    xi.setZero();
+  } else {
+    t = c.spring_slider ? spring_slider(c.law, c.tangential_stiffness, c.tangential_damping, nc.force, slip, dt, xi)
+                        : direct_friction(c.law, nc.force, slip);
+  }
   r.normal_force = nc.force;
   r.friction = t.force;
   r.force = nc.force * n + t.force;

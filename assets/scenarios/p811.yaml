@@ -174,6 +174,7 @@ simulation:
   sample_interval: 1.0e-4       # s
   wrap_bins: 36
   threads: 0                    # all cores
+  disable: none                 # parts of the step switched off for an ablation, e.g. gyroscopic,ring_ring_friction
 
 reduced:                        # reduced models, docs/reduced_models.md
   continuous:                   # thesis 2.2.1 fit (Coulomb): mu 0.1, gamma 0.8 rad

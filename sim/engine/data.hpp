@@ -128,9 +128,25 @@ struct Energy {
   }
 };
 
+// The timed stages of a step, in the order of summary.json's stage_seconds.
+enum class Stage : int {
+  kinematics,         // clear, ring segments and tangent factors
+  block_sheave,
+  block_block,
+  block_ring,
+  ring_ring,
+  ring_gather,
+  pulleys,            // shafts, actuators and the energy books
+  integrate,
+  sheave_deflection,
+  count
+};
+
 struct StageTimers {
-  static constexpr int count = 9;
+  static constexpr int count = int(Stage::count);
   std::array<double, count> seconds{};
+  double& operator[](Stage s) { return seconds[std::size_t(s)]; }
+  double operator[](Stage s) const { return seconds[std::size_t(s)]; }
   static const char* name(int i);
 };
 

@@ -122,6 +122,23 @@ struct PulleyModel {
   double belt_plane_z(double c_moveable) const { return 0.5 * (c_fixed + c_moveable); }
 };
 
+// Parts of the step a researcher can switch off to see what they contribute (ablations): each
+// removes its stage's forces, so the energy books show zero for it.
+enum class Part : unsigned {
+  block_pulley_friction = 1u << 0,  // friction between block flanks and sheaves
+  block_block_contact = 1u << 1,    // front/back faces and nose/hole of neighbouring blocks
+  block_ring_friction = 1u << 2,    // friction of saddles and heads on the ring packs
+  ring_ring_friction = 1u << 3,     // friction between neighbouring ring layers
+  ring_damping = 1u << 4,           // axial damping of the ring segments
+  sheave_deflection = 1u << 5,      // deformable sheaves held rigid (their field stays zero)
+  gyroscopic = 1u << 6,             // the blocks' gyroscopic term omega x I omega
+};
+// Name of each part as the scenario key simulation.disable spells it, in the order of the bits.
+inline constexpr const char* part_names[] = {"block_pulley_friction", "block_block_contact", "block_ring_friction",
+                                             "ring_ring_friction",    "ring_damping",        "sheave_deflection",
+                                             "gyroscopic"};
+inline constexpr int part_count = int(sizeof(part_names) / sizeof(part_names[0]));
+
 struct Options {
   double dt = 0;              // time step [s]
   double critical_dt = 0;     // estimate [s]
@@ -133,6 +150,8 @@ struct Options {
   int threads = 0;
   double slip_target = 0;     // secondary speed control
   double ratio = 0;           // operating ratio rg = Rp / Rs of the rigid path
+  unsigned disabled = 0;      // Part bits switched off
+  bool on(Part p) const { return (disabled & unsigned(p)) == 0; }
 };
 
 struct Model {

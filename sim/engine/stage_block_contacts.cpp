@@ -52,7 +52,7 @@ int reachable_pulley(const Model& m, const Vec3& p) {
 // thread in each and the loops need no barrier between them; a loop whose results another
 // thread reads ends in one.
 void stage_clear(const Model& m, Data& d) {
-  const Range mine = my_blocks(m, d);
+  const IndexRange mine = my_blocks(m, d);
   for (int b = mine.begin; b < mine.end; ++b) {
     d.acc.block_force[b].setZero();
     d.acc.block_torque[b].setZero();
@@ -66,7 +66,10 @@ void stage_block_sheave(const Model& m, Data& d) {
   const double dt = m.opt.dt;
   // Deformable sheaves need every point's axial load (none is recorded for rigid ones).
   const bool record = !d.flank_load.empty();
-  const Range mine = my_blocks(m, d);
+  const bool deflect = m.opt.on(Part::sheave_deflection);
+  PointContactLaw law = m.block_pulley;
+  law.friction = m.opt.on(Part::block_pulley_friction);
+  const IndexRange mine = my_blocks(m, d);
   for (int b = mine.begin; b < mine.end; ++b) {
     const Mat3& R = d.block_rot[b];
     const Vec3& p = d.blocks.pos[b];
@@ -83,8 +86,9 @@ void stage_block_sheave(const Model& m, Data& d) {
       continue;
     }
     const PulleyModel& pm = m.pulley[pi];
-    const SheaveField* plus = pm.deformable ? &d.sheave_face[face_index(pi, +1)].field : nullptr;
-    const SheaveField* minus = pm.deformable ? &d.sheave_face[face_index(pi, -1)].field : nullptr;
+    const bool deformed = pm.deformable && deflect;
+    const SheaveField* plus = deformed ? &d.sheave_face[face_index(pi, +1)].field : nullptr;
+    const SheaveField* minus = deformed ? &d.sheave_face[face_index(pi, -1)].field : nullptr;
     const SheaveFace faces[2] = {face_of(pm, d.pulley[pi], +1, plus), face_of(pm, d.pulley[pi], -1, minus)};
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
     double power = 0;
@@ -114,7 +118,7 @@ void stage_block_sheave(const Model& m, Data& d) {
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - sc.velocity;
-      const PointContactResult r = body_contact(m.block_pulley, R, sc.normal, penetration, v_rel, dt, cp);
+      const PointContactResult r = body_contact(law, R, sc.normal, penetration, v_rel, dt, cp);
       force += r.force;
       torque += (x - p).cross(r.force);
       power += r.power;
@@ -138,12 +142,23 @@ void stage_block_sheave(const Model& m, Data& d) {
   }
 }
 
-void stage_block_block(const Model& m, Data& d) {
+void stage_block_pairs(const Model& m, Data& d) {
   const int nb = m.block.count;
   const double dt = m.opt.dt;
   const double clearance = m.block.geom.nose_clearance;
   const double engage = 0.5 * m.block.geom.nose_length;
-  const Range mine = my_blocks(m, d);
+  const IndexRange mine = my_blocks(m, d);
+  if (!m.opt.on(Part::block_block_contact)) {
+    for (int b = mine.begin; b < mine.end; ++b) {
+      for (int j = 0; j < 4; ++j) d.face[std::size_t(b) * 4 + j] = ContactPoint{};
+      d.nose[b] = ContactPoint{};
+      d.power.pair[b] = 0;
+      d.acc.pair_force[b].setZero();
+      d.acc.pair_torque_front[b].setZero();
+      d.acc.pair_torque_back[b].setZero();
+    }
+    return;
+  }
   for (int b = mine.begin; b < mine.end; ++b) {
     const int a = (b + 1) % nb;  // the block ahead
     const Mat3& Rb = d.block_rot[b];
@@ -207,8 +222,12 @@ void stage_block_block(const Model& m, Data& d) {
     d.acc.pair_torque_front[b] = torque_b;
     d.acc.pair_torque_back[b] = torque_a;
   }
-  timed_barrier(d.partition);
-  // Every block gathers its pair with the block ahead (as the rear one) and behind (as the front).
+}
+
+// Every block gathers its pair with the block ahead (as the rear one) and behind (as the front).
+void stage_block_pair_gather(const Model& m, Data& d) {
+  const int nb = m.block.count;
+  const IndexRange mine = my_blocks(m, d);
   for (int b = mine.begin; b < mine.end; ++b) {
     const int behind = (b + nb - 1) % nb;
     d.acc.block_force[b] += d.acc.pair_force[b] - d.acc.pair_force[behind];

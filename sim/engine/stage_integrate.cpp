@@ -42,10 +42,24 @@ void stage_integrate(const Model& m, Data& d) {
   const double dt = m.opt.dt;
   const double inv_mass = 1.0 / m.block.mass;
   const Vec3& I = m.block.principal_inertia;
-  const Range blocks = my_blocks(m, d);
+  const bool gyroscopic = m.opt.on(Part::gyroscopic);
+  const IndexRange blocks = my_blocks(m, d);
   for (int b = blocks.begin; b < blocks.end; ++b) {
     d.blocks.vel[b] += dt * inv_mass * d.acc.block_force[b];
     d.blocks.pos[b] += dt * d.blocks.vel[b];
+    if (!gyroscopic) {
+      // The ablation: I dw/dt = torque without w x I w, the body turned by the exact rotation
+      // of its new angular velocity.
+      const Vec3 w = d.blocks.omega_body[b] + dt * (d.block_rot[b].transpose() * d.acc.block_torque[b]).cwiseQuotient(I);
+      const double angle = w.norm() * dt;
+      Quat q = d.blocks.q[b];
+      if (angle > 0) q = q * Quat(Eigen::AngleAxisd(angle, w.normalized()));
+      q.normalize();
+      d.blocks.q[b] = q;
+      d.blocks.omega_body[b] = w;
+      d.block_rot[b] = q.toRotationMatrix();
+      continue;
+    }
     Vec3 L = I.cwiseProduct(d.blocks.omega_body[b]);
     L += dt * (d.block_rot[b].transpose() * d.acc.block_torque[b]);
     Quat q = d.blocks.q[b];
@@ -61,7 +75,7 @@ void stage_integrate(const Model& m, Data& d) {
   }
 
   const int n = m.ring.nodes;
-  const Range nodes = my_nodes(m, d);
+  const IndexRange nodes = my_nodes(m, d);
   for (int idx = nodes.begin; idx < nodes.end; ++idx) {
     const double inv = 1.0 / m.ring.node_mass[(idx / n) % m.ring.layers];
     d.rings.vel[idx] += dt * inv * d.acc.node_force[idx];

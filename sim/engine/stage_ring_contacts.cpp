@@ -30,17 +30,18 @@ void scatter_onto_layer(const RingCoupling* first, const RingCoupling* last, std
 
 }  // namespace
 
-void stage_ring_geometry(const Model& m, Data& d) {
+void stage_ring_segments(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
   const double EA = m.ring.EA;
-  const Range mine = my_nodes(m, d);
-  // The axial spring and damper of every segment (node i to i + 1) ...
+  const bool damped = m.opt.on(Part::ring_damping);
+  const IndexRange mine = my_nodes(m, d);
   for (int idx = mine.begin; idx < mine.end; ++idx) {
     const int l = idx / n;
     const int i = idx % n;
     const std::size_t next = std::size_t(l) * n + (i + 1) % n;
-    const SegmentForce f = segment_force(EA, m.ring.segment_rest[l % layers], m.ring.axial_damping[l % layers], d.rings.pos[idx],
+    const double damping = damped ? m.ring.axial_damping[l % layers] : 0.0;
+    const SegmentForce f = segment_force(EA, m.ring.segment_rest[l % layers], damping, d.rings.pos[idx],
                                          d.rings.pos[next], d.rings.vel[idx], d.rings.vel[next]);
     d.segment_dir[idx] = f.direction;
     d.segment_rate[idx] = f.rate;
@@ -48,8 +49,11 @@ void stage_ring_geometry(const Model& m, Data& d) {
     d.segment_power[idx] = f.power;
     d.segment_elastic[idx] = f.elastic;
   }
-  timed_barrier(d.partition);
-  // ... and, from the directions of its two segments, each node's tangent factor for the contacts.
+}
+
+void stage_ring_tangents(const Model& m, Data& d) {
+  const int n = m.ring.nodes;
+  const IndexRange mine = my_nodes(m, d);
   for (int idx = mine.begin; idx < mine.end; ++idx) {
     const int i = idx % n;
     const std::size_t prev = std::size_t(idx / n) * n + (i + n - 1) % n;
@@ -62,7 +66,9 @@ void stage_block_ring(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const double half_t = 0.5 * m.ring.thickness;
   const double dt = m.opt.dt;
-  const Range mine = my_blocks(m, d);
+  PointContactLaw law = m.block_ring;
+  law.friction = m.opt.on(Part::block_ring_friction);
+  const IndexRange mine = my_blocks(m, d);
   for (int b = mine.begin; b < mine.end; ++b) {
     const Mat3& R = d.block_rot[b];
     const Vec3& p = d.blocks.pos[b];
@@ -81,7 +87,7 @@ void stage_block_ring(const Model& m, Data& d) {
         h = {sp.segment, sp.u};
         const double penetration = half_t - (sp.position - s).dot(up);
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        const PointContactResult r = body_contact(m.block_ring, R, up, penetration, v_rel, dt, d.saddle[c]);
+        const PointContactResult r = body_contact(law, R, up, penetration, v_rel, dt, d.saddle[c]);
         set_coupling(d.acc.saddle[cc], sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
@@ -106,7 +112,7 @@ void stage_block_ring(const Model& m, Data& d) {
         h = {sp.segment, sp.u};
         const double penetration = (sp.position - s).dot(up) + half_t;
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        const PointContactResult r = body_contact(m.block_ring, R, -up, penetration, v_rel, dt, d.head[c]);
+        const PointContactResult r = body_contact(law, R, -up, penetration, v_rel, dt, d.head[c]);
         set_coupling(d.acc.head[cc], sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
@@ -124,7 +130,9 @@ void stage_ring_ring(const Model& m, Data& d) {
   const int layers = m.ring.layers;
   const double t = m.ring.thickness;
   const double dt = m.opt.dt;
-  const Range mine = my_nodes(m, d);
+  PointContactLaw law = m.ring_ring;
+  law.friction = m.opt.on(Part::ring_ring_friction);
+  const IndexRange mine = my_nodes(m, d);
   for (int idx = mine.begin; idx < mine.end; ++idx) {
     const int l = idx / n;
     const int k = l % layers;
@@ -145,12 +153,11 @@ void stage_ring_ring(const Model& m, Data& d) {
     const double penetration = t - (x - sp.position).dot(normal);
     const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
     ContactPoint& cp = d.ring_ring[idx];
-    const PointContactResult r = point_contact(m.ring_ring, normal, penetration, v_rel, dt, cp.xi);
+    const PointContactResult r = point_contact(law, normal, penetration, v_rel, dt, cp.xi);
     record_contact(cp, normal, penetration, r);
     set_coupling(coupling, sp, -r.force);
     d.power.ring_ring[idx] = r.power;
   }
-  timed_barrier(d.partition);
 }
 
 // One layer per iteration: its nodes' contact forces in a fixed order (saddles, heads, then the
@@ -160,7 +167,7 @@ void stage_ring_gather(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
   const int nb = m.block.count;
-  const Range mine = my_layers(m, d);
+  const IndexRange mine = my_layers(m, d);
   for (int l = mine.begin; l < mine.end; ++l) {
     const int pack = l / layers, k = l % layers;
     const std::size_t base = std::size_t(l) * n;
@@ -183,7 +190,6 @@ void stage_ring_gather(const Model& m, Data& d) {
       d.acc.node_force[idx] += f;
     }
   }
-  timed_barrier(d.partition);
 }
 
 }  // namespace pushbelt

@@ -6,8 +6,7 @@
 
 namespace pushbelt {
 
-void stage_sheave_deflection(const Model& m, Data& d) {
-  if (d.flank_load.empty()) return;  // rigid sheaves (the same answer on every thread)
+void stage_sheave_loads(const Model& m, Data& d) {
   const int nb = m.block.count;
   const std::size_t np = m.block.flank_points.size();
   // One face per iteration: each gathers its loads in point order, so any thread count gives the
@@ -29,8 +28,10 @@ void stage_sheave_deflection(const Model& m, Data& d) {
     st.last_work = update_face(pm.face_deflection[face % 2], st, m.opt.dt);
     st.last_stored_change = st.stored - before;
   }
-  timed_barrier(d.partition);
-  // What the loads did on the faces and the faces did not store, they dissipated.
+}
+
+// What the loads did on the faces and the faces did not store, they dissipated.
+void stage_sheave_books(const Model& m, Data& d) {
 #pragma omp single nowait
   for (int face = 0; face < 4; ++face) {
     if (!m.pulley[face / 2].deformable) continue;

@@ -1,9 +1,11 @@
-// The stages of one time step, each a function stage(const Model&, Data&). sim/step.cpp runs
-// them in order with a timer each; this header is the list.
+// The stages of one time step, each a function stage(const Model&, Data&). sim/engine/step.cpp
+// runs them in order, with the barriers between them and a timer each; this header is the list.
 //
-// Contact stages compute per-contact results in parallel (each contact writes only its own
-// record and its own body's accumulator), then every body gathers its own forces; nothing is
-// summed with atomics, so the result is the same for any number of threads.
+// Every stage is called by every thread of the step's parallel region and works on the thread's
+// own blocks, nodes or layers (or is `omp single nowait`); no stage holds a barrier of its own, so
+// what may run before what is all in step(). Contact stages compute per-contact results (each
+// contact writes only its own record and its own body's accumulator), then every body gathers its
+// own forces; nothing is summed with atomics, so the result is the same for any number of threads.
 #pragma once
 
 #include "sim/engine/data.hpp"
@@ -13,12 +15,18 @@ namespace pushbelt {
 
 // Clears the blocks' accumulators of the step and turns their angular velocities into the world.
 void stage_clear(const Model& m, Data& d);
-// Every ring segment's axial spring and damper, and every node's tangent factor from them.
-void stage_ring_geometry(const Model& m, Data& d);
+// Every ring segment's axial spring and damper (node i to i + 1).
+void stage_ring_segments(const Model& m, Data& d);
+// Every node's tangent factor for the contacts, from the directions of its two segments (needs
+// the neighbours' segments: after a barrier).
+void stage_ring_tangents(const Model& m, Data& d);
 // Block flanks against the sheave faces; reactions per block on its pulley.
 void stage_block_sheave(const Model& m, Data& d);
-// Front face of each block against the back face of the next, and the nose in the next hole.
-void stage_block_block(const Model& m, Data& d);
+// Front face of each block against the back face of the next, and the nose in the next hole:
+// one force per pair.
+void stage_block_pairs(const Model& m, Data& d);
+// Every block adds its two pairs' forces (needs the neighbours' pairs: after a barrier).
+void stage_block_pair_gather(const Model& m, Data& d);
 // Saddles against the inner layer and head undersides against the outer layer of each pack.
 void stage_block_ring(const Model& m, Data& d);
 // Every ring node of layer k >= 1 on layer k - 1.
@@ -28,7 +36,9 @@ void stage_ring_gather(const Model& m, Data& d);
 // Shaft drives and loads, sheave actuators, reactions of the belt on the pulleys, work done.
 void stage_pulleys(const Model& m, Data& d);
 // Deformable sheaves: each face's deflection field from this step's flank loads (used next step).
-void stage_sheave_deflection(const Model& m, Data& d);
+void stage_sheave_loads(const Model& m, Data& d);
+// Deformable sheaves: what the faces dissipated, into the energy books (after a barrier).
+void stage_sheave_books(const Model& m, Data& d);
 // Elastic (and modal kinetic) energy stored in the deformable sheaves [J].
 double sheave_stored_energy(const Model& m, const Data& d);
 // Symplectic Euler for every body; free rotation of the blocks by the symmetric splitting of the
@@ -39,9 +49,9 @@ void stage_integrate(const Model& m, Data& d);
 double load_ramp(const Model& m, double t);
 
 // The calling thread's blocks, ring nodes and ring layers in the step's loops.
-inline Range my_blocks(const Model& m, const Data& d) { return my_range(d.partition, d.partition.block_cut, m.block.count); }
-inline Range my_nodes(const Model& m, const Data& d) { return my_range(d.partition, d.partition.node_cut, m.ring.node_count()); }
-inline Range my_layers(const Model& m, const Data& d) { return my_range(d.partition, d.partition.layer_cut, 2 * m.ring.layers); }
+inline IndexRange my_blocks(const Model& m, const Data& d) { return my_range(d.partition, d.partition.block_cut, m.block.count); }
+inline IndexRange my_nodes(const Model& m, const Data& d) { return my_range(d.partition, d.partition.node_cut, m.ring.node_count()); }
+inline IndexRange my_layers(const Model& m, const Data& d) { return my_range(d.partition, d.partition.layer_cut, 2 * m.ring.layers); }
 
 // Velocity of a world point x of block b.
 inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {

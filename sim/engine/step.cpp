@@ -1,12 +1,9 @@
-// The whole step of the element-level simulator. Each stage is a function stage(const Model&,
-// Data&) in its own file; the timer of each lands in d.timers for the benchmark and the summary.
+// The whole step of the element-level simulator, stage by stage with its barriers. Each stage is a
+// function stage(const Model&, Data&) (sim/engine/stages.hpp); the timer of each lands in
+// d.timers for the benchmark and the summary.
 #include "sim/engine/step.hpp"
 
 #include <omp.h>
-
-#include <algorithm>
-#include <cmath>
-#include <sstream>
 
 #include "sim/engine/stages.hpp"
 
@@ -43,25 +40,27 @@ double total_elastic(const std::vector<ContactPoint>& contacts) {
 // One parallel region for the whole step, forked once. Each thread takes its blocks, ring nodes
 // and ring layers from the step's work partition (the same ranges in every loop of the step), so
 // a stage may use its own bodies' results of an earlier stage without a barrier; the serial parts
-// are `omp single nowait`. Five barriers a step:
-//   1. ring geometry: every segment before the nodes' tangent factors read both neighbours
-//   2. block-block pairs: every pair force (and the tangent factors, the flank reactions, the
-//      block angular velocities) before the blocks gather them and the ring contacts start
-//   3. ring-ring: every coupling and contact power before the gather and the pulleys
-//   4. ring gather: every node force before the nodes move
-//   5. the end of the region
-// (deformable sheaves add one: every face's work before the energy books take it).
+// are `omp single nowait`. The barriers are all here, each where a stage reads what other
+// threads' bodies wrote:
+//   1. every ring segment before the nodes' tangent factors read both neighbours
+//   2. every block pair force (and the tangent factors, the flank reactions, the block angular
+//      velocities) before the blocks gather them and the ring contacts start
+//   3. every ring-ring coupling and contact power before the gather and the pulleys
+//   4. every node force before the nodes move
+//   5. (deformable sheaves) every face's work before the energy books take it
+//   6. the end of the region
 // Each thread's busy time between barriers moves work to the faster thread every 64 steps. The
-// master thread times each stage: its own work, and its wait at the barrier that ends it.
+// master thread times each stage: its own work, and its wait at the barrier that ends it. Parts
+// switched off in m.opt.disabled (Part) are skipped or frictionless inside their stages.
 void step(const Model& m, Data& d) {
   WorkPartition& part = d.partition;
   const int team = omp_get_max_threads();
   if (part.threads != team) reset_partition(part, team, m.block.count, m.ring.node_count(), 2 * m.ring.layers);
-  auto& t = d.timers.seconds;
+  const bool sheaves = !d.flank_load.empty() && m.opt.on(Part::sheave_deflection);
   double t0 = omp_get_wtime();
-  auto lap = [&](int stage) {
+  auto lap = [&](Stage stage) {
     const double now = omp_get_wtime();
-    t[stage] += now - t0;
+    d.timers[stage] += now - t0;
     t0 = now;
   };
 #pragma omp parallel
@@ -70,21 +69,26 @@ void step(const Model& m, Data& d) {
     ThreadClock* clock = timed ? &part.clock[omp_get_thread_num()] : nullptr;
     if (clock) clock->since = omp_get_wtime();
     stage_clear(m, d);
-    stage_ring_geometry(m, d);
+    stage_ring_segments(m, d);
+    timed_barrier(part);  // 1
+    stage_ring_tangents(m, d);
 #pragma omp master
-    lap(0);
+    lap(Stage::kinematics);
     stage_block_sheave(m, d);
 #pragma omp master
-    lap(1);
-    stage_block_block(m, d);
+    lap(Stage::block_sheave);
+    stage_block_pairs(m, d);
+    timed_barrier(part);  // 2
+    stage_block_pair_gather(m, d);
 #pragma omp master
-    lap(2);
+    lap(Stage::block_block);
     stage_block_ring(m, d);
 #pragma omp master
-    lap(3);
+    lap(Stage::block_ring);
     stage_ring_ring(m, d);
+    timed_barrier(part);  // 3
 #pragma omp master
-    lap(4);
+    lap(Stage::ring_ring);
     // One thread settles the pulleys and the energy books while the others gather ring forces.
 #pragma omp single nowait
     {
@@ -92,19 +96,36 @@ void step(const Model& m, Data& d) {
       account_dissipation(m, d);
     }
 #pragma omp master
-    lap(6);
+    lap(Stage::pulleys);
     stage_ring_gather(m, d);
+    timed_barrier(part);  // 4
 #pragma omp master
-    lap(5);
-    stage_sheave_deflection(m, d);
+    lap(Stage::ring_gather);
+    if (sheaves) {
+      stage_sheave_loads(m, d);
+      timed_barrier(part);  // 5
+      stage_sheave_books(m, d);
+    }
 #pragma omp master
-    lap(8);
+    lap(Stage::sheave_deflection);
     stage_integrate(m, d);
 #pragma omp master
-    lap(7);
+    lap(Stage::integrate);
     if (clock) clock->busy += omp_get_wtime() - clock->since;
-  }
+  }  // 6
   if (++part.steps_timed >= 64) rebalance_partition(part, m.block.count, m.ring.node_count(), 2 * m.ring.layers);
+}
+
+void evaluate_forces(const Model& m, Data& d) {
+  stage_clear(m, d);
+  stage_ring_segments(m, d);
+  stage_ring_tangents(m, d);
+  stage_block_sheave(m, d);
+  stage_block_pairs(m, d);
+  stage_block_pair_gather(m, d);
+  stage_block_ring(m, d);
+  stage_ring_ring(m, d);
+  stage_ring_gather(m, d);
 }
 
 double elastic_energy(const Model& m, const Data& d) {

@@ -18,7 +18,7 @@
 
 namespace pushbelt {
 
-struct Range {
+struct IndexRange {
   int begin = 0, end = 0;
 };
 
@@ -44,14 +44,14 @@ void reset_partition(WorkPartition& p, int threads, int blocks, int nodes, int l
 void rebalance_partition(WorkPartition& p, int blocks, int nodes, int layers);
 
 // The even split of [0, count) for thread `t` of `threads` (the static schedule's).
-inline Range even_range(int count, int threads, int t) {
+inline IndexRange even_range(int count, int threads, int t) {
   const long long c = count;
   return {int(c * t / threads), int(c * (t + 1) / threads)};
 }
 
 // The calling thread's range: from the partition when it was made for this team, else the even
 // split (a stage called outside the step's parallel region runs everything on its one thread).
-inline Range my_range(const WorkPartition& p, const std::vector<int>& cut, int count) {
+inline IndexRange my_range(const WorkPartition& p, const std::vector<int>& cut, int count) {
   const int threads = omp_get_num_threads(), t = omp_get_thread_num();
   if (p.threads == threads && int(cut.size()) == threads + 1 && cut.back() == count) return {cut[t], cut[t + 1]};
   return even_range(count, threads, t);

@@ -60,13 +60,7 @@ void progress_bar(double fraction, const Sample& s, double wall, double eta) {
 // touched.
 double stored_energy_at_start(const Model& m, const Data& d) {
   Data probe = d;
-  stage_clear(m, probe);
-  stage_ring_geometry(m, probe);
-  stage_block_sheave(m, probe);
-  stage_block_block(m, probe);
-  stage_block_ring(m, probe);
-  stage_ring_ring(m, probe);
-  stage_ring_gather(m, probe);
+  evaluate_forces(m, probe);
   return kinetic_energy(m, probe) + elastic_energy(m, probe);
 }
 

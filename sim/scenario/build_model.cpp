@@ -389,6 +389,7 @@ Model build_model(const Scenario& s) {
   m.opt.threads = s.simulation.threads;
   m.opt.slip_target = s.operation.slip;
   m.opt.ratio = s.operation.ratio;
+  m.opt.disabled = disabled_parts(s.simulation.disable, s.source);
   build_sheave_deflection(s, m);
   choose_time_step(s, m);
   return m;

@@ -13,6 +13,7 @@
 
 #include "belt/block_mesh_file.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/engine/model.hpp"
 #include "sim/scenario/schema.hpp"
 
 namespace pushbelt::embedded {
@@ -230,6 +231,10 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     const Entry& e = entries.at(key);
     throw InputError(e.file, e.line, key, problem, allowed);
   };
+  {
+    const Entry& e = entries.at("simulation.disable");
+    disabled_parts(s.simulation.disable, e.file, e.line);
+  }
   const auto& v = s.variator;
   if (v.primary.min_running_radius >= v.primary.max_running_radius) {
     fail("variator.primary.max_running_radius", "must exceed variator.primary.min_running_radius",
@@ -467,6 +472,26 @@ std::string scenario_documentation() {
 }
 
 std::string_view reference_scenario_text() { return embedded::reference_scenario; }
+
+unsigned disabled_parts(const std::string& value, const std::string& file, int line) {
+  std::string allowed = "none, or a comma-separated list of";
+  for (int i = 0; i < part_count; ++i) allowed += std::string(i ? ", " : " ") + part_names[i];
+  if (value == "none") return 0;
+  unsigned bits = 0;
+  std::stringstream list(value);
+  for (std::string item; std::getline(list, item, ',');) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    int found = -1;
+    for (int i = 0; i < part_count; ++i) {
+      if (item == part_names[i]) found = i;
+    }
+    if (found < 0) throw InputError(file, line, "simulation.disable", "'" + item.substr(0, 60) + "' is not a part of the step", allowed);
+    bits |= 1u << found;
+  }
+  if (bits == 0) throw InputError(file, line, "simulation.disable", "names no part", allowed);
+  return bits;
+}
 
 BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geometry, const std::string& file, int line) {
   try {

@@ -123,6 +123,7 @@ struct Scenario {
     double sample_interval = 0;          // time series sampling [s]
     int wrap_bins = 0;                   // bins per pulley for the distributions along the wrap
     int threads = 0;                     // OpenMP threads, 0: all cores
+    std::string disable = "none";        // parts of the step switched off: "none" or names of Part, comma-separated
   } simulation;
 
   // Parameters of the reduced (lumped) models that are not friction laws (docs/reduced_models.md).
@@ -192,6 +193,10 @@ std::string scenario_documentation();
 
 // The embedded reference scenario text (assets/scenarios/p811.yaml at build time).
 std::string_view reference_scenario_text();
+
+// The Part bits (sim/engine/model.hpp) a simulation.disable value names: "none", or part names
+// separated by commas. Throws InputError naming `file`, `line` and the key for an unknown name.
+unsigned disabled_parts(const std::string& value, const std::string& file = {}, int line = 0);
 
 // The block mesh a scenario names (belt.block.mesh), loaded and checked; an unusable one throws
 // InputError naming `file` and `line` (where the key was written) and the key.

@@ -394,6 +394,11 @@ Table build_table() {
             [](Scenario& s) -> int& { return s.simulation.wrap_bins; });
   t.integer("simulation.threads", closed_interval(0, 256), "OpenMP threads (0: one per core). Results are the same for any count.",
             [](Scenario& s) -> int& { return s.simulation.threads; });
+  t.text("simulation.disable", "",
+         "Parts of the step switched off to see what they contribute (an ablation): none, or a comma-separated list of "
+         "block_pulley_friction, block_block_contact, block_ring_friction, ring_ring_friction, ring_damping, "
+         "sheave_deflection, gyroscopic.",
+         [](Scenario& s) -> std::string& { return s.simulation.disable; });
   reduced_model_keys(t);
   return t;
 }

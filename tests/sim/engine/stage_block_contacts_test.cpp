@@ -83,7 +83,8 @@ TEST(BlockBlock, NoForceBeforeContactAndMomentumKeptThroughTheImpact) {
   double first_contact_time = -1;
   for (int k = 0; k < 400000 && d.time < 2e-4; ++k) {
     stage_clear(m, d);
-    stage_block_block(m, d);
+    stage_block_pairs(m, d);
+    stage_block_pair_gather(m, d);
     const bool force = d.acc.block_force[0].norm() > 0 || d.acc.block_force[1].norm() > 0;
     if (force && !touched) {
       touched = true;

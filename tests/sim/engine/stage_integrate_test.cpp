@@ -55,5 +55,27 @@ TEST(Integrator, SpinAboutAPrincipalAxisStaysPut) {
   EXPECT_NEAR(std::fabs(d.blocks.q[3].dot(expected)), 1.0, 1e-10);
 }
 
+// The ablation switch: without the gyroscopic term I dw/dt is the torque alone, so a free block
+// keeps its body-frame spin exactly (where the full integrator above makes it tumble by > 50
+// rad/s) and so its rotational energy; its world angular momentum then turns with the body.
+TEST(Integrator, WithoutTheGyroscopicTermAFreeBlockKeepsItsBodySpin) {
+  const Model m = test::reference_model({{"simulation.disable", "gyroscopic"}});
+  ASSERT_FALSE(m.opt.on(Part::gyroscopic));
+  Data d = make_data(m);
+  test::park_everything(m, d);
+  const Vec3 w0(150.0, 120.0, -200.0);
+  d.blocks.omega_body[0] = w0;
+  const double E0 = rotational_energy(m, d, 0);
+  const Vec3 L0 = world_angular_momentum(m, d, 0);
+  for (int k = 0; k < 100000; ++k) {
+    stage_clear(m, d);
+    stage_integrate(m, d);
+  }
+  EXPECT_LT((d.blocks.omega_body[0] - w0).norm(), 1e-9);
+  EXPECT_NEAR(rotational_energy(m, d, 0) / E0, 1.0, 1e-12);
+  EXPECT_GT((world_angular_momentum(m, d, 0) - L0).norm(), 0.1 * L0.norm());
+  EXPECT_NEAR(d.blocks.q[0].norm(), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace pushbelt

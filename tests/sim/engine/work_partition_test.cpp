@@ -77,7 +77,7 @@ TEST(WorkPartition, NoMeasurementKeepsTheShares) {
 TEST(WorkPartition, OutsideTheStepOneThreadTakesAll) {
   WorkPartition p;
   reset_partition(p, 2, 361, 2160, 24);
-  const Range r = my_range(p, p.block_cut, 361);
+  const IndexRange r = my_range(p, p.block_cut, 361);
   EXPECT_EQ(r.begin, 0);
   EXPECT_EQ(r.end, 361);
 }
