@@ -103,19 +103,23 @@ std::vector<ShiftLaw> laws_of(const std::string& name) {
 
 // A schedule file: CSV with the header t,Fp,Fs,wp,Tp and rows in increasing t, SI units.
 std::vector<ShiftInput> read_schedule(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) bad_option("--schedule", "cannot read '" + path + "'", "a CSV file with columns t,Fp,Fs,wp,Tp");
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("t,Fp,Fs,wp,Tp", 0) != 0) bad_option("--schedule", path + ": the header must be t,Fp,Fs,wp,Tp", "t,Fp,Fs,wp,Tp");
+  CsvColumns c;
+  try {
+    c = CsvColumns::read(path, CsvShortRow::is_error);
+  } catch (const InputError& e) {
+    bad_option("--schedule", e.what(), "a CSV file with columns t,Fp,Fs,wp,Tp");
+  }
+  for (const char* column : {"t", "Fp", "Fs", "wp", "Tp"}) {
+    if (!c.has(column)) bad_option("--schedule", path + ": no column '" + column + "'", "a CSV file with columns t,Fp,Fs,wp,Tp");
+  }
+  const std::vector<double> t = c.finite_numbers("t"), Fp = c.finite_numbers("Fp"), Fs = c.finite_numbers("Fs"),
+                            wp = c.finite_numbers("wp"), Tp = c.finite_numbers("Tp");
   std::vector<ShiftInput> out;
-  for (int n = 2; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    const std::vector<double> v = parse_number_list("--schedule (" + path + ":" + std::to_string(n) + ")", line);
-    if (v.size() != 5) bad_option("--schedule", path + ":" + std::to_string(n) + ": expected 5 numbers", "t,Fp,Fs,wp,Tp");
-    if (!(v[1] > 0) || !(v[2] > 0) || !(v[3] >= 0)) bad_option("--schedule", path + ":" + std::to_string(n) + ": Fp, Fs must be > 0, wp >= 0", "Fp > 0, Fs > 0, wp >= 0");
-    if (!out.empty() && !(v[0] > out.back().t)) bad_option("--schedule", path + ":" + std::to_string(n) + ": times must increase", "increasing t");
-    out.push_back({v[0], v[1], v[2], v[3], v[4]});
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    const std::string where = path + ":" + std::to_string(c.line_of(k));
+    if (!(Fp[k] > 0) || !(Fs[k] > 0) || !(wp[k] >= 0)) bad_option("--schedule", where + ": Fp, Fs must be > 0, wp >= 0", "Fp > 0, Fs > 0, wp >= 0");
+    if (!out.empty() && !(t[k] > out.back().t)) bad_option("--schedule", where + ": times must increase", "increasing t");
+    out.push_back({t[k], Fp[k], Fs[k], wp[k], Tp[k]});
   }
   if (out.empty()) bad_option("--schedule", path + ": no rows", "at least one row");
   return out;

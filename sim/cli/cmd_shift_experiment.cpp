@@ -55,29 +55,27 @@ void write_case(const std::string& path, const ShiftMeasurement& s) {
 
 // A finished case, or nothing when its file is missing or unreadable (then it is run again).
 std::optional<ShiftMeasurement> read_case(const std::string& path) {
-  std::ifstream f(path);
-  std::string header, row;
-  if (!f || !std::getline(f, header) || !std::getline(f, row) || header != case_columns) return std::nullopt;
-  std::vector<double> v;
-  std::stringstream ss(row);
-  for (std::string cell; std::getline(ss, cell, ',');) {
-    char* end = nullptr;
-    v.push_back(std::strtod(cell.c_str(), &end));
-    if (end == cell.c_str() || !std::isfinite(v.back())) return std::nullopt;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  try {
+    const CsvColumns c = CsvColumns::read(path, CsvShortRow::is_error);
+    if (c.rows() != 1 || c.header() != split_list(case_columns)) return std::nullopt;
+    auto v = [&](const char* column) { return c.finite_numbers(column)[0]; };
+    ShiftMeasurement s;
+    s.condition = {v("ratio"), v("Fs"), v("wp")};
+    s.offset = v("offset");
+    s.psi_held = v("psi_held");
+    s.Fp_applied = v("Fp_applied");
+    s.force_ratio = v("force_ratio");
+    s.rate = v("rate");
+    s.rate_error = v("rate_error");
+    s.rg_start = v("rg_start");
+    s.rg_end = v("rg_end");
+    s.slip = v("slip");
+    return s;
+  } catch (const InputError&) {
+    return std::nullopt;  // unreadable: the case is run again
   }
-  if (v.size() != 13) return std::nullopt;
-  ShiftMeasurement s;
-  s.condition = {v[0], v[1], v[2]};
-  s.offset = v[3];
-  s.psi_held = v[4];
-  s.Fp_applied = v[5];
-  s.force_ratio = v[6];
-  s.rate = v[8];
-  s.rate_error = v[9];
-  s.rg_start = v[10];
-  s.rg_end = v[11];
-  s.slip = v[12];
-  return s;
 }
 
 std::string config_label(const ShiftCondition& c) {

@@ -23,6 +23,7 @@
 #include <optional>
 #include <sstream>
 
+#include "sim/core/csv.hpp"
 #include "sim/engine/measurement.hpp"
 #include "sim/run/shift_experiment.hpp"
 
@@ -58,23 +59,14 @@ TEST(SheaveShift, RigidSheavesDoNotCreep) {
 
 // The wrap.csv columns of a Distributions text, for one segment.
 std::vector<std::vector<double>> columns_of(const std::string& csv, const std::string& segment, const std::vector<std::string>& names) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    for (std::string h; std::getline(ss, h, ',');) header.push_back(h);
-  }
-  std::vector<int> index;
-  for (const std::string& n : names) index.push_back(int(std::find(header.begin(), header.end(), n) - header.begin()));
+  const CsvColumns wrap = CsvColumns::parse(csv, "wrap.csv", CsvShortRow::is_error);
+  const std::vector<std::string>& segments = wrap.text("segment");
   std::vector<std::vector<double>> out(names.size());
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    if (cells[0] != segment) continue;
-    for (std::size_t k = 0; k < names.size(); ++k) out[k].push_back(std::stod(cells[index[k]]));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::vector<double> all = wrap.numbers(names[k]);
+    for (std::size_t r = 0; r < all.size(); ++r) {
+      if (segments[r] == segment) out[k].push_back(all[r]);
+    }
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "sim/core/csv.hpp"
 #include "tests/support/process.hpp"
 
 namespace pushbelt {
@@ -27,20 +28,16 @@ struct Csv {
   double num(std::size_t row, const std::string& name) const { return std::stod(rows.at(row).at(col(name))); }
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
-  return out;
-}
-
+// The table through the project's CSV reader, row by row as text.
 Csv parse(const std::string& text) {
+  const CsvColumns columns = CsvColumns::parse(text, "stdout", CsvShortRow::is_error);
   Csv c;
-  std::stringstream ss(text);
-  std::string line;
-  std::getline(ss, line);
-  c.header = split(line);
-  while (std::getline(ss, line)) c.rows.push_back(split(line));
+  c.header = columns.header();
+  c.rows.assign(columns.rows(), {});
+  for (const std::string& h : c.header) {
+    const std::vector<std::string>& cells = columns.text(h);
+    for (std::size_t r = 0; r < cells.size(); ++r) c.rows[r].push_back(cells[r]);
+  }
   return c;
 }
 
