@@ -42,6 +42,15 @@ add_executable(pushbelt sim/cli/main.cpp)
 target_link_libraries(pushbelt PRIVATE pb_cli)
 set_target_properties(pushbelt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# `cmake --install build --prefix P`: P/bin/pushbelt, its scenarios, meshes and plotting scripts in
+# P/share/pushbelt (where the program looks for its scripts), the documentation in P/share/doc/pushbelt.
+include(GNUInstallDirs)
+install(TARGETS pushbelt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pushbelt/assets)
+install(PROGRAMS scripts/plot_csv.py scripts/validation_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/pushbelt/scripts)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 # The scenes the tests and the benchmarks share.
 add_subdirectory(tests/support)
 

@@ -2,7 +2,7 @@
 // parametrised by arc length in the running direction. Used to assemble blocks and ring nodes,
 // to bin results by wrap angle and to draw the belt.
 //
-// World frame (DESIGN.md conventions): primary axis at the origin, secondary axis at (a, 0, 0),
+// World frame (docs/design.md §1 conventions): primary axis at the origin, secondary axis at (a, 0, 0),
 // both along z; the belt runs counter-clockwise seen from +z. Arc length s = 0 is where the belt
 // enters the primary (top tangent point); then it wraps the primary, runs the lower strand to the
 // secondary (the strand that leaves the primary: compression when the primary drives), wraps the

@@ -1,5 +1,5 @@
 // `pushbelt shift-experiment`: the creep-mode shift measurements of thesis figs 2.20-2.21 in the
-// element-level simulator (sim/shift_experiment.hpp), written to a directory: one file per
+// element-level simulator (sim/run/shift_experiment.hpp), written to a directory: one file per
 // finished shift under cases/ (a rerun skips them), shift.csv with every shift, summary.json with
 // the fitted CMM gain, its R2, the speed-doubling factor and the clamping-force effect, and plots
 // of d(rg)/dt against Fp/Fs and ln(Fp/Fs).

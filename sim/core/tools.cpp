@@ -18,8 +18,10 @@ std::string project_script(const std::string& name, const char* env_override) {
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return "scripts/" + name;
   for (std::filesystem::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path(); dir = dir.parent_path()) {
-    const std::filesystem::path candidate = dir / "scripts" / name;
-    if (std::filesystem::exists(candidate)) return candidate.string();
+    // The checkout (build/pushbelt), or an installed prefix (bin/pushbelt, share/pushbelt/scripts).
+    for (const std::filesystem::path candidate : {dir / "scripts" / name, dir / "share" / "pushbelt" / "scripts" / name}) {
+      if (std::filesystem::exists(candidate)) return candidate.string();
+    }
   }
   return (exe.parent_path().parent_path() / "scripts" / name).string();
 }

@@ -8,7 +8,8 @@
 namespace pushbelt {
 
 // A script of the project's scripts/ folder, found upwards from the executable (the build
-// directory sits in the checkout), or the path in the environment variable `env_override`.
+// directory sits in the checkout; an installed prefix has it in share/pushbelt/scripts), or the
+// path in the environment variable `env_override`.
 std::string project_script(const std::string& name, const char* env_override);
 // The Python that has matplotlib: PUSHBELT_PYTHON, else /usr/bin/python3 (Debian's packages).
 std::string plot_python();

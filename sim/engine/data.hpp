@@ -183,7 +183,7 @@ struct Data {
   std::vector<double> segment_elastic;   // elastic energy of the segment [J]
   Accumulators acc;
   ContactPowers power;
-  WorkPartition partition;  // which thread takes which bodies (sim/work_partition.hpp)
+  WorkPartition partition;  // which thread takes which bodies (sim/engine/work_partition.hpp)
 
   Energy energy;
   StageTimers timers;

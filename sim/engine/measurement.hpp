@@ -88,7 +88,7 @@ struct BlockRecord {
   double friction_radial = 0;        // flank friction along the block's radial axis [N]
   double slip_speed = 0;             // mean over its active flank points [m/s]
   double running_speed = 0;          // of the rocking edge along the block's running direction [m/s]
-  double sliding_angle = 0;          // of its sliding on the sheaves out of the running direction (sim/groove.hpp) [rad]
+  double sliding_angle = 0;          // of its sliding on the sheaves out of the running direction (sim/engine/groove.hpp) [rad]
 };
 std::vector<BlockRecord> block_records(const Model& m, const Data& d);
 

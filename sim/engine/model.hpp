@@ -107,7 +107,7 @@ struct PulleyModel {
   double load_damping = 0;             // torque control: damping around the mean speed [N m s/rad]
   double load_damping_time = 0;        // [s]
 
-  // Deformable sheaves (variator.<pulley>.sheave.*, sim/model_sheaves.cpp): the response of each
+  // Deformable sheaves (variator.<pulley>.sheave.*, sim/scenario/build_sheaves.cpp): the response of each
   // face, [0] the +z face and [1] the -z face; rigid cones when not deformable.
   bool deformable = false;
   std::array<SheaveDeflectionModel, 2> face_deflection;
