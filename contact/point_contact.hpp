@@ -16,6 +16,7 @@ struct PointContactLaw {
   double tangential_stiffness = 0, tangential_damping = 0;
   FrictionLaw law;
   bool spring_slider = true;
+  double stick_relaxation_time = 0;  // spring-slider creep time [s]; 0: none
   bool friction = true;  // false: a frictionless contact (the ablation switches of sim/engine)
 };
 
@@ -48,7 +49,8 @@ struct PointContactResult {
   if (!c.friction) {
     xi.setZero();
   } else {
-    t = c.spring_slider ? spring_slider(c.law, c.tangential_stiffness, c.tangential_damping, nc.force, slip, dt, xi)
+    t = c.spring_slider ? spring_slider(c.law, c.tangential_stiffness, c.tangential_damping, nc.force, slip, dt, xi,
+                                        c.stick_relaxation_time)
                         : direct_friction(c.law, nc.force, slip);
   }
   r.normal_force = nc.force;

@@ -27,9 +27,11 @@ inline double sliding_limit(const FrictionLaw& law, double speed, double normal_
 
 // One step of the spring-slider. slip: relative tangential velocity of the first body against the
 // second (in the tangent plane); xi: elastic displacement, already in the current tangent plane,
-// updated in place; dt: the time step.
+// updated in place; dt: the time step. relaxation_time tau > 0 lets the stuck spring creep,
+// xi' = slip - xi / tau (an oil-film boundary contact that creeps at zero nominal speed, so a stuck
+// contact forgets its entry history in a few tau); 0 keeps an elastic stick that never relaxes.
 inline TangentialResult spring_slider(const FrictionLaw& law, double stiffness, double damping, double normal_force,
-                                      const Eigen::Vector3d& slip, double dt, Eigen::Vector3d& xi);
+                                      const Eigen::Vector3d& slip, double dt, Eigen::Vector3d& xi, double relaxation_time = 0);
 
 // Friction straight from the law (no history): -friction_force(law, slip, FN).
 inline TangentialResult direct_friction(const FrictionLaw& law, double normal_force, const Eigen::Vector3d& slip);
@@ -49,14 +51,16 @@ inline double sliding_limit(const FrictionLaw& law, double speed, double fn, boo
 }
 
 inline TangentialResult spring_slider(const FrictionLaw& law, double k, double c, double fn, const Eigen::Vector3d& slip, double dt,
-                               Eigen::Vector3d& xi) {
+                               Eigen::Vector3d& xi, double relaxation_time) {
   TangentialResult r;
   if (!(fn > 0)) {
     xi.setZero();
     return r;
   }
   const double stored_before = 0.5 * k * xi.squaredNorm();
-  const Eigen::Vector3d xi_trial = xi + slip * dt;
+  // Creep by implicit Euler, (xi_new - xi) / dt = slip - xi_new / tau: stable for any step.
+  const Eigen::Vector3d xi_trial = relaxation_time > 0 ? Eigen::Vector3d((xi + slip * dt) / (1.0 + dt / relaxation_time))
+                                                        : Eigen::Vector3d(xi + slip * dt);
   const Eigen::Vector3d trial = -k * xi_trial - c * slip;
   const double trial_norm = trial.norm();
   const double speed = slip.norm();

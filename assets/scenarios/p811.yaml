@@ -130,22 +130,27 @@ contact:                        # element-level simulator penalty contacts (esti
     stiffness: 5.0e7            # of the flank's length (E* L / 4); stiffer flanks share the load
     damping_ratio: 0.2          # unevenly between blocks (rigid sheaves amplify um of play)
     tangential_stiffness: 3.0e7
+    stick_relaxation_time: 0    # s: 0 keeps the elastic stick without creep (docs/element_model.md)
   block_block:                  # per face point: 4 points give about 1e9 N/m
     stiffness: 2.5e8
     damping_ratio: 0.2
     tangential_stiffness: 1.0e8
+    stick_relaxation_time: 0
   block_ring:                   # per saddle: a few um under the ring pressure at medium
     stiffness: 3.0e7
     damping_ratio: 0.2
     tangential_stiffness: 2.0e7
+    stick_relaxation_time: 0
   ring_ring:                    # per node: pack thinning a few um per layer
     stiffness: 3.0e7
     damping_ratio: 0.2
     tangential_stiffness: 2.0e7
+    stick_relaxation_time: 0
   nose:
     stiffness: 1.0e8
     damping_ratio: 0.2
     tangential_stiffness: 1.0e7
+    stick_relaxation_time: 0
 
 operation:
   ratio: 1.0                    # MED

@@ -207,6 +207,7 @@ ContactModel make_contact(const ContactParams& c, const FrictionParams& f, const
   m.tangential_damping = 2.0 * c.damping_ratio * std::sqrt(c.tangential_stiffness * mass_per_point);
   m.law = friction_law(f);
   m.spring_slider = tangential == "spring-slider";
+  m.stick_relaxation_time = c.stick_relaxation_time;
   return m;
 }
 

@@ -50,6 +50,7 @@ struct ContactParams {
   double stiffness = 0;             // normal stiffness per contact point [N/m]
   double damping_ratio = 0;         // normal damping as a fraction of critical [-]
   double tangential_stiffness = 0;  // stick stiffness of the spring-slider per point [N/m]
+  double stick_relaxation_time = 0; // creep of the stuck spring-slider, xi' = v - xi / tau; 0: none [s]
 };
 
 struct Scenario {

@@ -88,6 +88,10 @@ struct Table {
          [c](Scenario& s) -> double& { return c(s).damping_ratio; });
     real(p + ".tangential_stiffness", "N/m", positive(), "Stick stiffness of the spring-slider friction per contact point.",
          [c](Scenario& s) -> double& { return c(s).tangential_stiffness; });
+    real(p + ".stick_relaxation_time", "s", non_negative(),
+         "Creep of the stuck spring-slider (xi' = v_slip - xi / tau, a lubricated boundary contact that creeps at zero "
+         "nominal speed); 0: an elastic stick that never relaxes.",
+         [c](Scenario& s) -> double& { return c(s).stick_relaxation_time; });
   }
 
   // The keys of one pulley set, under variator.primary or variator.secondary.

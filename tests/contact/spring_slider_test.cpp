@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "contact/normal_contact.hpp"
 #include "contact/point_contact.hpp"
 
@@ -74,6 +76,30 @@ TEST(PointContact, OpenContactForgetsItsHistory) {
   EXPECT_NEAR(s.normal_force, 100.0, 1e-9);
   EXPECT_NEAR(s.friction.z(), 0.0, 1e-15);
   EXPECT_LT(s.friction.x(), 0.0);
+}
+
+// With a relaxation time the stuck spring is a Maxwell element, xi' = v - xi / tau: held still it
+// forgets its stretch as exp(-t / tau) (implicit Euler: (1 + dt / tau)^-n), and under a steady
+// creep speed v it settles at xi = v tau, whatever it held before.
+TEST(SpringSlider, RelaxingStickForgetsItsHistoryAsAMaxwellElement) {
+  const double k = 3e7, fn = 100.0, dt = 1e-6, tau = 1e-3;
+  Vec3 xi(0.3e-6, 0, 0);  // 9 N, inside the 10 N stick limit
+  TangentialResult r;
+  const int n = 3000;     // three relaxation times
+  for (int i = 0; i < n; ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3::Zero(), dt, xi, tau);
+  EXPECT_FALSE(r.sliding);
+  EXPECT_NEAR(-r.force.x() / 9.0, std::exp(-n * dt / tau), 2e-3);
+  EXPECT_GT(r.dissipation, 0.0);  // the creep dissipates what the spring gives up
+  // A steady creep of 0.1 mm/s from either side ends at the same force, k v tau = 3 N.
+  for (double start : {-0.3e-6, 0.3e-6}) {
+    Vec3 x(start, 0, 0);
+    for (int i = 0; i < 20000; ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3(1e-4, 0, 0), dt, x, tau);
+    EXPECT_NEAR(-r.force.x(), k * 1e-4 * tau, 1e-3) << start;
+  }
+  // Without relaxation the held stretch stays to the last bit.
+  Vec3 kept(0.3e-6, 0, 0);
+  for (int i = 0; i < n; ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3::Zero(), dt, kept);
+  EXPECT_EQ(kept.x(), 0.3e-6);
 }
 
 }  // namespace
