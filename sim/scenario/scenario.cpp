@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,8 @@
 #include <sstream>
 
 #include "belt/block_mesh_file.hpp"
+#include "sim/core/csv.hpp"
+#include "sim/core/excerpt.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/schema.hpp"
 
@@ -23,6 +26,13 @@ namespace pushbelt {
 namespace {
 
 constexpr const char* reference_name = "<reference p811>";
+
+// Largest stick stiffness of a contact, as a multiple of its normal stiffness (an elastic contact's
+// tangential stiffness is below its normal one; the reference's are 0.1 to 0.7 of it).
+constexpr double max_tangential_to_normal = 10.0;
+
+// Largest scenario file: far above any real one, so /dev/zero or a wrong file is refused at once.
+constexpr std::size_t max_scenario_bytes = std::size_t(16) << 20;
 
 // One value as written, with where it was written.
 struct Entry {
@@ -40,7 +50,7 @@ std::string join(const std::string& prefix, const std::string& key) {
 
 [[noreturn]] void unknown_key(const std::string& file, int line, const std::string& path) {
   const std::string hint = suggest_key(path);
-  throw InputError(file, line, path, "unknown key" + (hint.empty() ? std::string() : "; did you mean '" + hint + "'?"),
+  throw InputError(file, line, excerpt(path), "unknown key" + (hint.empty() ? std::string() : "; did you mean '" + hint + "'?"),
                    "the keys listed in docs/scenario.md");
 }
 
@@ -51,7 +61,7 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
     const int line = it->first.Mark().line + 1;
     if (!it->first.IsScalar()) throw InputError(file, line, prefix, "a key must be a plain name");
     const std::string path = join(prefix, it->first.Scalar());
-    if (!seen.insert(path).second) throw InputError(file, line, path, "key given twice");
+    if (!seen.insert(path).second) throw InputError(file, line, excerpt(path), "key given twice");
     const YAML::Node& value = it->second;
     if (find_key(path) != nullptr) {
       if (value.IsMap() || value.IsSequence()) {
@@ -73,12 +83,38 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
   }
 }
 
-void overlay_text(const std::string& text, const std::string& file, Entries& out) {
+// Line ends as YAML reads them: CR LF and a lone CR (old Mac files) become LF, so a file with
+// any of them is read the same and its line numbers are right.
+std::string unix_line_ends(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\r') {
+      out += '\n';
+      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+void overlay_text(const std::string& raw, const std::string& file, Entries& out) {
+  const std::string text = unix_line_ends(raw);
+  // A scenario is text: a NUL byte means a binary file (yaml-cpp would stop reading there).
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw InputError(file, int(std::count(text.begin(), text.begin() + long(nul), '\n')) + 1, "",
+                     "holds a NUL byte: not a text file", "a YAML text file");
+  }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      throw InputError(file, docs[1].Mark().line + 1, "", "a second YAML document (after '---')", "one document per scenario file");
+    }
+    if (!docs.empty()) root = docs[0];
   } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.line + 1, "", "not valid YAML: " + e.msg);
+    throw InputError(file, e.mark.line + 1, "", "not valid YAML: " + excerpt(e.msg, 120));
   }
   if (!root.IsDefined() || root.IsNull()) return;  // an empty file changes nothing
   if (!root.IsMap()) throw InputError(file, 1, "", "a scenario must be a mapping of sections (variator:, belt:, ...)");
@@ -86,12 +122,14 @@ void overlay_text(const std::string& text, const std::string& file, Entries& out
   flatten(root, "", file, out, seen);
 }
 
+// Only a regular file of at most max_scenario_bytes: a device, a FIFO or a directory is refused
+// before anything is read from it.
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot read the scenario file (missing or not readable)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)) || !std::filesystem::exists(path, ec)) {
+    throw InputError(path, 0, "", "cannot read the scenario file (missing or not readable)", "an existing regular file");
+  }
+  return read_text_file(path, max_scenario_bytes);
 }
 
 Entries collect(const std::optional<std::string>& file, const std::vector<Override>& overrides) {
@@ -100,7 +138,7 @@ Entries collect(const std::optional<std::string>& file, const std::vector<Overri
   if (file) overlay_text(read_file(*file), *file, entries);
   for (const Override& o : overrides) {
     if (find_key(o.key) == nullptr) {
-      if (is_section(o.key)) throw InputError("--set", 0, o.key, "is a section; --set takes a single key", "key.path=value");
+      if (is_section(o.key)) throw InputError("--set", 0, excerpt(o.key), "is a section; --set takes a single key", "key.path=value");
       unknown_key("--set", 0, o.key);
     }
     Entry e;
@@ -113,6 +151,7 @@ Entries collect(const std::optional<std::string>& file, const std::vector<Overri
     } catch (const YAML::Exception&) {
       e.text = o.value;
     }
+    if (e.text.find('\0') != std::string::npos) throw InputError("--set", 0, o.key, "the value holds a NUL byte", "a value as in a scenario file");
     entries[o.key] = e;
   }
   return entries;
@@ -171,24 +210,24 @@ void assign(const KeySpec& key, const Entry& e, Scenario& s) {
         if constexpr (std::is_same_v<F, RealField>) {
           double v = 0;
           if (!parse_real(e.text, v)) {
-            throw InputError(e.file, e.line, key.path, "expected a number, got '" + e.text + "'", key.range.describe(key.unit));
+            throw InputError(e.file, e.line, key.path, "expected a number, got '" + excerpt(e.text) + "'", key.range.describe(key.unit));
           }
           if (!key.range.contains(v)) {
-            throw InputError(e.file, e.line, key.path, e.text + " is out of range", key.range.describe(key.unit));
+            throw InputError(e.file, e.line, key.path, excerpt(e.text) + " is out of range", key.range.describe(key.unit));
           }
           field(s) = v * key.to_si;
         } else if constexpr (std::is_same_v<F, IntField>) {
           int v = 0;
           if (!parse_int(e.text, v)) {
-            throw InputError(e.file, e.line, key.path, "expected a whole number, got '" + e.text + "'", key.range.describe(key.unit));
+            throw InputError(e.file, e.line, key.path, "expected a whole number, got '" + excerpt(e.text) + "'", key.range.describe(key.unit));
           }
           if (!key.range.contains(v)) {
-            throw InputError(e.file, e.line, key.path, e.text + " is out of range", key.range.describe(key.unit));
+            throw InputError(e.file, e.line, key.path, excerpt(e.text) + " is out of range", key.range.describe(key.unit));
           }
           field(s) = v;
         } else if constexpr (std::is_same_v<F, TextField>) {
           if (!key.choices.empty() && !in_choices(e.text, key.choices)) {
-            throw InputError(e.file, e.line, key.path, "'" + e.text + "' is not a known choice", choices_text(key.choices));
+            throw InputError(e.file, e.line, key.path, "'" + excerpt(e.text) + "' is not a known choice", choices_text(key.choices));
           }
           field(s) = e.text;
         } else if constexpr (std::is_same_v<F, AutoRealField>) {
@@ -196,10 +235,10 @@ void assign(const KeySpec& key, const Entry& e, Scenario& s) {
           if (e.text == "auto") {
             field(s) = std::nullopt;
           } else if (!parse_real(e.text, v)) {
-            throw InputError(e.file, e.line, key.path, "expected 'auto' or a number, got '" + e.text + "'",
+            throw InputError(e.file, e.line, key.path, "expected 'auto' or a number, got '" + excerpt(e.text) + "'",
                              "auto or " + key.range.describe(key.unit));
           } else if (!key.range.contains(v)) {
-            throw InputError(e.file, e.line, key.path, e.text + " is out of range", "auto or " + key.range.describe(key.unit));
+            throw InputError(e.file, e.line, key.path, excerpt(e.text) + " is out of range", "auto or " + key.range.describe(key.unit));
           } else {
             field(s) = v * key.to_si;
           }
@@ -209,7 +248,7 @@ void assign(const KeySpec& key, const Entry& e, Scenario& s) {
           } else if (e.text == "false") {
             field(s) = false;
           } else {
-            throw InputError(e.file, e.line, key.path, "expected true or false, got '" + e.text + "'", "true, false");
+            throw InputError(e.file, e.line, key.path, "expected true or false, got '" + excerpt(e.text) + "'", "true, false");
           }
         }
       },
@@ -221,6 +260,40 @@ std::string number(double v) {
   s.precision(6);
   s << v;
   return s.str();
+}
+
+// The centre distances at which this belt has a path within the running-radius limits: the belt
+// lengths eq 2.1 allows grow with the centre distance, so each end is found by bisection (empty
+// when none is found).
+std::string center_distance_range(const Scenario& s) {
+  VariatorDims dims = s.variator_dims();
+  const auto& v = s.variator;
+  const double overlap = std::max(v.primary.max_running_radius + v.secondary.min_running_radius,
+                                  v.secondary.max_running_radius + v.primary.min_running_radius);
+  auto lengths_at = [&](double a, LengthRange& out) {
+    dims.center_distance = a;
+    try {
+      out = feasible_belt_lengths(dims);
+      return std::isfinite(out.min) && std::isfinite(out.max);
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  // The first a where the longest belt reaches L, then the last where the shortest still fits.
+  auto bisect = [&](bool use_max) {
+    double lo = overlap * (1 + 1e-9), hi = std::max(s.belt.length, 2 * overlap);
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      LengthRange r{};
+      const bool ok = lengths_at(mid, r);
+      if (ok && (use_max ? r.max : r.min) >= s.belt.length) hi = mid; else lo = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double a_lo = bisect(true), a_hi = bisect(false);
+  LengthRange check{};
+  if (!(a_hi > a_lo) || !lengths_at(0.5 * (a_lo + a_hi), check)) return {};
+  return number(a_lo) + " m <= value <= " + number(a_hi) + " m for belt.length " + number(s.belt.length) + " m";
 }
 
 // Checks between keys: each error names the key whose value is the one to change, at the place
@@ -247,7 +320,27 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   }
 
   const VariatorDims dims = s.variator_dims();
-  const LengthRange lengths = feasible_belt_lengths(dims);
+  // The rigid-path geometry of the variator; a centre distance far out of scale has none (the
+  // solver fails or its lengths overflow): that is the value to change, in the schema's range.
+  LengthRange lengths{};
+  RatioRange ratios{};
+  const KeySpec* cd = find_key("variator.center_distance");
+  auto cd_range = [&] {
+    const std::string r = center_distance_range(s);
+    return r.empty() ? cd->range.describe(cd->unit) : r;
+  };
+  auto no_path = [&](const std::exception& ex) {
+    fail("variator.center_distance", "no belt path for this centre distance and these running radii (" + excerpt(ex.what(), 80) + ")",
+         cd_range());
+  };
+  try {
+    lengths = feasible_belt_lengths(dims);
+  } catch (const std::exception& ex) {
+    no_path(ex);
+  }
+  if (!std::isfinite(lengths.min) || !std::isfinite(lengths.max)) {
+    fail("variator.center_distance", "no finite belt length fits this centre distance", cd_range());
+  }
   if (s.belt.length < lengths.min) {
     fail("belt.length", "belt too short for the centre distance and the smallest running radii",
          number(lengths.min) + " m <= value <= " + number(lengths.max) + " m");
@@ -256,7 +349,14 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     fail("belt.length", "belt too long for the centre distance and the largest running radii",
          number(lengths.min) + " m <= value <= " + number(lengths.max) + " m");
   }
-  const RatioRange ratios = ratio_limits(dims);
+  try {
+    ratios = ratio_limits(dims);
+  } catch (const std::exception& ex) {
+    no_path(ex);
+  }
+  if (!std::isfinite(ratios.min) || !std::isfinite(ratios.max)) {
+    fail("variator.center_distance", "no finite ratio range for this centre distance", cd_range());
+  }
   if (s.operation.ratio < ratios.min || s.operation.ratio > ratios.max) {
     fail("operation.ratio", number(s.operation.ratio) + " is outside the reachable range of this variator",
          number(ratios.min) + " <= value <= " + number(ratios.max));
@@ -328,6 +428,33 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   };
   check_sheaves("variator.primary", v.primary);
   check_sheaves("variator.secondary", v.secondary);
+  // The stick spring of the spring-slider works inside the step the normal contacts allow; one far
+  // stiffer than the contact itself would chatter unstably (or overflow), so it is bounded by it.
+  for (const auto& [pair, c] : {std::pair{"contact.block_pulley", &s.contact.block_pulley}, std::pair{"contact.block_block", &s.contact.block_block},
+                                std::pair{"contact.block_ring", &s.contact.block_ring}, std::pair{"contact.ring_ring", &s.contact.ring_ring},
+                                std::pair{"contact.nose", &s.contact.nose}}) {
+    if (c->tangential_stiffness > max_tangential_to_normal * c->stiffness) {
+      fail(std::string(pair) + ".tangential_stiffness",
+           "more than " + number(max_tangential_to_normal) + " times the normal stiffness (" + std::string(pair) + ".stiffness = " +
+               number(c->stiffness) + " N/m)",
+           "0 < value <= " + number(max_tangential_to_normal * c->stiffness) + " N/m");
+    }
+  }
+  // A head wider than the block at the pitch line would stand out of the groove into the sheaves.
+  if (s.belt.block.head_width > s.belt.block.width) {
+    fail("belt.block.head_width", "the head is wider than the block (belt.block.width = " + number(s.belt.block.width) + " m)",
+         "belt.block.neck_width < value <= " + number(s.belt.block.width) + " m");
+  }
+  // The traction curve of the reduced models: micro-slip up to the knee, then the transition to the peak.
+  if (s.reduced.traction.peak_slip <= s.reduced.traction.knee_slip) {
+    fail("reduced.traction.peak_slip", "must exceed reduced.traction.knee_slip (" + number(s.reduced.traction.knee_slip) + ")",
+         number(s.reduced.traction.knee_slip) + " < value < 1");
+  }
+  // A run samples at least once and averages over a window it can reach.
+  if (s.simulation.sample_interval > s.simulation.end_time) {
+    fail("simulation.sample_interval", "longer than simulation.end_time (" + number(s.simulation.end_time) + " s): the run would take no sample",
+         "0 < value <= " + number(s.simulation.end_time) + " s");
+  }
   if (s.operation.primary_drive == "torque" && s.operation.secondary_load == "torque") {
     fail("operation.secondary_load", "with a torque-driven primary the secondary must be speed-controlled (else nothing sets the speed)",
          "speed");
@@ -364,7 +491,7 @@ VariatorDims Scenario::variator_dims() const {
 Override parse_override(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set", 0, arg, "expected key.path=value", "key.path=value, keys as in docs/scenario.md");
+    throw InputError("--set", 0, excerpt(arg), "expected key.path=value", "key.path=value, keys as in docs/scenario.md");
   }
   return {arg.substr(0, eq), arg.substr(eq + 1)};
 }

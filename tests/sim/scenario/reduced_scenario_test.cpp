@@ -66,7 +66,13 @@ std::string refusal(const Scenario& s, const ReducedOverrides& o = {}) {
 }
 
 TEST(ReducedScenario, RefusalsNameTheKey) {
-  EXPECT_EQ(refusal(load_scenario(std::nullopt, {{"reduced.traction.peak_slip", "0.005"}})), "reduced.traction.peak_slip");
+  // A traction curve whose peak lies below its knee is refused when the scenario loads.
+  try {
+    load_scenario(std::nullopt, {{"reduced.traction.peak_slip", "0.005"}});
+    ADD_FAILURE() << "peak_slip below knee_slip accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "reduced.traction.peak_slip");
+  }
   ReducedOverrides coulomb;
   coulomb.friction = "coulomb";
   // mu sin(gamma) >= tan(beta): 0.3 sin(80 deg) > tan(11 deg).
