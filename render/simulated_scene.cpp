@@ -3,13 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "render/belt_scene.hpp"
-#include "sim/engine/measurement.hpp"
+#include "sim/core/csv.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/engine/measurement.hpp"
+#include "sim/run/run_files.hpp"
 
 namespace pushbelt {
 namespace {
@@ -89,52 +89,6 @@ BeltState state_of(const Model& m, const Data& d) {
   return s;
 }
 
-// A CSV file as rows of named columns, checked for the columns needed.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int column(const std::string& path, const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return int(i);
-    }
-    throw InputError(path, 1, "", "no column '" + name + "': not a file written by this version of `pushbelt run`",
-                     "the run directory of `pushbelt run`");
-  }
-};
-
-Csv read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "missing or not readable", "the run directory of `pushbelt run`");
-  Csv csv;
-  std::string line;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> out;
-    std::stringstream ss(l);
-    for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
-    return out;
-  };
-  if (!std::getline(in, line)) throw InputError(path, 1, "", "empty file", "the run directory of `pushbelt run`");
-  csv.header = split(line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    csv.rows.push_back(split(line));
-    if (csv.rows.back().size() != csv.header.size()) {
-      throw InputError(path, int(csv.rows.size()) + 1, "", "row has a different number of fields than the header",
-                       "the run directory of `pushbelt run`");
-    }
-  }
-  return csv;
-}
-
-double number(const std::string& path, int row, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || !std::isfinite(v)) {
-    throw InputError(path, row + 2, "", "'" + text + "' is not a finite number", "the run directory of `pushbelt run`");
-  }
-  return v;
-}
-
 }  // namespace
 
 Scene build_simulated_scene(const Scenario& sc, const Model& m, const Data& d, Field field, CameraPreset camera) {
@@ -143,58 +97,60 @@ Scene build_simulated_scene(const Scenario& sc, const Model& m, const Data& d, F
 
 Scene build_run_directory_scene(const std::string& dir, Field field, CameraPreset camera) {
   namespace fs = std::filesystem;
-  const std::string scenario_path = (fs::path(dir) / "scenario.yaml").string();
+  const std::string scenario_path = (fs::path(dir) / run_files::scenario).string();
   if (!fs::exists(scenario_path)) {
     throw InputError(dir, 0, "", "not a run directory: no scenario.yaml", "a directory written by `pushbelt run --out`");
   }
   const Scenario sc = load_scenario(scenario_path);
 
+  // The end state by column name (sim/run/run_files.hpp): a file that is cut short is an error.
+  namespace rf = run_files;
   BeltState s;
-  const std::string blocks_path = (fs::path(dir) / "blocks.csv").string();
-  const Csv blocks = read_csv(blocks_path);
-  const int cx = blocks.column(blocks_path, "x"), cy = blocks.column(blocks_path, "y"), cz = blocks.column(blocks_path, "z");
-  const int cw = blocks.column(blocks_path, "qw"), cqx = blocks.column(blocks_path, "qx"), cqy = blocks.column(blocks_path, "qy"),
-            cqz = blocks.column(blocks_path, "qz");
-  const int cr = blocks.column(blocks_path, "radial_position"), cq = blocks.column(blocks_path, "compression"),
-            cf = blocks.column(blocks_path, "flank_normal_force"), cs = blocks.column(blocks_path, "slip_speed");
-  for (std::size_t i = 0; i < blocks.rows.size(); ++i) {
-    const auto& r = blocks.rows[i];
-    auto num = [&](int c) { return number(blocks_path, int(i), r[c]); };
-    const Eigen::Vector3d origin(num(cx), num(cy), num(cz));
+  const std::string blocks_path = (fs::path(dir) / rf::blocks).string();
+  const CsvColumns blocks = CsvColumns::read(blocks_path, CsvShortRow::is_error);
+  const std::vector<double> x = blocks.finite_numbers(rf::block::x), y = blocks.finite_numbers(rf::block::y),
+                            z = blocks.finite_numbers(rf::block::z), qw = blocks.finite_numbers(rf::block::qw),
+                            qx = blocks.finite_numbers(rf::block::qx), qy = blocks.finite_numbers(rf::block::qy),
+                            qz = blocks.finite_numbers(rf::block::qz), radial = blocks.finite_numbers(rf::block::radial_position),
+                            compression = blocks.finite_numbers(rf::block::compression),
+                            flank = blocks.finite_numbers(rf::block::flank_normal_force),
+                            slip = blocks.finite_numbers(rf::block::slip_speed);
+  for (std::size_t i = 0; i < blocks.rows(); ++i) {
+    const Eigen::Vector3d origin(x[i], y[i], z[i]);
     s.block_origin.push_back(origin);
-    s.block_frame.push_back(Eigen::Quaterniond(num(cw), num(cqx), num(cqy), num(cqz)).normalized());
-    const double radial = num(cr);
-    s.radial_position.push_back(radial > 0 ? radial : nearer_axis_distance(origin, sc.variator.center_distance));
-    s.compression.push_back(num(cq));
-    s.flank_normal_force.push_back(num(cf));
-    s.slip_speed.push_back(num(cs));
+    s.block_frame.push_back(Eigen::Quaterniond(qw[i], qx[i], qy[i], qz[i]).normalized());
+    s.radial_position.push_back(radial[i] > 0 ? radial[i] : nearer_axis_distance(origin, sc.variator.center_distance));
+    s.compression.push_back(compression[i]);
+    s.flank_normal_force.push_back(flank[i]);
+    s.slip_speed.push_back(slip[i]);
   }
 
-  const std::string rings_path = (fs::path(dir) / "rings.csv").string();
-  const Csv rings = read_csv(rings_path);
-  const int cl = rings.column(rings_path, "layer"), rx = rings.column(rings_path, "x"), ry = rings.column(rings_path, "y"),
-            rz = rings.column(rings_path, "z"), rt = rings.column(rings_path, "tension");
+  const std::string rings_path = (fs::path(dir) / rf::rings).string();
+  const CsvColumns rings = CsvColumns::read(rings_path, CsvShortRow::is_error);
+  const std::vector<double> layer = rings.finite_numbers(rf::ring::layer), rx = rings.finite_numbers(rf::ring::x),
+                            ry = rings.finite_numbers(rf::ring::y), rz = rings.finite_numbers(rf::ring::z),
+                            tension = rings.finite_numbers(rf::ring::tension);
   std::map<int, std::size_t> layer_slot;
-  for (std::size_t i = 0; i < rings.rows.size(); ++i) {
-    const auto& r = rings.rows[i];
-    const int layer = int(number(rings_path, int(i), r[cl]));
-    auto [it, fresh] = layer_slot.emplace(layer, s.ring_nodes.size());
+  for (std::size_t i = 0; i < rings.rows(); ++i) {
+    auto [it, fresh] = layer_slot.emplace(int(layer[i]), s.ring_nodes.size());
     if (fresh) {
       s.ring_nodes.emplace_back();
       s.ring_tension.emplace_back();
     }
-    s.ring_nodes[it->second].emplace_back(number(rings_path, int(i), r[rx]), number(rings_path, int(i), r[ry]), number(rings_path, int(i), r[rz]));
-    s.ring_tension[it->second].push_back(number(rings_path, int(i), r[rt]));
+    s.ring_nodes[it->second].emplace_back(rx[i], ry[i], rz[i]);
+    s.ring_tension[it->second].push_back(tension[i]);
   }
   if (s.block_origin.empty()) throw InputError(blocks_path, 0, "", "no blocks", "the run directory of `pushbelt run`");
 
   // The simulated time from summary.json ("sim_time": value), when the run wrote one.
   double time = 0.0;
-  std::ifstream summary(fs::path(dir) / "summary.json");
-  std::stringstream text;
-  text << summary.rdbuf();
-  const std::string js = text.str();
-  if (const auto at = js.find("\"sim_time\": "); at != std::string::npos) time = std::strtod(js.c_str() + at + 12, nullptr);
+  const fs::path summary_path = fs::path(dir) / rf::summary;
+  if (fs::is_regular_file(summary_path)) {
+    const std::string js = read_text_file(summary_path.string());
+    const std::string key = std::string("\"") + rf::key::sim_time + "\": ";
+    if (const auto at = js.find(key); at != std::string::npos) time = std::strtod(js.c_str() + at + key.size(), nullptr);
+    if (!std::isfinite(time)) time = 0.0;
+  }
   return scene_of(sc, s, field, camera, time, "end of run");
 }
 

@@ -1,8 +1,10 @@
 #include "sim/cli/cli.hpp"
 
+#include <csignal>
 #include <iostream>
 
 #include "sim/core/input_error.hpp"
+#include "sim/core/output_file.hpp"
 
 namespace pushbelt {
 
@@ -29,6 +31,9 @@ void bad_option(const std::string& option, const std::string& problem, const std
 }
 
 int cli_main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) or a full disk must end in a write error naming the file, not in
+  // SIGXFSZ killing the process half way through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"pushbelt: element-level and reduced models of the metal pushbelt CVT"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pushbelt 0.1.0");
@@ -74,6 +79,9 @@ int cli_main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "pushbelt: error: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const WriteError& e) {
+    std::cerr << "pushbelt: error: " << e.what() << " (the outputs are incomplete: there is no summary.json)\n";
+    return exit_write_failed;
   } catch (const std::exception& e) {
     std::cerr << "pushbelt: failed: " << e.what() << "\n";
     return 1;

@@ -12,7 +12,12 @@
 #include "sim/cli/cli.hpp"
 #include "sim/engine/model.hpp"
 #include "sim/scenario/build_model.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/core/output_file.hpp"
+#include "sim/run/interrupt.hpp"
 #include "sim/run/run.hpp"
+#include "sim/run/run_directory.hpp"
+#include "sim/run/run_files.hpp"
 
 namespace pushbelt {
 namespace {
@@ -25,6 +30,7 @@ struct RunOptions {
   std::string out;
   std::optional<int> threads;
   bool quiet = false;
+  bool force = false;
   int render_every = 0;  // samples between frames
   std::string render_field = "compression";
   std::string render_camera = "side";
@@ -56,11 +62,22 @@ struct FrameWriter {
   }
 };
 
-void print_summary(const Model& m, const RunReport& r, const std::string& out) {
+// The header, before the first step: what runs, at which step, for how long.
+void print_header(const Model& m, const RunPlan& p) {
+  std::printf("pushbelt run: %s, %d blocks, %d ring layers x %d nodes, dt %.3g s (critical %.3g s), %ld steps, ETA about %.0f s\n",
+              m.source.c_str(), m.block.count, m.ring.layer_count(), m.ring.nodes, m.opt.dt, m.opt.critical_dt, p.total_steps,
+              p.eta_seconds);
+  std::fflush(stdout);
+}
+
+void print_summary(const RunReport& r, const std::string& out) {
   const Sample& a = r.average;
-  std::printf("pushbelt run: %s, %d blocks, %d ring layers x %d nodes, dt %.3g s (critical %.3g s)\n", m.source.c_str(),
-              m.block.count, m.ring.layer_count(), m.ring.nodes, m.opt.dt, m.opt.critical_dt);
   std::printf("  status %s%s%s\n", r.status.c_str(), r.diagnosis.empty() ? "" : ": ", r.diagnosis.c_str());
+  if (r.status == run_files::status::diverged) {
+    std::printf("  no averages: the run diverged (the files show its last healthy sample)\n");
+    if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
+    return;
+  }
   std::printf("  averages %s\n", r.status == "steady" ? "over the steady state" : "over the last window (not steady)");
   std::printf("  Tp %9.3f N m    Ts %9.3f N m    Fp %9.1f N    Fs %9.1f N    Psi %.4f\n", a.Tp, a.Ts, a.Fp, a.Fs, a.psi);
   std::printf("  wp %9.3f rad/s  ws %9.3f rad/s  rg %.5f  rs %.5f  slip %.4f %%\n", a.omega_p, a.omega_s, a.ratio_geometric,
@@ -73,6 +90,7 @@ void print_summary(const Model& m, const RunReport& r, const std::string& out) {
 }
 
 int run_command(const RunOptions& o) {
+  // The command line first: its errors need no scenario and touch no folder.
   std::vector<Override> sets = o.scenario.overrides();
   if (o.threads) {
     if (*o.threads < 0 || *o.threads > 256) bad_option("--threads", "out of range", "0 <= value <= 256 (0: one per core)");
@@ -83,39 +101,45 @@ int run_command(const RunOptions& o) {
   for (int size : {o.render_width, o.render_height}) {
     if (size < 16 || size > 8192) bad_option("--render-size", std::to_string(size) + " px is out of range", "16 <= value <= 8192");
   }
-  const Scenario s = load_scenario(o.scenario.file_or_reference(), sets);
+  const auto field = field_from_name(o.render_field);
+  if (o.render_every > 0 && !field) bad_option("--render-field", "unknown field '" + o.render_field + "'", field_names_text());
+  const auto camera = camera_preset_from_name(o.render_camera);
+  if (o.render_every > 0 && !camera) bad_option("--render-camera", "unknown camera '" + o.render_camera + "'", camera_preset_names_text());
   if (o.out.empty()) bad_option("--out", "a run needs an output directory", "a writable directory path");
-  std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec || !std::filesystem::is_directory(o.out)) bad_option("--out", "cannot create the directory '" + o.out + "'", "a writable directory path");
 
+  // The scenario and everything the run needs of it, before the folder is touched.
+  const Scenario s = load_scenario(o.scenario.file_or_reference(), sets);
   const Model m = build_model(s);
+  check_run_plan(m);
+  const std::string scenario_yaml = resolved_scenario_yaml(o.scenario.file_or_reference(), sets);
+  prepare_run_directory(o.out, scenario_yaml, o.force);
+
   Data d = make_data(m);
   assemble_belt(m, d);
   RunConfig cfg;
   cfg.out_dir = o.out;
   cfg.progress = !o.quiet;
-  cfg.scenario_yaml = resolved_scenario_yaml(o.scenario.file_or_reference(), sets);
+  cfg.on_start = [&m](const RunPlan& p) { print_header(m, p); };
   std::shared_ptr<FrameWriter> writer;
   if (o.render_every > 0) {
-    const auto field = field_from_name(o.render_field);
-    if (!field) bad_option("--render-field", "unknown field '" + o.render_field + "'", field_names_text());
-    const auto camera = camera_preset_from_name(o.render_camera);
-    if (!camera) bad_option("--render-camera", "unknown camera '" + o.render_camera + "'", camera_preset_names_text());
     RenderOptions ro;
     ro.width = o.render_width;
     ro.height = o.render_height;
-    writer = std::make_shared<FrameWriter>(FrameWriter{s, *field, *camera, ro, FrameSequence((std::filesystem::path(o.out) / "frames").string()), {}});
+    writer = std::make_shared<FrameWriter>(FrameWriter{s, *field, *camera, ro, FrameSequence((std::filesystem::path(o.out) / run_files::frames).string()), {}});
     cfg.frame_every = o.render_every;
     cfg.on_frame = [writer](const Model& mm, const Data& dd, int) { (*writer)(mm, dd); };
   }
+  const InterruptFlag interrupt;
+  cfg.interrupt = interrupt.flag();
   const RunReport r = run_simulation(m, d, cfg);
-  print_summary(m, r, o.out);
+  print_summary(r, o.out);
   if (writer) {
     std::printf("  frames: %d in %s\n", writer->frames.count(), writer->frames.directory().c_str());
     if (!o.video.empty()) std::printf("  video: %s\n", assemble_video(writer->frames.directory(), o.video, 25.0).message.c_str());
   }
-  return r.status == "diverged" ? exit_diverged : 0;
+  if (r.status == run_files::status::runaway) std::fprintf(stderr, "pushbelt run: warning: %s\n", r.diagnosis.c_str());
+  if (r.status == run_files::status::interrupted) return interrupted_exit_status(r.interrupted_by);
+  return r.status == run_files::status::diverged ? exit_diverged : 0;
 }
 
 }  // namespace
@@ -127,6 +151,7 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--out", o->out, "Output directory (summary.json, timeseries.csv, blocks.csv, rings.csv, wrap.csv)");
   app->add_option("--threads", o->threads, "OpenMP threads (0: one per core); results are identical for any count");
   app->add_flag("--quiet", o->quiet, "No progress bar");
+  app->add_flag("--force", o->force, "Replace the run files of a folder that holds a run of another scenario");
   app->add_option("--render-every", o->render_every, "Write a picture every N samples (simulation.sample_interval) to DIR/frames");
   app->add_option("--render-field", o->render_field, "Field of the frames: " + field_names_text() + " (default compression)");
   app->add_option("--render-camera", o->render_camera, "Camera of the frames: " + camera_preset_names_text() + " (default side)");

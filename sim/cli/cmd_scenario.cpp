@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "sim/cli/cli.hpp"
+#include "sim/run/run.hpp"
+#include "sim/scenario/build_model.hpp"
 
 namespace pushbelt {
 namespace {
@@ -19,7 +21,11 @@ int run_scenario(const ScenarioOptions& o) {
   } else if (o.reference) {
     std::cout << reference_scenario_text();
   } else {
-    std::cout << resolved_scenario_yaml(o.scenario.file_or_reference(), o.scenario.overrides());
+    // The checks of `pushbelt run` too (the model's build and the run's length), so a scenario this
+    // command accepts is one run accepts.
+    const std::string text = resolved_scenario_yaml(o.scenario.file_or_reference(), o.scenario.overrides());
+    check_run_plan(build_model(o.scenario.load()));
+    std::cout << text;
   }
   return 0;
 }

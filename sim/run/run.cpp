@@ -1,4 +1,5 @@
 #include "sim/run/run.hpp"
+#include "sim/run/run_files.hpp"
 
 #include <omp.h>
 
@@ -9,43 +10,38 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/core/csv.hpp"
+#include "sim/core/input_error.hpp"
 #include "sim/core/json.hpp"
+#include "sim/core/output_file.hpp"
+#include "sim/engine/health.hpp"
 #include "sim/engine/step.hpp"
 #include "sim/engine/stages.hpp"
 
 namespace pushbelt {
 namespace {
 
-const char* timeseries_header =
-    "time,Tp,Ts,Fp,Fs,omega_p,omega_s,ratio_geometric,ratio_speed,slip,traction,psi,efficiency,band_tension,"
-    "compression_lower,compression_upper,drive_torque_p,drive_torque_s,input_work,output_work,dissipated,stored,"
-    "energy_balance_error,Rp_sheave,Rs_sheave,dissipated_block_pulley,dissipated_block_block,dissipated_block_ring,"
-    "dissipated_ring_ring,dissipated_ring_damping,dissipated_sheave_damping,dissipated_sheave_deflection\n";
-
-void write_timeseries_row(std::ofstream& out, const Sample& s, const Data& d) {
+// One row of timeseries.csv, built whole in a buffer (cells in the order of timeseries_columns()).
+std::string timeseries_row(const Sample& s, const Data& d) {
   char line[1536];
-  std::snprintf(line, sizeof line,
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.12g,%.12g",
-                s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, s.slip, s.traction, s.psi,
-                s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
-                d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error,
-                s.Rp_sheave, s.Rs_sheave);
-  out << line;
+  int n = std::snprintf(line, sizeof line,
+                        "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                        "%.12g,%.12g",
+                        s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, s.slip, s.traction, s.psi,
+                        s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
+                        d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error,
+                        s.Rp_sheave, s.Rs_sheave);
+  std::string row(line, std::size_t(std::clamp(n, 0, int(sizeof line) - 1)));
   // The dissipation by contact type, so the loss split of any stretch of the run can be formed.
   const Energy& e = d.energy;
-  std::snprintf(line, sizeof line, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", e.dissipated_block_pulley, e.dissipated_block_block,
-                e.dissipated_block_ring, e.dissipated_ring_ring, e.dissipated_ring_damping, e.dissipated_sheave_damping,
-                e.dissipated_sheave_deflection);
-  out << line;
-  out.flush();
+  n = std::snprintf(line, sizeof line, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", e.dissipated_block_pulley, e.dissipated_block_block,
+                    e.dissipated_block_ring, e.dissipated_ring_ring, e.dissipated_ring_damping, e.dissipated_sheave_damping,
+                    e.dissipated_sheave_deflection);
+  row.append(line, std::size_t(std::clamp(n, 0, int(sizeof line) - 1)));
+  return row;
 }
 
-void write_file(const std::string& dir, const std::string& name, const std::string& text) {
-  std::ofstream f(std::filesystem::path(dir) / name);
-  if (!f) throw std::runtime_error("cannot write " + (std::filesystem::path(dir) / name).string());
-  f << text;
-}
+std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
 
 void progress_bar(double fraction, const Sample& s, double wall, double eta) {
   const int width = 30;
@@ -70,58 +66,168 @@ double stored_energy_at_start(const Model& m, const Data& d) {
   return kinetic_energy(m, probe) + elastic_energy(m, probe);
 }
 
+// What a diverged run tells the user to try.
+constexpr const char* divergence_hint =
+    "hint: a value of the scenario (a stiffness, mass, speed or load) is far outside what the model was built for, or the "
+    "step is too large: check the scenario against the reference (pushbelt scenario) and lower simulation.time_step_safety";
+
+std::string at_step(const Data& d) {
+  char where[96];
+  std::snprintf(where, sizeof where, "step %lld (t = %.9g s): ", static_cast<long long>(d.step), d.time);
+  return where;
+}
+
 }  // namespace
+
+std::string first_non_finite_cell(const std::string& row, const std::vector<std::string>& columns) {
+  std::size_t start = 0, column = 0;
+  while (start <= row.size()) {
+    std::size_t end = row.find_first_of(",\n", start);
+    if (end == std::string::npos) end = row.size();
+    const std::string cell = row.substr(start, end - start);
+    double v = 0;
+    if (parse_csv_number(cell, v) && !std::isfinite(v)) return column < columns.size() ? columns[column] : "column " + std::to_string(column);
+    if (end >= row.size() || row[end] == '\n') break;
+    start = end + 1;
+    ++column;
+  }
+  return {};
+}
+
+std::string drop_non_finite_rows(const std::string& csv, const std::vector<std::string>& columns, int& dropped) {
+  dropped = 0;
+  std::string out;
+  std::size_t start = 0;
+  bool header = true;
+  while (start < csv.size()) {
+    std::size_t end = csv.find('\n', start);
+    end = end == std::string::npos ? csv.size() : end + 1;
+    const std::string line = csv.substr(start, end - start);
+    if (header || first_non_finite_cell(line, columns).empty()) {
+      out += line;
+    } else {
+      ++dropped;
+    }
+    header = false;
+    start = end;
+  }
+  return out;
+}
+
+void check_run_plan(const Model& m) {
+  const double dt = m.opt.dt;
+  const std::string set_by = "the critical step " + std::to_string(m.opt.critical_dt) + " s is set by the " + m.opt.critical_what;
+  if (!std::isfinite(dt) || dt <= 0) {
+    throw InputError(m.source, 0, "simulation.time_step", "the time step is not a positive number (" + set_by + ")",
+                     "a scenario whose stiffnesses and masses give a positive critical step");
+  }
+  // An estimate that is not a number: a stiffness or mass of those contacts overflowed.
+  for (const auto& [what, limit] : m.opt.step_limits) {
+    if (!std::isfinite(limit) || limit <= 0) {
+      throw InputError(m.source, 0, "contact", "the critical step of the " + what + " is not a positive number: a stiffness or mass of it is out of scale",
+                       "contact stiffnesses and masses within a few decades of the reference (pushbelt scenario --reference)");
+    }
+  }
+  const double steps = m.opt.end_time / dt;
+  if (!(steps <= max_run_steps)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%.3g s at a step of %.3g s is %.3g steps, more than a run can take", m.opt.end_time, dt, steps);
+    char allowed[160];
+    std::snprintf(allowed, sizeof allowed, "value <= %.3g s at this step, or stiffnesses and masses nearer the reference", max_run_steps * dt);
+    throw InputError(m.source, 0, "simulation.end_time", std::string(text) + " (" + set_by + ")", allowed);
+  }
+}
+
+RunPlan plan_run(const Model& m) {
+  RunPlan p;
+  p.dt = m.opt.dt;
+  p.steps_per_sample = std::max(1L, std::lround(m.opt.sample_interval / m.opt.dt));
+  p.total_steps = std::lround(m.opt.end_time / m.opt.dt);
+  return p;
+}
 
 RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
   if (m.opt.threads > 0) omp_set_num_threads(m.opt.threads);
   RunReport report;
   const double wall0 = omp_get_wtime();
+  RunPlan plan = plan_run(m);
+  const long steps_per_sample = plan.steps_per_sample;
+  const long total_steps = plan.total_steps;
   d.energy.initial_stored = stored_energy_at_start(m, d);
+  // One force evaluation costs about what a step costs: the first estimate of the run's length.
+  plan.eta_seconds = (omp_get_wtime() - wall0) * double(total_steps);
 
-  std::ofstream ts;
+  AppendFile ts;
   if (!cfg.out_dir.empty()) {
     std::filesystem::create_directories(cfg.out_dir);
-    write_file(cfg.out_dir, "scenario.yaml", cfg.scenario_yaml);
-    ts.open(std::filesystem::path(cfg.out_dir) / "timeseries.csv");
-    if (!ts) throw std::runtime_error("cannot write " + cfg.out_dir + "/timeseries.csv");
-    ts << timeseries_header;
+    if (!cfg.scenario_yaml.empty()) atomic_write_file(path_in(cfg.out_dir, run_files::scenario), cfg.scenario_yaml);
+    ts.open(path_in(cfg.out_dir, run_files::timeseries));
+    ts.append(run_files::header_line(run_files::timeseries_columns()));
   }
+  if (cfg.on_start) cfg.on_start(plan);
 
-  const long steps_per_sample = std::max(1L, std::lround(m.opt.sample_interval / m.opt.dt));
-  const long total_steps = std::lround(m.opt.end_time / m.opt.dt);
   SteadyState steady(m.opt.average_window, m.opt.steady_tolerance, m.opt.ramp_time, m.pulley[secondary].cos_beta);
   Distributions steady_dist(m), tail_dist(m);
   double next_progress = wall0;
   int frame = 0;
-  report.status = "end_time";
+  report.status = run_files::status::end_time;
+  // The state of the last healthy sample: what a diverged run's end files and summary show, so
+  // nothing non-finite reaches an output.
+  Data last_good = d;
+  auto diverge = [&](const std::string& why) {
+    report.status = run_files::status::diverged;
+    report.diagnosis = at_step(d) + why + "; " + divergence_hint;
+    report.diverged_at_step = d.step;
+  };
+  if (std::string why = check_health(m, d); !why.empty()) {
+    diverge("the assembled belt: " + why);
+  } else if (!std::isfinite(d.energy.initial_stored)) {
+    diverge("the stored energy of the assembled belt is not finite");
+  }
 
-  for (long k = 1; k <= total_steps; ++k) {
+  for (long k = 1; k <= total_steps && report.status != run_files::status::diverged; ++k) {
     step(m, d);
+    if (cfg.interrupt && *cfg.interrupt != 0) {
+      report.interrupted_by = int(*cfg.interrupt);
+      if (std::string why = check_health(m, d); !why.empty()) {
+        diverge(why);
+      } else {
+        report.status = run_files::status::interrupted;
+        report.diagnosis = at_step(d) + "interrupted by signal " + std::to_string(report.interrupted_by) +
+                           "; the rows and averages so far are kept";
+        last_good = d;
+      }
+      break;
+    }
     if (k % 100 == 0 || k % steps_per_sample == 0) {
       if (std::string why = check_health(m, d); !why.empty()) {
-        report.status = "diverged";
-        report.diagnosis = "t = " + std::to_string(d.time) + " s: " + why;
+        diverge(why);
         break;
       }
     }
     if (k % steps_per_sample != 0) continue;
 
     const Sample s = measure(m, d);
-    report.last = s;
-    ++report.samples;
     // Energy appearing from nowhere is the signature of an unstable integration.
     const double scale = std::max({s.input_work, d.energy.initial_stored, 1e-3});
     if (s.stored - d.energy.initial_stored - (s.input_work - s.output_work) > 0.5 * scale && s.time > 1e-4) {
-      report.status = "diverged";
-      report.diagnosis = "t = " + std::to_string(d.time) + " s: stored energy grows beyond the work put in (" +
-                         std::to_string(s.stored) + " J stored, " + std::to_string(s.input_work) +
-                         " J input): the integration is unstable; lower simulation.time_step_safety";
+      diverge("stored energy grows beyond the work put in (" + std::to_string(s.stored) + " J stored, " +
+              std::to_string(s.input_work) + " J input): the integration is unstable");
       break;
     }
+    // Every cell of the row finite before it is written.
+    const std::string row = timeseries_row(s, d);
+    if (const std::string bad = first_non_finite_cell(row, run_files::timeseries_columns()); !bad.empty()) {
+      diverge("the measured " + bad + " is not finite");
+      break;
+    }
+    report.last = s;
+    ++report.samples;
     steady.add(s);
-    if (ts.is_open()) write_timeseries_row(ts, s, d);
+    if (ts.is_open()) ts.append(row);
     if (steady.steady()) steady_dist.add(m, d);
     if (d.time >= m.opt.end_time - m.opt.average_window) tail_dist.add(m, d);
+    last_good = d;
     if (cfg.frame_every > 0 && cfg.on_frame && report.samples % cfg.frame_every == 0) cfg.on_frame(m, d, frame++);
 
     const double now = omp_get_wtime();
@@ -131,21 +237,45 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
       next_progress = now + 0.5;
     }
     if (m.opt.stop_at_steady_state && steady.steady() && d.time - steady.steady_since() >= m.opt.average_window) {
-      report.status = "steady";
+      report.status = run_files::status::steady;
       break;
     }
   }
   if (cfg.progress) std::fprintf(stderr, "\n");
-  if (report.status == "end_time" && steady.steady()) report.status = "steady";
+  // The end state is checked like every sample; a diverged run shows its last healthy sample.
+  if (report.status != run_files::status::diverged) {
+    if (std::string why = check_health(m, d); !why.empty()) diverge(why);
+  }
+  if (report.status == run_files::status::diverged) d = last_good;
+  if (report.status == run_files::status::end_time && steady.steady()) report.status = run_files::status::steady;
   report.average = steady.average();
   report.steady_since = steady.steady_since();
+  // Far outside the operating point: the belt slips through (|slip| above 50 %).
+  if ((report.status == run_files::status::steady || report.status == run_files::status::end_time) && report.samples > 0 &&
+      std::fabs(report.average.slip) > runaway_slip) {
+    report.status = run_files::status::runaway;
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "the slip is %.3g %% over the last window (more than %.0f %%): the belt slips through; the operating point "
+                  "(operation.primary_torque, operation.secondary_clamping_force) is far outside what the belt can carry",
+                  100 * report.average.slip, 100 * runaway_slip);
+    report.diagnosis = why;
+  }
   report.wall_time = omp_get_wtime() - wall0;
 
   if (!cfg.out_dir.empty()) {
-    write_file(cfg.out_dir, "summary.json", summary_json(m, d, report));
-    write_file(cfg.out_dir, "blocks.csv", blocks_csv(m, d));
-    write_file(cfg.out_dir, "rings.csv", rings_csv(m, d));
-    write_file(cfg.out_dir, "wrap.csv", (steady.steady() ? steady_dist : tail_dist).csv(m));
+    ts.close();
+    // summary.json last: its presence means the run ended and every other file is whole.
+    auto end_file = [&](const char* name, const std::string& text, const std::vector<std::string>& columns) {
+      int dropped = 0;
+      const std::string kept = drop_non_finite_rows(text, columns, dropped);
+      if (dropped > 0) report.rows_left_out.emplace_back(name, dropped);
+      atomic_write_file(path_in(cfg.out_dir, name), kept);
+    };
+    end_file(run_files::blocks, blocks_csv(m, d), run_files::blocks_columns());
+    end_file(run_files::rings, rings_csv(m, d), run_files::rings_columns());
+    end_file(run_files::wrap, (steady.steady() ? steady_dist : tail_dist).csv(m), run_files::wrap_columns(m.ring.layers));
+    atomic_write_file(path_in(cfg.out_dir, run_files::summary), summary_json(m, d, report));
   }
   return report;
 }
@@ -155,35 +285,60 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   const Energy& e = d.energy;
   JsonWriter j;
   j.begin_object();
-  j.field("status", r.status);
-  if (!r.diagnosis.empty()) j.field("diagnosis", r.diagnosis);
+  j.field(run_files::key::status, r.status);
+  if (!r.diagnosis.empty()) j.field(run_files::key::diagnosis, r.diagnosis);
   j.field("scenario", m.source);
-  // Measurements: null where a diverged run left them undefined.
+  // Measurements: the steady-state averages (or those of the last window). A diverged run, a run
+  // without a sample, or averages that are not all finite leave them out and say why, so a reader
+  // never takes a number of a broken state for a result.
   const std::pair<const char*, double> measured[] = {
-      {"Tp", a.Tp}, {"Ts", a.Ts}, {"Fp", a.Fp}, {"Fs", a.Fs}, {"omega_p", a.omega_p}, {"omega_s", a.omega_s},
+      {"Tp", a.Tp}, {"Ts", a.Ts}, {"Fp", a.Fp}, {run_files::key::Fs, a.Fs}, {"omega_p", a.omega_p}, {"omega_s", a.omega_s},
       {"ratio_geometric", a.ratio_geometric}, {"ratio_speed", a.ratio_speed}, {"slip", a.slip}, {"traction", a.traction},
       {"psi", a.psi}, {"efficiency", a.efficiency}, {"band_tension", a.band_tension},
       {"compression_lower_strand", a.compression_lower}, {"compression_upper_strand", a.compression_upper},
-      {"energy_balance_error", r.last.energy_balance_error}};
-  for (const auto& [name, value] : measured) j.measurement(name, value);
-  j.field("blocks", m.block.count).field("ring_layers", m.ring.layer_count()).field("ring_nodes_per_layer", m.ring.nodes);
-  j.field("play", m.block.play).field("block_mass", m.block.mass).field("block_mass_source", m.block.mass_source);
+      {run_files::key::energy_balance_error, r.last.energy_balance_error}};
+  std::string left_out;
+  if (r.status == run_files::status::diverged) {
+    left_out = "the run diverged: averages over a state that ran away mean nothing (timeseries.csv has every healthy sample)";
+  } else if (r.samples == 0) {
+    left_out = "the run ended before its first sample";
+  } else {
+    for (const auto& [name, value] : measured) {
+      if (!std::isfinite(value) && left_out.empty()) left_out = std::string("the average of ") + name + " is not finite";
+    }
+  }
+  if (left_out.empty()) {
+    for (const auto& [name, value] : measured) j.measurement(name, value);
+  } else {
+    j.field(run_files::key::averages_left_out, left_out);
+  }
+  if (r.diverged_at_step >= 0) j.field("diverged_at_step", r.diverged_at_step);
+  if (r.interrupted_by != 0) j.field("interrupted_by_signal", r.interrupted_by);
+  if (!r.rows_left_out.empty()) {
+    // Rows of the end files with a cell that is not finite: left out, never written as nan.
+    j.key("rows_left_out").begin_object();
+    for (const auto& [file, rows] : r.rows_left_out) j.field(file, rows);
+    j.end_object();
+  }
+  j.field(run_files::key::blocks, m.block.count).field("ring_layers", m.ring.layer_count()).field("ring_nodes_per_layer", m.ring.nodes);
+  j.field(run_files::key::play, m.block.play).field(run_files::key::block_mass, m.block.mass).field("block_mass_source", m.block.mass_source);
   j.field("dt", m.opt.dt).field("critical_dt", m.opt.critical_dt).field("critical_dt_set_by", m.opt.critical_what);
   j.key("step_limits").begin_object();
-  for (const auto& [what, dt] : m.opt.step_limits) j.field(what, dt);
+  for (const auto& [what, dt] : m.opt.step_limits) j.measurement(what, dt);
   j.end_object();
-  j.field("steps", static_cast<long long>(d.step)).field("sim_time", d.time).field("wall_time", r.wall_time);
-  j.field("steady_since", r.steady_since).field("samples", r.samples);
+  j.field("steps", static_cast<long long>(d.step)).field(run_files::key::sim_time, d.time).field(run_files::key::wall_time, r.wall_time);
+  j.field(run_files::key::steady_since, r.steady_since).field("samples", r.samples);
   j.field("threads", omp_get_max_threads());
+  // Energies of the state the files show (for a diverged run its last healthy sample).
   j.key("energy").begin_object();
-  j.field("input_work", e.input_work).field("output_work", e.output_work);
-  j.field("dissipated_block_pulley", e.dissipated_block_pulley).field("dissipated_block_block", e.dissipated_block_block);
-  j.field("dissipated_block_ring", e.dissipated_block_ring).field("dissipated_ring_ring", e.dissipated_ring_ring);
-  j.field("dissipated_ring_damping", e.dissipated_ring_damping).field("dissipated_sheave_damping", e.dissipated_sheave_damping);
-  j.field("dissipated_sheave_deflection", e.dissipated_sheave_deflection);
+  j.measurement("input_work", e.input_work).measurement("output_work", e.output_work);
+  j.measurement("dissipated_block_pulley", e.dissipated_block_pulley).measurement("dissipated_block_block", e.dissipated_block_block);
+  j.measurement("dissipated_block_ring", e.dissipated_block_ring).measurement("dissipated_ring_ring", e.dissipated_ring_ring);
+  j.measurement("dissipated_ring_damping", e.dissipated_ring_damping).measurement("dissipated_sheave_damping", e.dissipated_sheave_damping);
+  j.measurement("dissipated_sheave_deflection", e.dissipated_sheave_deflection);
   j.measurement("stored_start", e.initial_stored).measurement("stored_end", r.last.stored);
   j.end_object();
-  j.key("stage_seconds").begin_object();
+  j.key(run_files::key::stage_seconds).begin_object();
   for (int i = 0; i < StageTimers::count; ++i) j.field(StageTimers::name(i), d.timers.seconds[i]);
   j.end_object();
   j.end_object();
@@ -193,8 +348,7 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
 std::string blocks_csv(const Model& m, const Data& d) {
   std::ostringstream out;
   out.precision(10);
-  out << "index,x,y,z,segment,s,wrap_angle,radial_position,compression,gap,flank_normal_force,friction_tangential,"
-         "friction_radial,slip_speed,speed,qw,qx,qy,qz,sliding_angle\n";
+  out << run_files::header_line(run_files::blocks_columns());
   const auto records = block_records(m, d);
   for (int b = 0; b < m.block.count; ++b) {
     const BlockRecord& r = records[b];
@@ -212,7 +366,7 @@ std::string blocks_csv(const Model& m, const Data& d) {
 std::string rings_csv(const Model& m, const Data& d) {
   std::ostringstream out;
   out.precision(10);
-  out << "layer,pack,layer_in_pack,node,x,y,z,tension\n";
+  out << run_files::header_line(run_files::rings_columns());
   const int n = m.ring.nodes;
   for (int l = 0; l < m.ring.layer_count(); ++l) {
     for (int i = 0; i < n; ++i) {

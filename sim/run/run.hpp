@@ -8,8 +8,11 @@
 //   scenario.yaml    the resolved scenario of the run
 #pragma once
 
+#include <csignal>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/engine/data.hpp"
 #include "sim/engine/measurement.hpp"
@@ -17,26 +20,57 @@
 
 namespace pushbelt {
 
+// A run's length, known before its first step (the header `pushbelt run` prints).
+struct RunPlan {
+  double dt = 0;
+  long steps_per_sample = 1;
+  long total_steps = 0;
+  double eta_seconds = 0;  // estimated from the cost of one force evaluation
+};
+RunPlan plan_run(const Model& m);
+
+// Most steps a run may take: more is a scenario whose critical step collapsed (a stiffness or mass
+// far out of scale), which would never finish.
+inline constexpr double max_run_steps = 1e9;
+// Throws InputError when the run could not finish: a step that is not a positive finite number, or
+// more than max_run_steps steps. `pushbelt scenario` checks the same, so it refuses what run would.
+void check_run_plan(const Model& m);
+
+// |slip| averaged over the last window above which a run ends with status "runaway".
+inline constexpr double runaway_slip = 0.5;
+
 struct RunConfig {
   std::string out_dir;          // empty: write nothing (tests)
   bool progress = false;        // progress bar on stderr
   std::string scenario_yaml;    // resolved scenario text for scenario.yaml
   int frame_every = 0;          // call on_frame every N samples (0: never)
   std::function<void(const Model&, const Data&, int frame)> on_frame;
+  // Called once before the first step.
+  std::function<void(const RunPlan&)> on_start;
+  // Set (to the signal number) by a signal handler: the run ends after the current step with
+  // status "interrupted" and writes its files (sim/run/interrupt.hpp).
+  const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
 struct RunReport {
-  std::string status;      // "steady", "end_time" (not steady when it ended), "diverged"
-  std::string diagnosis;   // for "diverged": what, where
+  // "steady", "end_time" (not steady when it ended), "diverged", "runaway" (ended with |slip|
+  // above runaway_slip), "interrupted" (a signal)
+  std::string status;
+  std::string diagnosis;   // for "diverged": the step, the body or quantity, a hint; for the others why
   Sample average;          // steady-state average (or the last window)
   Sample last;             // the last sample
   double wall_time = 0;
   double steady_since = -1;
   int samples = 0;
+  long long diverged_at_step = -1;
+  int interrupted_by = 0;  // the signal number of an interrupted run
+  std::vector<std::pair<std::string, int>> rows_left_out;  // end-file rows with a non-finite cell
 };
 
 // Runs from the assembled state in d until end_time (or steady, when asked) and writes the
-// outputs. A diverging run stops with a diagnosis; what was written stays.
+// outputs, summary.json last. A diverging run stops with a diagnosis; what was written stays, and
+// d and the end files show its last healthy sample. Throws WriteError when an output cannot be
+// written (the run stops; there is no summary.json then).
 RunReport run_simulation(const Model& m, Data& d, const RunConfig& config);
 
 // summary.json text of a report.
@@ -45,5 +79,10 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r);
 // blocks.csv and rings.csv text of the current state.
 std::string blocks_csv(const Model& m, const Data& d);
 std::string rings_csv(const Model& m, const Data& d);
+
+// The column of the first cell of a CSV row that is a number but not finite (empty: none).
+std::string first_non_finite_cell(const std::string& row, const std::vector<std::string>& columns);
+// The CSV text without its data rows that hold a non-finite cell; `dropped` counts them.
+std::string drop_non_finite_rows(const std::string& csv, const std::vector<std::string>& columns, int& dropped);
 
 }  // namespace pushbelt

@@ -10,8 +10,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/run/run_files.hpp"
+
 namespace pushbelt {
 namespace {
+
+namespace rf = run_files;
 
 // The samples of a column from index `first` on.
 std::vector<double> tail(const std::vector<double>& v, std::size_t first) { return {v.begin() + long(first), v.end()}; }
@@ -32,32 +36,36 @@ std::optional<RunSummary> read_run_summary(const std::string& path) {
     return std::nullopt;
   }
   // The last field written is the stage timers: without it the file was cut short.
-  if (!root.IsMap() || !root["status"] || !root["wall_time"] || !root["stage_seconds"]) return std::nullopt;
+  if (!root.IsMap() || !root[rf::key::status] || !root[rf::key::wall_time] || !root[rf::key::stage_seconds]) return std::nullopt;
   try {
     RunSummary s;
-    s.status = root["status"].as<std::string>();
-    if (root["diagnosis"]) s.diagnosis = root["diagnosis"].as<std::string>();
-    s.sim_time = root["sim_time"].as<double>();
-    s.wall_time = root["wall_time"].as<double>();
-    s.steady_since = root["steady_since"].as<double>();
-    s.blocks = root["blocks"].as<int>();
-    s.play = root["play"].as<double>();
-    s.block_mass = root["block_mass"].as<double>();
-    s.energy_balance_error = root["energy_balance_error"].as<double>();
-    s.Fs = root["Fs"].as<double>();
+    s.status = root[rf::key::status].as<std::string>();
+    if (root[rf::key::diagnosis]) s.diagnosis = root[rf::key::diagnosis].as<std::string>();
+    s.sim_time = root[rf::key::sim_time].as<double>();
+    s.wall_time = root[rf::key::wall_time].as<double>();
+    s.steady_since = root[rf::key::steady_since].as<double>();
+    s.blocks = root[rf::key::blocks].as<int>();
+    s.play = root[rf::key::play].as<double>();
+    s.block_mass = root[rf::key::block_mass].as<double>();
+    // A run that diverged (or took no sample) leaves its averages out: NaN here, never a number.
+    const bool averages = !root[rf::key::averages_left_out];
+    const double none = std::nan("");
+    s.energy_balance_error = averages ? root[rf::key::energy_balance_error].as<double>() : none;
+    s.Fs = averages ? root[rf::key::Fs].as<double>() : none;
     return s;
   } catch (const YAML::Exception&) {
     return std::nullopt;
   }
 }
 
+// The loss types the validation splits (run_files::dissipation_types() less the sheave deflection).
 const std::vector<std::string>& loss_types() {
   static const std::vector<std::string> t = {"block_pulley", "block_block", "block_ring", "ring_ring", "ring_damping", "sheave_damping"};
   return t;
 }
 
 RunAverages average_time_series(const CsvColumns& ts, double from, double Rs, double cos_beta) {
-  const std::vector<double> time = ts.numbers("time");
+  const std::vector<double> time = ts.numbers(rf::ts::time);
   if (time.empty()) throw std::runtime_error("time series without samples");
   const std::size_t first = std::size_t(std::lower_bound(time.begin(), time.end(), from) - time.begin());
   const std::size_t start = std::min(first, time.size() - 1);
@@ -66,17 +74,17 @@ RunAverages average_time_series(const CsvColumns& ts, double from, double Rs, do
   a.to = time.back();
   a.samples = int(time.size() - start);
   auto column = [&](const char* name) { return tail(ts.numbers(name), start); };
-  const std::vector<double> Tp = column("Tp"), Ts = column("Ts"), wp = column("omega_p"), ws = column("omega_s");
+  const std::vector<double> Tp = column(rf::ts::Tp), Ts = column(rf::ts::Ts), wp = column(rf::ts::omega_p), ws = column(rf::ts::omega_s);
   a.Tp = batch_mean(Tp);
   a.Ts = batch_mean(Ts);
-  a.Fp = batch_mean(column("Fp"));
-  a.Fs = batch_mean(column("Fs"));
+  a.Fp = batch_mean(column(rf::ts::Fp));
+  a.Fs = batch_mean(column(rf::ts::Fs));
   a.omega_p = batch_mean(wp);
   a.omega_s = batch_mean(ws);
-  a.band_tension = batch_mean(column("band_tension"));
-  a.compression_lower = batch_mean(column("compression_lower"));
-  a.compression_upper = batch_mean(column("compression_upper"));
-  a.ratio_geometric = batch_mean(column("ratio_geometric")).mean;
+  a.band_tension = batch_mean(column(rf::ts::band_tension));
+  a.compression_lower = batch_mean(column(rf::ts::compression_lower));
+  a.compression_upper = batch_mean(column(rf::ts::compression_upper));
+  a.ratio_geometric = batch_mean(column(rf::ts::ratio_geometric)).mean;
 
   a.psi = a.Fs.mean != 0 ? a.Fp.mean / a.Fs.mean : 0.0;
   a.psi_error = ratio_standard_error(a.Fp, a.Fs);
@@ -96,12 +104,12 @@ RunAverages average_time_series(const CsvColumns& ts, double from, double Rs, do
   const double span = time.back() - time[start];
   if (span > 0) {
     for (const std::string& type : loss_types()) {
-      const std::string name = "dissipated_" + type;
+      const std::string name = rf::ts::dissipated_prefix + type;
       if (!ts.has(name)) continue;
       const std::vector<double> e = ts.numbers(name);
       a.loss_power[type] = (e.back() - e[start]) / span;
     }
-    const std::vector<double> stored = ts.numbers("stored"), in = ts.numbers("input_work"), out = ts.numbers("output_work");
+    const std::vector<double> stored = ts.numbers(rf::ts::stored), in = ts.numbers(rf::ts::input_work), out = ts.numbers(rf::ts::output_work);
     a.stored_change_rate = (stored.back() - stored[start]) / span;
     a.work_in_rate = (in.back() - in[start]) / span;
     a.work_out_rate = (out.back() - out[start]) / span;
@@ -110,12 +118,12 @@ RunAverages average_time_series(const CsvColumns& ts, double from, double Rs, do
 }
 
 WrapProfile wrap_profile(const CsvColumns& wrap, const std::string& segment) {
-  const std::vector<std::string>& seg = wrap.text("segment");
-  const std::vector<double> theta = wrap.numbers("coordinate"), S = wrap.numbers("band_tension"), Q = wrap.numbers("compression"),
-                            FN = wrap.numbers("flank_normal_force"), ft = wrap.numbers("friction_tangential"),
-                            fr = wrap.numbers("friction_radial"), r = wrap.numbers("radial_position"),
-                            v = wrap.numbers("slip_speed"), n = wrap.numbers("block_samples");
-  const std::vector<double> run = wrap.has("running_speed") ? wrap.numbers("running_speed") : std::vector<double>{};
+  const std::vector<std::string>& seg = wrap.text(rf::wrapc::segment);
+  const std::vector<double> theta = wrap.numbers(rf::wrapc::coordinate), S = wrap.numbers(rf::wrapc::band_tension), Q = wrap.numbers(rf::wrapc::compression),
+                            FN = wrap.numbers(rf::wrapc::flank_normal_force), ft = wrap.numbers(rf::wrapc::friction_tangential),
+                            fr = wrap.numbers(rf::wrapc::friction_radial), r = wrap.numbers(rf::wrapc::radial_position),
+                            v = wrap.numbers(rf::wrapc::slip_speed), n = wrap.numbers(rf::wrapc::block_samples);
+  const std::vector<double> run = wrap.has(rf::wrapc::running_speed) ? wrap.numbers(rf::wrapc::running_speed) : std::vector<double>{};
   WrapProfile p;
   for (std::size_t i = 0; i < seg.size(); ++i) {
     if (seg[i] != segment) continue;
@@ -134,8 +142,8 @@ WrapProfile wrap_profile(const CsvColumns& wrap, const std::string& segment) {
 }
 
 StrandMeans strand_means(const CsvColumns& wrap, const std::string& segment) {
-  const std::vector<std::string>& seg = wrap.text("segment");
-  const std::vector<double> S = wrap.numbers("band_tension"), Q = wrap.numbers("compression");
+  const std::vector<std::string>& seg = wrap.text(rf::wrapc::segment);
+  const std::vector<double> S = wrap.numbers(rf::wrapc::band_tension), Q = wrap.numbers(rf::wrapc::compression);
   StrandMeans m;
   int n = 0;
   for (std::size_t i = 0; i < seg.size(); ++i) {
@@ -152,7 +160,7 @@ StrandMeans strand_means(const CsvColumns& wrap, const std::string& segment) {
 }
 
 void check_wrap_segments(const CsvColumns& wrap, const std::string& what) {
-  for (const std::string& s : wrap.text("segment")) {
+  for (const std::string& s : wrap.text(rf::wrapc::segment)) {
     if (s != "primary" && s != "lower_strand" && s != "secondary" && s != "upper_strand") {
       throw std::runtime_error(what + ": segment: unknown '" + s + "' (allowed: primary, lower_strand, secondary, upper_strand)");
     }
@@ -161,9 +169,9 @@ void check_wrap_segments(const CsvColumns& wrap, const std::string& what) {
 
 PlayLocation play_location(const CsvColumns& wrap, int blocks) {
   if (blocks <= 0) throw std::invalid_argument("play_location: block count " + std::to_string(blocks) + " (allowed: > 0)");
-  check_wrap_segments(wrap, "wrap.csv");
-  const std::vector<std::string>& seg = wrap.text("segment");
-  const std::vector<double> gap = wrap.numbers("gap"), n = wrap.numbers("block_samples");
+  check_wrap_segments(wrap, rf::wrap);
+  const std::vector<std::string>& seg = wrap.text(rf::wrapc::segment);
+  const std::vector<double> gap = wrap.numbers(rf::wrapc::gap), n = wrap.numbers(rf::wrapc::block_samples);
   PlayLocation p;
   double samples = 0;
   for (std::size_t i = 0; i < seg.size(); ++i) {

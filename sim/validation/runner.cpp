@@ -96,7 +96,8 @@ pid_t spawn_run(const RunnerConfig& c, const RunRequest& r, const fs::path& dir)
     args.push_back("--set");
     args.push_back(o.key + "=" + o.value);
   }
-  args.insert(args.end(), {"--out", dir.string(), "--quiet"});
+  // The run folders are the validation's own: a point whose scenario changed replaces its run.
+  args.insert(args.end(), {"--out", dir.string(), "--quiet", "--force"});
   std::vector<std::string> env = child_environment();
   std::vector<char*> argv = pointers(args), envp = pointers(env);
 
@@ -117,7 +118,9 @@ pid_t spawn_run(const RunnerConfig& c, const RunRequest& r, const fs::path& dir)
 std::string point_scenario_yaml(const RunnerConfig& c, const RunRequest& r) { return resolved_scenario_yaml(c.scenario_file, all_sets(c, r)); }
 
 bool run_is_finished(const std::string& dir, const std::string& scenario_yaml) {
-  if (!read_run_summary((fs::path(dir) / "summary.json").string())) return false;
+  // An interrupted run wrote its summary but did not finish: it runs again.
+  const std::optional<RunSummary> s = read_run_summary((fs::path(dir) / "summary.json").string());
+  if (!s || s->status == "interrupted") return false;
   return slurp(fs::path(dir) / "scenario.yaml") == scenario_yaml;
 }
 
