@@ -330,14 +330,24 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.field(run_files::key::steady_since, r.steady_since).field("samples", r.samples);
   j.field("threads", omp_get_max_threads());
   // Energies of the state the files show (for a diverged run its last healthy sample).
-  j.key("energy").begin_object();
-  j.measurement("input_work", e.input_work).measurement("output_work", e.output_work);
-  j.measurement("dissipated_block_pulley", e.dissipated_block_pulley).measurement("dissipated_block_block", e.dissipated_block_block);
-  j.measurement("dissipated_block_ring", e.dissipated_block_ring).measurement("dissipated_ring_ring", e.dissipated_ring_ring);
-  j.measurement("dissipated_ring_damping", e.dissipated_ring_damping).measurement("dissipated_sheave_damping", e.dissipated_sheave_damping);
-  j.measurement("dissipated_sheave_deflection", e.dissipated_sheave_deflection);
-  j.measurement("stored_start", e.initial_stored).measurement("stored_end", r.last.stored);
-  j.end_object();
+  bool energies_finite = true;
+  for (double v : {e.input_work, e.output_work, e.dissipated_block_pulley, e.dissipated_block_block, e.dissipated_block_ring,
+                   e.dissipated_ring_ring, e.dissipated_ring_damping, e.dissipated_sheave_damping, e.dissipated_sheave_deflection,
+                   e.initial_stored, r.last.stored}) {
+    energies_finite = energies_finite && std::isfinite(v);
+  }
+  if (!energies_finite) {
+    j.field("energy_left_out", "an energy of the run is not finite (the state it was formed from ran away)");
+  } else {
+    j.key("energy").begin_object();
+    j.measurement("input_work", e.input_work).measurement("output_work", e.output_work);
+    j.measurement("dissipated_block_pulley", e.dissipated_block_pulley).measurement("dissipated_block_block", e.dissipated_block_block);
+    j.measurement("dissipated_block_ring", e.dissipated_block_ring).measurement("dissipated_ring_ring", e.dissipated_ring_ring);
+    j.measurement("dissipated_ring_damping", e.dissipated_ring_damping).measurement("dissipated_sheave_damping", e.dissipated_sheave_damping);
+    j.measurement("dissipated_sheave_deflection", e.dissipated_sheave_deflection);
+    j.measurement("stored_start", e.initial_stored).measurement("stored_end", r.last.stored);
+    j.end_object();
+  }
   j.key(run_files::key::stage_seconds).begin_object();
   for (int i = 0; i < StageTimers::count; ++i) j.field(StageTimers::name(i), d.timers.seconds[i]);
   j.end_object();

@@ -30,6 +30,9 @@ constexpr const char* reference_name = "<reference p811>";
 // Largest stick stiffness of a contact, as a multiple of its normal stiffness (an elastic contact's
 // tangential stiffness is below its normal one; the reference's are 0.1 to 0.7 of it).
 constexpr double max_tangential_to_normal = 10.0;
+// Largest contact stiffness: twelve decades above the reference's; beyond it the explicit step
+// falls below 1e-11 s (or the stiffness overflows the critical-step estimate).
+constexpr double max_contact_stiffness = 1e20;
 
 // Largest scenario file: far above any real one, so /dev/zero or a wrong file is refused at once.
 constexpr std::size_t max_scenario_bytes = std::size_t(16) << 20;
@@ -433,6 +436,10 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   for (const auto& [pair, c] : {std::pair{"contact.block_pulley", &s.contact.block_pulley}, std::pair{"contact.block_block", &s.contact.block_block},
                                 std::pair{"contact.block_ring", &s.contact.block_ring}, std::pair{"contact.ring_ring", &s.contact.ring_ring},
                                 std::pair{"contact.nose", &s.contact.nose}}) {
+    if (c->stiffness > max_contact_stiffness) {
+      fail(std::string(pair) + ".stiffness", "far out of scale: the critical step would collapse (the reference's are about 1e8 N/m)",
+           "0 < value <= " + number(max_contact_stiffness) + " N/m");
+    }
     if (c->tangential_stiffness > max_tangential_to_normal * c->stiffness) {
       fail(std::string(pair) + ".tangential_stiffness",
            "more than " + number(max_tangential_to_normal) + " times the normal stiffness (" + std::string(pair) + ".stiffness = " +
