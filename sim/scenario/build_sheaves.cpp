@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sim/scenario/build_model.hpp"
+#include "sim/core/csv.hpp"
 #include "sim/core/input_error.hpp"
 
 namespace pushbelt {
@@ -27,6 +28,10 @@ SheaveCompliance face_compliance(const PulleySetParams& set, const std::string& 
   }
   const std::string key = prefix + ".sheave.table";
   const std::string allowed = "a CSV influence table as docs/sheaves.md describes";
+  // Only a regular file below the size limit is opened: a FIFO would block the reader, a device
+  // would feed it without end (pulleys/ reads the table itself; this is the scenario layer's check).
+  constexpr std::size_t max_table_bytes = std::size_t(16) << 20;
+  read_text_file(sh.table, max_table_bytes, key);
   SheaveCompliance c;
   try {
     c = table_compliance(sh.table, sh.fourier_order, sh.hub_radius, set.sheave_outer_radius);

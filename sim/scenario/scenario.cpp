@@ -1,5 +1,6 @@
 #include "sim/scenario/scenario.hpp"
 
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -265,37 +266,44 @@ std::string number(double v) {
   return s.str();
 }
 
-// The centre distances at which this belt has a path within the running-radius limits: the belt
-// lengths eq 2.1 allows grow with the centre distance, so each end is found by bisection (empty
-// when none is found).
+// The centre distances at which this belt has a path within the running-radius limits: a scan
+// over the possible ones (from the pulleys touching to the belt stretched straight), each end of
+// the feasible stretch refined by bisection. Empty when none is found.
 std::string center_distance_range(const Scenario& s) {
   VariatorDims dims = s.variator_dims();
   const auto& v = s.variator;
   const double overlap = std::max(v.primary.max_running_radius + v.secondary.min_running_radius,
                                   v.secondary.max_running_radius + v.primary.min_running_radius);
-  auto lengths_at = [&](double a, LengthRange& out) {
+  auto feasible = [&](double a) {
     dims.center_distance = a;
     try {
-      out = feasible_belt_lengths(dims);
-      return std::isfinite(out.min) && std::isfinite(out.max);
+      const LengthRange r = feasible_belt_lengths(dims);
+      if (!(r.min <= s.belt.length && s.belt.length <= r.max)) return false;
+      const RatioRange q = ratio_limits(dims);
+      return std::isfinite(q.min) && std::isfinite(q.max) && q.min <= q.max;
     } catch (const std::exception&) {
       return false;
     }
   };
-  // The first a where the longest belt reaches L, then the last where the shortest still fits.
-  auto bisect = [&](bool use_max) {
-    double lo = overlap * (1 + 1e-9), hi = std::max(s.belt.length, 2 * overlap);
-    for (int i = 0; i < 200; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      LengthRange r{};
-      const bool ok = lengths_at(mid, r);
-      if (ok && (use_max ? r.max : r.min) >= s.belt.length) hi = mid; else lo = mid;
+  const double lo = overlap, hi = std::max(0.5 * s.belt.length, overlap);
+  const int n = 400;
+  int first = -1, last = -1;
+  for (int i = 1; i < n; ++i) {
+    if (feasible(lo + (hi - lo) * i / n)) {
+      if (first < 0) first = i;
+      last = i;
     }
-    return 0.5 * (lo + hi);
+  }
+  if (first < 0) return {};
+  auto edge = [&](double in, double out) {
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (in + out);
+      (feasible(mid) ? in : out) = mid;
+    }
+    return in;
   };
-  const double a_lo = bisect(true), a_hi = bisect(false);
-  LengthRange check{};
-  if (!(a_hi > a_lo) || !lengths_at(0.5 * (a_lo + a_hi), check)) return {};
+  const double a_lo = edge(lo + (hi - lo) * first / n, lo + (hi - lo) * (first - 1) / n);
+  const double a_hi = edge(lo + (hi - lo) * last / n, lo + (hi - lo) * (last + 1) / n);
   return number(a_lo) + " m <= value <= " + number(a_hi) + " m for belt.length " + number(s.belt.length) + " m";
 }
 
@@ -343,6 +351,14 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   }
   if (!std::isfinite(lengths.min) || !std::isfinite(lengths.max)) {
     fail("variator.center_distance", "no finite belt length fits this centre distance", cd_range());
+  }
+  // Belt and centre distance must fit each other: the one the user changed (the reference's
+  // belt with another centre distance) is the one named.
+  if ((s.belt.length < lengths.min || s.belt.length > lengths.max) && entries.at("belt.length").file == reference_name &&
+      entries.at("variator.center_distance").file != reference_name) {
+    fail("variator.center_distance", std::string("the belt (belt.length ") + number(s.belt.length) + " m) is too " +
+                                         (s.belt.length < lengths.min ? "short" : "long") + " for this centre distance",
+         cd_range());
   }
   if (s.belt.length < lengths.min) {
     fail("belt.length", "belt too short for the centre distance and the smallest running radii",
@@ -603,6 +619,16 @@ std::string scenario_documentation() {
 std::string_view reference_scenario_text() { return embedded::reference_scenario; }
 
 BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geometry, const std::string& file, int line) {
+  // Only an existing regular file below the size limit goes to the mesh reader: a FIFO would block
+  // it, a device feed it without end. A missing file is the reader's to report.
+  const std::string path = resolve_block_mesh_path(value, file);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    const char* kind = S_ISREG(st.st_mode) ? nullptr : S_ISDIR(st.st_mode) ? "a directory" : S_ISFIFO(st.st_mode) ? "a FIFO" : "a device or special file";
+    const std::string allowed = "'parametric' or a regular mesh file (OBJ, STL, glTF) of at most " + std::to_string(max_input_file_bytes) + " bytes";
+    if (kind) throw InputError(file, line, "belt.block.mesh", "'" + excerpt(path) + "' is " + kind + ", not a regular file", allowed);
+    if (std::size_t(st.st_size) > max_input_file_bytes) throw InputError(file, line, "belt.block.mesh", "'" + excerpt(path) + "' is too large", allowed);
+  }
   try {
     return load_block_mesh_file(value, geometry, file);
   } catch (const BlockMeshError& e) {

@@ -145,6 +145,7 @@ namespace {
 TEST(Run, DivergingRunStopsWithADiagnosisAndKeepsItsFiles) {
   // Three meganewtons of clamping crush the contacts at once: the run must say where and stop.
   const std::string dir = "/tmp/pushbelt_diverged_test";
+  std::filesystem::remove_all(dir);  // a run of another scenario there would be refused
   const auto r = test::run_pushbelt("run --quiet --out " + dir +
                                     " --set operation.secondary_clamping_force=3e6 --set simulation.end_time=0.001");
   EXPECT_EQ(r.status, 3) << r.err;
