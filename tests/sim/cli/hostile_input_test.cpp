@@ -22,14 +22,20 @@ using test::ProcessResult;
 using test::TempFile;
 
 // The binary under `timeout`: 124 means it hung.
+// (Its own output files: ctest runs these tests side by side.)
 ProcessResult run_bounded(const std::string& args, int seconds = 20) {
-  const std::string out = "/tmp/pushbelt_hostile_out", err = "/tmp/pushbelt_hostile_err";
+  char out_name[] = "/tmp/pushbelt_hostile_out_XXXXXX", err_name[] = "/tmp/pushbelt_hostile_err_XXXXXX";
+  close(mkstemp(out_name));
+  close(mkstemp(err_name));
+  const std::string out = out_name, err = err_name;
   const std::string cmd = "timeout " + std::to_string(seconds) + " " + PUSHBELT_BINARY + " " + args + " >" + out + " 2>" + err;
   const int raw = std::system(cmd.c_str());
   ProcessResult r;
   if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
   r.out = test::slurp(out);
   r.err = test::slurp(err);
+  fs::remove(out);
+  fs::remove(err);
   return r;
 }
 
