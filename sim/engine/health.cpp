@@ -10,21 +10,34 @@ namespace pushbelt {
 
 std::string check_health(const Model& m, const Data& d) {
   std::ostringstream why;
+  // Non-finite state, each with the keys that usually put it there.
   for (int b = 0; b < m.block.count; ++b) {
     if (!d.blocks.pos[b].allFinite() || !d.blocks.vel[b].allFinite() || !d.blocks.omega_body[b].allFinite()) {
-      why << "block " << b << ": position or velocity is not finite";
+      why << "block " << b << ": position or velocity is not finite (look at belt.block.*, contact.* and operation.* against the reference)";
       return why.str();
     }
   }
   for (std::size_t i = 0; i < d.rings.pos.size(); ++i) {
     if (!d.rings.pos[i].allFinite() || !d.rings.vel[i].allFinite()) {
-      why << "ring layer " << i / m.ring.nodes << " node " << i % m.ring.nodes << ": position or velocity is not finite";
+      why << "ring layer " << i / m.ring.nodes << " node " << i % m.ring.nodes
+          << ": position or velocity is not finite (look at belt.rings.*, contact.ring_ring, contact.block_ring and operation.*)";
       return why.str();
     }
   }
   for (int p = 0; p < 2; ++p) {
-    if (!std::isfinite(d.pulley[p].omega) || !std::isfinite(d.pulley[p].c)) {
-      why << (p == primary ? "primary" : "secondary") << " pulley: speed or sheave position is not finite";
+    const PulleyState& ps = d.pulley[p];
+    if (!std::isfinite(ps.omega) || !std::isfinite(ps.c) || !std::isfinite(ps.angle) || !std::isfinite(ps.c_rate) ||
+        !std::isfinite(ps.drive_torque)) {
+      const char* name = p == primary ? "primary" : "secondary";
+      why << name << " pulley: speed, drive torque or sheave position is not finite (look at variator." << name
+          << ".shaft_inertia, variator." << name << ".moveable_sheave_mass and operation.*)";
+      return why.str();
+    }
+  }
+  const Energy& e = d.energy;
+  for (double v : {e.input_work, e.output_work}) {
+    if (!std::isfinite(v)) {
+      why << "the work put in or taken out is not finite (operation.* speeds and torques far out of scale)";
       return why.str();
     }
   }
