@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 DEMO_OUT ?= out/demo
 VALIDATE_OUT ?= out/validate
 
-.PHONY: all deps configure build demo test bench validate validate-quick validate-shift docs clean
+.PHONY: all deps configure build demo test test-sanitize bench validate validate-quick validate-shift docs clean
 
 all: build
 
@@ -28,6 +28,17 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+# The fast tests (every folder but the physics cases of tests/validation) built with AddressSanitizer
+# and UndefinedBehaviorSanitizer in their own build directory; any report fails the run. CI runs it.
+SANITIZE_BUILD ?= build-sanitize
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPUSHBELT_BENCH=OFF -DPUSHBELT_NATIVE=OFF \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 900 -LE '^validation$$'
 
 bench: build
 	@mkdir -p $(BUILD)/bench-results

@@ -67,7 +67,7 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
     if (!it->first.IsScalar()) throw InputError(file, line, prefix, "a key must be a plain name");
     const std::string path = join(prefix, it->first.Scalar());
     if (!seen.insert(path).second) throw InputError(file, line, excerpt(path), "key given twice");
-    const YAML::Node& value = it->second;
+    const YAML::Node value = it->second;  // a copy: it-> yields a temporary (yaml-cpp), a reference would dangle
     if (find_key(path) != nullptr) {
       if (value.IsMap() || value.IsSequence()) {
         throw InputError(file, line, path, std::string("expected a single value, got a ") + (value.IsMap() ? "section" : "list"));
