@@ -133,7 +133,7 @@ contact:                        # element-level simulator penalty contacts (esti
     stick_relaxation_time: 0    # s: 0 keeps the elastic stick without creep (docs/element_model.md)
   block_block:                  # per face point: 4 points give about 1e9 N/m
     stiffness: 2.5e8
-    damping_ratio: 0.2
+    restitution: 0.572          # damping ratio 0.2 (contact/restitution.hpp); docs/element_model.md
     tangential_stiffness: 1.0e8
     stick_relaxation_time: 0
   block_ring:                   # per saddle: a few um under the ring pressure at medium

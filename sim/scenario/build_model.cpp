@@ -202,9 +202,10 @@ PulleyModel make_pulley(const Scenario& s, const BeltPath& path, const BeltPath&
 ContactModel make_contact(const ContactParams& c, const FrictionParams& f, const std::string& tangential, double mass_per_point) {
   ContactModel m;
   m.stiffness = c.stiffness;
-  m.damping = 2.0 * c.damping_ratio * std::sqrt(c.stiffness * mass_per_point);
+  const double zeta = normal_damping_ratio(c);
+  m.damping = 2.0 * zeta * std::sqrt(c.stiffness * mass_per_point);
   m.tangential_stiffness = c.tangential_stiffness;
-  m.tangential_damping = 2.0 * c.damping_ratio * std::sqrt(c.tangential_stiffness * mass_per_point);
+  m.tangential_damping = 2.0 * zeta * std::sqrt(c.tangential_stiffness * mass_per_point);
   m.law = friction_law(f);
   m.spring_slider = tangential == "spring-slider";
   m.stick_relaxation_time = c.stick_relaxation_time;
@@ -272,14 +273,14 @@ void choose_time_step(const Scenario& s, Model& m) {
     std::string what;
   };
   std::vector<Candidate> c;
-  const double zeta_block = std::max({s.contact.block_pulley.damping_ratio, s.contact.block_block.damping_ratio,
-                                      s.contact.block_ring.damping_ratio, s.contact.nose.damping_ratio});
+  const double zeta_block = std::max({normal_damping_ratio(s.contact.block_pulley), normal_damping_ratio(s.contact.block_block),
+                                      normal_damping_ratio(s.contact.block_ring), normal_damping_ratio(s.contact.nose)});
   c.push_back({critical_step(block_omega_sq(m), zeta_block), "block on its contacts (flanks, faces, saddles)"});
   // Ring node: along the layer the axial springs (4 EA/l in the fastest, alternating mode) and the
   // tangential springs of its contacts; across it the normal springs. Contacts count twice, as
   // the partner moves the opposite way in the fastest mode.
   const double blocks_per_node = double(b.count) / r.nodes;
-  const double zeta_contact = std::max(s.contact.ring_ring.damping_ratio, s.contact.block_ring.damping_ratio);
+  const double zeta_contact = std::max(normal_damping_ratio(s.contact.ring_ring), normal_damping_ratio(s.contact.block_ring));
   for (int k = 0; k < r.layers; ++k) {
     const double k_axial = r.EA / r.segment_rest[k];
     // The layer beneath and the one above (or the saddles / the heads for the end layers).

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "belt/block_mesh_file.hpp"
+#include "contact/restitution.hpp"
 #include "sim/core/csv.hpp"
 #include "sim/core/excerpt.hpp"
 #include "sim/core/input_error.hpp"
@@ -490,6 +491,10 @@ void check_consistency(const Scenario& s, const Entries& entries) {
 }
 
 }  // namespace
+
+double normal_damping_ratio(const ContactParams& c) {
+  return c.restitution > 0 ? damping_ratio_for_restitution(c.restitution) : c.damping_ratio;
+}
 
 FrictionLaw friction_law(const FrictionParams& p) {
   FrictionLaw law;

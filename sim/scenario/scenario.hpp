@@ -49,9 +49,13 @@ struct PulleySetParams {
 struct ContactParams {
   double stiffness = 0;             // normal stiffness per contact point [N/m]
   double damping_ratio = 0;         // normal damping as a fraction of critical [-]
+  double restitution = 0;           // instead of damping_ratio where the pair's keys give it (> 0) [-]
   double tangential_stiffness = 0;  // stick stiffness of the spring-slider per point [N/m]
   double stick_relaxation_time = 0; // creep of the stuck spring-slider, xi' = v - xi / tau; 0: none [s]
 };
+
+// The pair's normal damping ratio: its own, or the one that gives its restitution.
+double normal_damping_ratio(const ContactParams& c);
 
 struct Scenario {
   struct Variator {

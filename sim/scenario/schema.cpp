@@ -81,11 +81,22 @@ struct Table {
   }
 
   // The keys of one contact pair type of the element-level simulator, under contact.<pair>.
-  void contact(const std::string& p, const std::string& what, std::function<ContactParams&(Scenario&)> c) {
+  // A pair whose collisions a researcher can characterise (the block faces) takes its normal
+  // damping as a coefficient of restitution, the others as a damping ratio.
+  enum class Damping { ratio, restitution };
+  void contact(const std::string& p, const std::string& what, std::function<ContactParams&(Scenario&)> c,
+               Damping damping = Damping::ratio) {
     real(p + ".stiffness", "N/m", positive(), "Normal penalty stiffness per contact point, " + what + ".",
          [c](Scenario& s) -> double& { return c(s).stiffness; });
-    real(p + ".damping_ratio", "-", closed_interval(0, 2), "Normal damping as a fraction of critical; the damped force never pulls.",
-         [c](Scenario& s) -> double& { return c(s).damping_ratio; });
+    if (damping == Damping::restitution) {
+      real(p + ".restitution", "-", Range{0.0, Bound::open, 1.0, Bound::closed},
+           "Coefficient of restitution of a head-on collision of two free blocks on their four face points "
+           "(contact/restitution.hpp gives the damping ratio); oil-filled faces are nearly plastic.",
+           [c](Scenario& s) -> double& { return c(s).restitution; });
+    } else {
+      real(p + ".damping_ratio", "-", closed_interval(0, 2), "Normal damping as a fraction of critical; the damped force never pulls.",
+           [c](Scenario& s) -> double& { return c(s).damping_ratio; });
+    }
     real(p + ".tangential_stiffness", "N/m", positive(), "Stick stiffness of the spring-slider friction per contact point.",
          [c](Scenario& s) -> double& { return c(s).tangential_stiffness; });
     real(p + ".stick_relaxation_time", "s", non_negative(),
@@ -333,7 +344,7 @@ Table build_table() {
   t.contact("contact.block_pulley", "flank sample point on a sheave", [](Scenario& s) -> ContactParams& { return s.contact.block_pulley; });
   t.section("contact.block_block", "Front face of a block against the back face of the next.");
   t.contact("contact.block_block", "front-face point (two on the rocking edge, two at the head)",
-            [](Scenario& s) -> ContactParams& { return s.contact.block_block; });
+            [](Scenario& s) -> ContactParams& { return s.contact.block_block; }, Table::Damping::restitution);
   t.section("contact.block_ring", "Saddles against the inner ring layer, head underside against the outer layer.");
   t.contact("contact.block_ring", "saddle or head point on a ring layer", [](Scenario& s) -> ContactParams& { return s.contact.block_ring; });
   t.section("contact.ring_ring", "Ring layer on the layer beneath.");

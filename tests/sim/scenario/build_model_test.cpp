@@ -43,6 +43,16 @@ TEST(Model, CriticalStepIsBelowTheStiffestSingleSpring) {
   EXPECT_FALSE(m.opt.step_limits.empty());
 }
 
+// The faces are given by their restitution: a head-on collision of two free blocks (reduced mass
+// m / 2) on all four face points must rebound with it, so each point's damper is that of the
+// damping ratio zeta(e) on a quarter of the reduced mass; e = 0.572 is the old ratio 0.2.
+TEST(Model, FaceDampingGivesTheScenarioRestitution) {
+  const Model m = test::reference_model();
+  const double zeta = m.block_block.damping / (2.0 * std::sqrt(m.block_block.stiffness * m.block.mass / 8.0));
+  EXPECT_NEAR(std::exp(-zeta * (M_PI - 2.0 * std::asin(zeta)) / std::sqrt(1.0 - zeta * zeta)), 0.572, 1e-9);
+  EXPECT_NEAR(zeta, 0.2, 2e-3);
+}
+
 TEST(Model, UnstableStepOverrideIsRefused) {
   try {
     test::reference_model({{"simulation.time_step", "1e-5"}});
