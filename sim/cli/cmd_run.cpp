@@ -1,7 +1,10 @@
 // `pushbelt run`: the element-level simulation of a scenario, written to a run directory.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "render/camera.hpp"
 #include "render/fields.hpp"
@@ -36,6 +39,8 @@ struct RunOptions {
   std::string render_camera = "side";
   int render_width = 960, render_height = 540;
   std::string video;
+  double checkpoint_every = 0;  // simulated seconds between checkpoints
+  std::string resume;           // a run folder to go on from
 };
 
 // Frames of the run: every frame with the colour range of the first, so they compare.
@@ -89,6 +94,51 @@ void print_summary(const RunReport& r, const std::string& out) {
   if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
 }
 
+void print_checkpoints(const RunReport& r) {
+  if (r.checkpoints == 0) return;
+  std::printf("  checkpoints: %d written, %.3g s, the last %.3g MB\n", r.checkpoints, r.checkpoint_seconds, 1e-6 * double(r.checkpoint_bytes));
+}
+
+int exit_status(const RunReport& r) {
+  print_checkpoints(r);
+  if (r.status == run_files::status::runaway) std::fprintf(stderr, "pushbelt run: warning: %s\n", r.diagnosis.c_str());
+  if (r.status == run_files::status::interrupted) return interrupted_exit_status(r.interrupted_by);
+  return r.status == run_files::status::diverged ? exit_diverged : 0;
+}
+
+// `run --resume DIR`: the scenario is DIR/scenario.yaml as the run wrote it (its text is what the
+// checkpoint's hash covers); only the thread count may differ, it changes no bit.
+int resume_command(const RunOptions& o, const std::vector<Override>& sets) {
+  namespace fs = std::filesystem;
+  const std::string dir = o.resume;
+  const std::string scenario_path = (fs::path(dir) / run_files::scenario).string();
+  std::error_code ec;
+  if (!fs::is_regular_file(scenario_path, ec)) {
+    throw InputError(scenario_path, 0, "--resume", "no scenario.yaml: not the folder of a run", "a folder `pushbelt run --out` wrote");
+  }
+  std::ifstream in(scenario_path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string scenario_yaml = text.str();
+  const Scenario s = load_scenario(scenario_path, sets);
+  const Model m = build_model(s);
+  check_run_plan(m);
+
+  Data d = make_data(m);
+  RunConfig cfg;
+  cfg.out_dir = dir;
+  cfg.progress = !o.quiet;
+  cfg.scenario_yaml = scenario_yaml;
+  cfg.checkpoint_every = o.checkpoint_every;
+  cfg.resume = true;
+  cfg.on_start = [&m](const RunPlan& p) { print_header(m, p); };
+  const InterruptFlag interrupt;
+  cfg.interrupt = interrupt.flag();
+  const RunReport r = run_simulation(m, d, cfg);
+  print_summary(r, dir);
+  return exit_status(r);
+}
+
 int run_command(const RunOptions& o) {
   // The command line first: its errors need no scenario and touch no folder.
   std::vector<Override> sets = o.scenario.overrides();
@@ -105,6 +155,19 @@ int run_command(const RunOptions& o) {
   if (o.render_every > 0 && !field) bad_option("--render-field", "unknown field '" + o.render_field + "'", field_names_text());
   const auto camera = camera_preset_from_name(o.render_camera);
   if (o.render_every > 0 && !camera) bad_option("--render-camera", "unknown camera '" + o.render_camera + "'", camera_preset_names_text());
+  if (o.checkpoint_every < 0 || !std::isfinite(o.checkpoint_every)) {
+    bad_option("--checkpoint-every", "must be a positive number of seconds", "value > 0 [s of simulated time], or 0 for none");
+  }
+  if (!o.resume.empty()) {
+    if (!o.scenario.file.empty() || !o.scenario.sets.empty()) {
+      bad_option("--resume", "a resumed run takes its scenario from the folder's scenario.yaml", "--resume DIR without a scenario or --set");
+    }
+    if (!o.out.empty() && std::filesystem::path(o.out).lexically_normal() != std::filesystem::path(o.resume).lexically_normal()) {
+      bad_option("--out", "a resumed run writes into the folder it resumes", "--resume DIR alone (or with --out DIR)");
+    }
+    if (o.render_every > 0) bad_option("--render-every", "frames are not resumed", "--resume DIR without --render-every");
+    return resume_command(o, sets);
+  }
   if (o.out.empty()) bad_option("--out", "a run needs an output directory", "a writable directory path");
 
   // The scenario and everything the run needs of it, before the folder is touched.
@@ -119,6 +182,8 @@ int run_command(const RunOptions& o) {
   RunConfig cfg;
   cfg.out_dir = o.out;
   cfg.progress = !o.quiet;
+  cfg.scenario_yaml = scenario_yaml;
+  cfg.checkpoint_every = o.checkpoint_every;
   cfg.on_start = [&m](const RunPlan& p) { print_header(m, p); };
   std::shared_ptr<FrameWriter> writer;
   if (o.render_every > 0) {
@@ -137,9 +202,7 @@ int run_command(const RunOptions& o) {
     std::printf("  frames: %d in %s\n", writer->frames.count(), writer->frames.directory().c_str());
     if (!o.video.empty()) std::printf("  video: %s\n", assemble_video(writer->frames.directory(), o.video, 25.0).message.c_str());
   }
-  if (r.status == run_files::status::runaway) std::fprintf(stderr, "pushbelt run: warning: %s\n", r.diagnosis.c_str());
-  if (r.status == run_files::status::interrupted) return interrupted_exit_status(r.interrupted_by);
-  return r.status == run_files::status::diverged ? exit_diverged : 0;
+  return exit_status(r);
 }
 
 }  // namespace
@@ -158,6 +221,10 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--render-width", o->render_width, "Frame width [px] (default 960)");
   app->add_option("--render-height", o->render_height, "Frame height [px] (default 540)");
   app->add_option("--video", o->video, "Assemble the frames into this MP4 with ffmpeg (when installed)");
+  app->add_option("--checkpoint-every", o->checkpoint_every,
+                  "Write the whole state to DIR/checkpoint.bin every T seconds of simulated time (a signal writes one too)");
+  app->add_option("--resume", o->resume,
+                  "Go on from DIR/checkpoint.bin with DIR/scenario.yaml, appending to the run's files (--threads may differ)");
   return {app, [o] { return run_command(*o); }};
 }
 

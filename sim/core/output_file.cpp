@@ -98,6 +98,35 @@ void AppendFile::open(const std::string& path) {
   if (fd_ < 0) throw WriteError(path, reason(errno));
 }
 
+void AppendFile::open_at(const std::string& path, long long keep) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  path_ = path;
+  size_ = 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) throw WriteError(path, reason(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw WriteError(path, "not a regular file");
+  }
+  if (st.st_size < keep) {
+    ::close(fd);
+    throw WriteError(path, std::to_string(st.st_size) + " bytes, shorter than the " + std::to_string(keep) + " it should keep");
+  }
+  if (::ftruncate(fd, keep) != 0 || ::lseek(fd, keep, SEEK_SET) != keep) {
+    const int err = errno;
+    ::close(fd);
+    throw WriteError(path, reason(err));
+  }
+  fd_ = fd;
+  size_ = keep;
+}
+
+void AppendFile::sync() {
+  if (fd_ >= 0 && ::fsync(fd_) != 0) throw WriteError(path_, reason(errno));
+}
+
 void AppendFile::append(const std::string& text) {
   if (fd_ < 0) throw WriteError(path_, "not open");
   if (!write_all(fd_, text)) {

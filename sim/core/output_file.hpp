@@ -39,6 +39,13 @@ class AppendFile {
   AppendFile& operator=(const AppendFile&) = delete;
 
   void open(const std::string& path);
+  // Opens the file at `path` to go on appending after its first `keep` bytes (what a resumed run
+  // had written when it was saved): the rest is cut off. Throws WriteError when the file is not a
+  // regular file or is shorter than `keep`.
+  void open_at(const std::string& path, long long keep);
+  long long size() const { return size_; }
+  // The pieces appended so far on the disk (fsync): before a checkpoint that counts them.
+  void sync();
   bool is_open() const { return fd_ >= 0; }
   void append(const std::string& text);
   // fsync and close; throws WriteError when the data did not reach the disk.

@@ -15,6 +15,8 @@
 
 namespace pushbelt {
 
+class StateArchive;  // sim/engine/state_archive.hpp: checkpoints save the private state below
+
 struct Sample {
   double time = 0;
   double Tp = 0;  // torque the belt takes from the primary shaft [N m]
@@ -65,6 +67,7 @@ class SteadyState {
   double last_change() const { return last_change_; }
 
  private:
+  friend void io(StateArchive& a, SteadyState& s);  // sim/engine/checkpoint.cpp
   double window_, tolerance_, earliest_, cos_beta_;
   double window_start_ = 0;
   std::array<double, averaged_count> sum_{}, steady_sum_{};
@@ -102,6 +105,7 @@ class Distributions {
   std::string csv(const Model& m) const;
 
  private:
+  friend void io(StateArchive& a, Distributions& s);  // sim/engine/checkpoint.cpp
   struct Bin {
     double count = 0, compression = 0, flank_normal_force = 0, friction_tangential = 0, friction_radial = 0,
            radial_position = 0, gap = 0, slip_speed = 0, running_speed = 0;

@@ -1,4 +1,5 @@
 #include "sim/run/run.hpp"
+#include "sim/run/checkpoint_file.hpp"
 #include "sim/run/run_files.hpp"
 
 #include <omp.h>
@@ -148,23 +149,66 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
   RunPlan plan = plan_run(m);
   const long steps_per_sample = plan.steps_per_sample;
   const long total_steps = plan.total_steps;
-  d.energy.initial_stored = stored_energy_at_start(m, d);
+  const long checkpoint_steps = cfg.checkpoint_every > 0 ? std::max(1L, std::lround(cfg.checkpoint_every / m.opt.dt)) : 0;
+  const std::string checkpoint_path = cfg.out_dir.empty() ? std::string() : path_in(cfg.out_dir, run_files::checkpoint);
+
+  SteadyState steady(m.opt.average_window, m.opt.steady_tolerance, m.opt.ramp_time, m.pulley[secondary].cos_beta);
+  Distributions steady_dist(m), tail_dist(m);
+  RunLoopState loop;
+  loop.source = m.source;
+  const CheckpointParts parts{loop, d, steady, steady_dist, tail_dist};
+  if (cfg.resume) {
+    read_checkpoint(checkpoint_path, cfg.scenario_yaml, parts);
+    // The rows the checkpoint covers must all be there: a shorter file is another run's.
+    const std::string ts_path = path_in(cfg.out_dir, run_files::timeseries);
+    std::error_code ec;
+    const auto have = std::filesystem::file_size(ts_path, ec);
+    if (ec || (long long)have < loop.timeseries_bytes) {
+      throw InputError(ts_path, 0, "", "holds fewer rows than the checkpoint beside it covers (" + std::to_string(loop.samples) + ")",
+                       "the timeseries.csv the run wrote up to its checkpoint");
+    }
+    report.samples = loop.samples;
+    report.last = loop.last;
+    // The interrupted run's summary goes first: a resumed run killed again leaves none.
+    std::filesystem::remove(path_in(cfg.out_dir, run_files::summary), ec);
+  } else {
+    d.energy.initial_stored = stored_energy_at_start(m, d);
+  }
+  report.source = loop.source;
   // One force evaluation costs about what a step costs: the first estimate of the run's length.
-  plan.eta_seconds = (omp_get_wtime() - wall0) * double(total_steps);
+  plan.eta_seconds = (omp_get_wtime() - wall0) * double(total_steps - loop.next_step + 1);
 
   AppendFile ts;
   if (!cfg.out_dir.empty()) {
     std::filesystem::create_directories(cfg.out_dir);
-    if (!cfg.scenario_yaml.empty()) atomic_write_file(path_in(cfg.out_dir, run_files::scenario), cfg.scenario_yaml);
-    ts.open(path_in(cfg.out_dir, run_files::timeseries));
-    ts.append(run_files::header_line(run_files::timeseries_columns()));
+    if (cfg.resume) {
+      ts.open_at(path_in(cfg.out_dir, run_files::timeseries), loop.timeseries_bytes);
+    } else {
+      if (!cfg.scenario_yaml.empty()) atomic_write_file(path_in(cfg.out_dir, run_files::scenario), cfg.scenario_yaml);
+      ts.open(path_in(cfg.out_dir, run_files::timeseries));
+      ts.append(run_files::header_line(run_files::timeseries_columns()));
+    }
   }
   if (cfg.on_start) cfg.on_start(plan);
+  // The whole state after step k, timeseries.csv's rows on the disk first (the checkpoint counts them).
+  auto save_checkpoint = [&](long k) {
+    if (checkpoint_path.empty()) return;
+    const double t0 = omp_get_wtime();
+    ts.sync();
+    loop.next_step = k + 1;
+    loop.samples = report.samples;
+    loop.last = report.last;
+    loop.timeseries_bytes = ts.size();
+    loop.wall_time += t0 - wall0;
+    write_checkpoint(checkpoint_path, cfg.scenario_yaml, parts);
+    loop.wall_time -= t0 - wall0;
+    report.checkpoints++;
+    report.checkpoint_seconds += omp_get_wtime() - t0;
+    std::error_code ec;
+    report.checkpoint_bytes = (long long)std::filesystem::file_size(checkpoint_path, ec);
+  };
 
-  SteadyState steady(m.opt.average_window, m.opt.steady_tolerance, m.opt.ramp_time, m.pulley[secondary].cos_beta);
-  Distributions steady_dist(m), tail_dist(m);
   double next_progress = wall0;
-  int frame = 0;
   report.status = run_files::status::end_time;
   // The state of the last healthy sample: what a diverged run's end files and summary show, so
   // nothing non-finite reaches an output.
@@ -180,8 +224,51 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     diverge("the stored energy of the assembled belt is not finite");
   }
 
-  for (long k = 1; k <= total_steps && report.status != run_files::status::diverged; ++k) {
+  for (long k = long(loop.next_step); k <= total_steps && report.status != run_files::status::diverged; ++k) {
     step(m, d);
+    const bool sample_step = k % steps_per_sample == 0;
+    if (k % 100 == 0 || sample_step) {
+      if (std::string why = check_health(m, d); !why.empty()) {
+        diverge(why);
+        break;
+      }
+    }
+    if (sample_step) {
+      const Sample s = measure(m, d);
+      // Energy appearing from nowhere is the signature of an unstable integration.
+      const double scale = std::max({s.input_work, d.energy.initial_stored, 1e-3});
+      if (s.stored - d.energy.initial_stored - (s.input_work - s.output_work) > 0.5 * scale && s.time > 1e-4) {
+        diverge("stored energy grows beyond the work put in (" + std::to_string(s.stored) + " J stored, " +
+                std::to_string(s.input_work) + " J input): the integration is unstable");
+        break;
+      }
+      // Every cell of the row finite before it is written.
+      const std::string row = timeseries_row(s, d);
+      if (const std::string bad = first_non_finite_cell(row, run_files::timeseries_columns()); !bad.empty()) {
+        diverge("the measured " + bad + " is not finite");
+        break;
+      }
+      report.last = s;
+      ++report.samples;
+      steady.add(s);
+      if (ts.is_open()) ts.append(row);
+      if (steady.steady()) steady_dist.add(m, d);
+      if (d.time >= m.opt.end_time - m.opt.average_window) tail_dist.add(m, d);
+      last_good = d;
+      if (cfg.frame_every > 0 && cfg.on_frame && report.samples % cfg.frame_every == 0) cfg.on_frame(m, d, loop.frame++);
+
+      const double now = omp_get_wtime();
+      if (cfg.progress && now >= next_progress) {
+        const double fraction = d.time / m.opt.end_time;
+        progress_bar(fraction, s, now - wall0, fraction > 0 ? (now - wall0) * (1 - fraction) / fraction : 0);
+        next_progress = now + 0.5;
+      }
+      if (m.opt.stop_at_steady_state && steady.steady() && d.time - steady.steady_since() >= m.opt.average_window) {
+        report.status = run_files::status::steady;
+        break;
+      }
+    }
+    // A signal ends the run after the step (and its sample), with a checkpoint to go on from.
     if (cfg.interrupt && *cfg.interrupt != 0) {
       report.interrupted_by = int(*cfg.interrupt);
       if (std::string why = check_health(m, d); !why.empty()) {
@@ -189,52 +276,14 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
       } else {
         report.status = run_files::status::interrupted;
         report.diagnosis = at_step(d) + "interrupted by signal " + std::to_string(report.interrupted_by) +
-                           "; the rows and averages so far are kept";
+                           "; the rows and averages so far are kept" +
+                           (checkpoint_path.empty() ? "" : "; pushbelt run --resume " + cfg.out_dir + " goes on");
         last_good = d;
+        save_checkpoint(k);
       }
       break;
     }
-    if (k % 100 == 0 || k % steps_per_sample == 0) {
-      if (std::string why = check_health(m, d); !why.empty()) {
-        diverge(why);
-        break;
-      }
-    }
-    if (k % steps_per_sample != 0) continue;
-
-    const Sample s = measure(m, d);
-    // Energy appearing from nowhere is the signature of an unstable integration.
-    const double scale = std::max({s.input_work, d.energy.initial_stored, 1e-3});
-    if (s.stored - d.energy.initial_stored - (s.input_work - s.output_work) > 0.5 * scale && s.time > 1e-4) {
-      diverge("stored energy grows beyond the work put in (" + std::to_string(s.stored) + " J stored, " +
-              std::to_string(s.input_work) + " J input): the integration is unstable");
-      break;
-    }
-    // Every cell of the row finite before it is written.
-    const std::string row = timeseries_row(s, d);
-    if (const std::string bad = first_non_finite_cell(row, run_files::timeseries_columns()); !bad.empty()) {
-      diverge("the measured " + bad + " is not finite");
-      break;
-    }
-    report.last = s;
-    ++report.samples;
-    steady.add(s);
-    if (ts.is_open()) ts.append(row);
-    if (steady.steady()) steady_dist.add(m, d);
-    if (d.time >= m.opt.end_time - m.opt.average_window) tail_dist.add(m, d);
-    last_good = d;
-    if (cfg.frame_every > 0 && cfg.on_frame && report.samples % cfg.frame_every == 0) cfg.on_frame(m, d, frame++);
-
-    const double now = omp_get_wtime();
-    if (cfg.progress && now >= next_progress) {
-      const double fraction = d.time / m.opt.end_time;
-      progress_bar(fraction, s, now - wall0, fraction > 0 ? (now - wall0) * (1 - fraction) / fraction : 0);
-      next_progress = now + 0.5;
-    }
-    if (m.opt.stop_at_steady_state && steady.steady() && d.time - steady.steady_since() >= m.opt.average_window) {
-      report.status = run_files::status::steady;
-      break;
-    }
+    if (checkpoint_steps > 0 && k % checkpoint_steps == 0 && k < total_steps) save_checkpoint(k);
   }
   if (cfg.progress) std::fprintf(stderr, "\n");
   // The end state is checked like every sample; a diverged run shows its last healthy sample.
@@ -256,7 +305,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
                   100 * report.average.slip, 100 * runaway_slip);
     report.diagnosis = why;
   }
-  report.wall_time = omp_get_wtime() - wall0;
+  report.wall_time = loop.wall_time + omp_get_wtime() - wall0;
 
   if (!cfg.out_dir.empty()) {
     ts.close();
@@ -271,6 +320,8 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     end_file(run_files::rings, rings_csv(m, d), run_files::rings_columns());
     end_file(run_files::wrap, (steady.steady() ? steady_dist : tail_dist).csv(m), run_files::wrap_columns(m.ring.layers));
     atomic_write_file(path_in(cfg.out_dir, run_files::summary), summary_json(m, d, report));
+    // A checkpoint stays only beside a run that can go on: an interrupted one.
+    if (report.status != run_files::status::interrupted) std::filesystem::remove(checkpoint_path);
   }
   return report;
 }
@@ -282,7 +333,7 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.begin_object();
   j.field(run_files::key::status, r.status);
   if (!r.diagnosis.empty()) j.field(run_files::key::diagnosis, r.diagnosis);
-  j.field("scenario", m.source);
+  j.field("scenario", r.source.empty() ? m.source : r.source);
   // Measurements: the steady-state averages (or those of the last window). A diverged run, a run
   // without a sample, or averages that are not all finite leave them out and say why, so a reader
   // never takes a number of a broken state for a result.

@@ -50,6 +50,14 @@ struct RunConfig {
   // Set (to the signal number) by a signal handler: the run ends after the current step with
   // status "interrupted" and writes its files (sim/run/interrupt.hpp).
   const volatile std::sig_atomic_t* interrupt = nullptr;
+  // Seconds of simulated time between checkpoints to out_dir/checkpoint.bin (0: none; an
+  // interrupted run writes one anyway). Rounded to whole steps.
+  double checkpoint_every = 0;
+  // Go on from out_dir/checkpoint.bin (sim/run/checkpoint_file.hpp) instead of from d: d must be
+  // made for the Model of out_dir/scenario.yaml, whose text is scenario_yaml. timeseries.csv is cut
+  // to the rows the checkpoint covers and appended to, so the folder ends as the run's would have
+  // without the break. Throws InputError naming the file when the checkpoint is refused.
+  bool resume = false;
 };
 
 struct RunReport {
@@ -65,6 +73,10 @@ struct RunReport {
   long long diverged_at_step = -1;
   int interrupted_by = 0;  // the signal number of an interrupted run
   std::vector<std::pair<std::string, int>> rows_left_out;  // end-file rows with a non-finite cell
+  std::string source;            // summary.json's "scenario": the Model's source when the run started
+  int checkpoints = 0;           // checkpoint files written
+  double checkpoint_seconds = 0; // wall time they took
+  long long checkpoint_bytes = 0;  // size of the last one
 };
 
 // Runs from the assembled state in d until end_time (or steady, when asked) and writes the

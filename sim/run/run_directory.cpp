@@ -74,7 +74,9 @@ void prepare_run_directory(const std::string& dir, const std::string& scenario_y
     throw InputError("command line", 0, option, "cannot remove the old '" + summary.string() + "': " + std::strerror(errno),
                      "a writable folder");
   }
-  for (const std::string& name : run_files::written_files()) {
+  std::vector<std::string> stale = run_files::written_files();
+  stale.push_back(run_files::checkpoint);  // a checkpoint of the old run must not be resumed into the new one
+  for (const std::string& name : stale) {
     const fs::path p = fs::path(dir) / name;
     if (::unlink(p.c_str()) != 0 && errno != ENOENT) {
       throw InputError("command line", 0, option, "cannot remove the old '" + p.string() + "': " + std::strerror(errno), "a writable folder");

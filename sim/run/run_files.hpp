@@ -17,6 +17,9 @@ inline constexpr const char* blocks = "blocks.csv";
 inline constexpr const char* rings = "rings.csv";
 inline constexpr const char* wrap = "wrap.csv";
 inline constexpr const char* scenario = "scenario.yaml";
+// The state to go on from (sim/run/checkpoint_file.hpp): written by --checkpoint-every and when a
+// signal interrupts the run; not among written_files (a run that ends without one has none).
+inline constexpr const char* checkpoint = "checkpoint.bin";
 // Written beside the run by others: `pushbelt validate` logs each run into it, `--render-every`
 // writes its pictures into the folder. A run neither removes nor counts them as foreign.
 inline constexpr const char* log = "run.log";
