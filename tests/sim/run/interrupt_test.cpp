@@ -32,6 +32,9 @@ void interrupt_a_run(int signal, int expected_exit) {
   EXPECT_GE(ts.rows(), 2u);
   EXPECT_LT(ts.rows(), 1000u);
   for (const char* f : {rf::blocks, rf::rings, rf::wrap}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  // And the state to go on from (run --resume), named in the diagnosis.
+  EXPECT_TRUE(fs::is_regular_file(dir + "/" + rf::checkpoint));
+  EXPECT_NE(summary.find("--resume"), std::string::npos) << summary;
   fs::remove_all(dir);
   fs::remove(dir + ".log");
 }
