@@ -8,8 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -147,28 +145,6 @@ SheaveCompliance plate_compliance(const SheavePlate& plate, int nodes, int fouri
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return {};
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') out.push_back({});
-  return out;
-}
-
-bool parse_number(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(out);
-}
-
 // The distinct values of a sorted list, merging those closer than a relative 1e-9.
 std::vector<double> distinct(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -191,54 +167,6 @@ std::string num(double v) {
   return s.str();
 }
 
-struct TableRows {
-  std::vector<double> load_radius, radius, angle, deflection;
-  std::vector<int> line;
-};
-
-TableRows read_rows(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SheaveTableError(0, "cannot read the influence table (missing or not readable)");
-  TableRows rows;
-  std::map<std::string, int> column;
-  int line_no = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    const std::vector<std::string> cells = split_csv(t);
-    if (column.empty()) {
-      for (int i = 0; i < int(cells.size()); ++i) column[cells[i]] = i;
-      for (const char* need : {"load_radius", "radius", "angle_deg", "deflection"}) {
-        if (!column.count(need)) {
-          throw SheaveTableError(line_no, std::string("the header has no column '") + need + "'");
-        }
-      }
-      if (column.size() != cells.size()) throw SheaveTableError(line_no, "the header names a column twice");
-      continue;
-    }
-    if (cells.size() != column.size()) {
-      throw SheaveTableError(line_no, "row has " + std::to_string(cells.size()) + " cells, the header " +
-                                          std::to_string(column.size()));
-    }
-    double v[4];
-    const char* names[4] = {"load_radius", "radius", "angle_deg", "deflection"};
-    for (int k = 0; k < 4; ++k) {
-      if (!parse_number(cells[column[names[k]]], v[k])) {
-        throw SheaveTableError(line_no, std::string(names[k]) + " '" + cells[column[names[k]]] + "' is not a finite number");
-      }
-    }
-    rows.load_radius.push_back(v[0]);
-    rows.radius.push_back(v[1]);
-    rows.angle.push_back(v[2]);
-    rows.deflection.push_back(v[3]);
-    rows.line.push_back(line_no);
-  }
-  if (column.empty()) throw SheaveTableError(0, "the table is empty (no header load_radius,radius,angle_deg,deflection)");
-  if (rows.line.empty()) throw SheaveTableError(0, "the table has a header but no rows");
-  return rows;
-}
-
 // Central differences on an uneven grid, one-sided at the ends.
 Eigen::MatrixXd radial_derivative(const Eigen::MatrixXd& g, const std::vector<double>& r) {
   const int n = int(r.size());
@@ -252,8 +180,8 @@ Eigen::MatrixXd radial_derivative(const Eigen::MatrixXd& g, const std::vector<do
 
 }  // namespace
 
-SheaveCompliance table_compliance(const std::string& path, int fourier_order, double hub_radius, double outer_radius) {
-  const TableRows rows = read_rows(path);
+SheaveCompliance table_compliance(const SheaveTable& rows, int fourier_order, double hub_radius, double outer_radius) {
+  if (rows.line.empty()) throw SheaveTableError(0, "the table has a header but no rows");
   for (std::size_t k = 0; k < rows.line.size(); ++k) {
     for (double r : {rows.load_radius[k], rows.radius[k]}) {
       if (r < hub_radius - 1e-12 || r > outer_radius + 1e-12) {
@@ -262,7 +190,7 @@ SheaveCompliance table_compliance(const std::string& path, int fourier_order, do
       }
     }
   }
-  const std::vector<double> loads = distinct(rows.load_radius), radii = distinct(rows.radius), angles = distinct(rows.angle);
+  const std::vector<double> loads = distinct(rows.load_radius), radii = distinct(rows.radius), angles = distinct(rows.angle_deg);
   if (loads.size() != radii.size() || !std::equal(loads.begin(), loads.end(), radii.begin(), [](double a, double b) {
         return std::fabs(a - b) <= 1e-9 * std::max(1.0, a);
       })) {
@@ -295,7 +223,7 @@ SheaveCompliance table_compliance(const std::string& path, int fourier_order, do
   }
   std::vector<double> grid(expected, std::nan(""));
   for (std::size_t k = 0; k < rows.line.size(); ++k) {
-    const int j = index_of(radii, rows.load_radius[k]), i = index_of(radii, rows.radius[k]), a = index_of(angles, rows.angle[k]);
+    const int j = index_of(radii, rows.load_radius[k]), i = index_of(radii, rows.radius[k]), a = index_of(angles, rows.angle_deg[k]);
     double& slot = grid[(std::size_t(j) * nr + i) * na + a];
     if (!std::isnan(slot)) throw SheaveTableError(rows.line[k], "this load radius, radius and angle appear twice");
     slot = rows.deflection[k];

@@ -75,12 +75,19 @@ class SheaveTableError : public std::runtime_error {
   int line_;
 };
 
-// Influence coefficients from a CSV table of point-load responses (docs/sheaves.md):
+// The rows of an influence table of point-load responses (docs/sheaves.md), read from its CSV file
+// by the scenario layer (sim/scenario/build_sheaves.cpp, through sim/core's CSV module):
 //   load_radius,radius,angle_deg,deflection
-// one row per response point, the deflection in m per N of axial load at (load_radius, 0), the
-// load radii the same set as the response radii, the angles an even grid. A node at the hub
-// (no deflection) is added when the table starts further out. Throws SheaveTableError.
-SheaveCompliance table_compliance(const std::string& path, int fourier_order, double hub_radius, double outer_radius);
+// one row per response point, the deflection in m per N of axial load at (load_radius, 0).
+struct SheaveTable {
+  std::vector<double> load_radius, radius, angle_deg, deflection;
+  std::vector<int> line;  // the file line of each row (for messages)
+};
+
+// Influence coefficients from a table: the load radii the same set as the response radii, the
+// angles an even grid. A node at the hub (no deflection) is added when the table starts further
+// out. Throws SheaveTableError naming the row's line (0: the whole table).
+SheaveCompliance table_compliance(const SheaveTable& rows, int fourier_order, double hub_radius, double outer_radius);
 
 // Largest relative asymmetry |G_n(i, j) - G_n(j, i)| / max |G_n| over all orders (0: reciprocal).
 double reciprocity_error(const SheaveCompliance& c);

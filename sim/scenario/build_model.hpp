@@ -11,6 +11,12 @@ namespace pushbelt {
 // must be built). Throws InputError for an influence table that cannot be used.
 void build_sheave_deflection(const Scenario& s, Model& m);
 
+// The rows of an influence table file (docs/sheaves.md), read through sim/core's CSV module.
+// Throws InputError naming the file, the line and the column (and `key`, the scenario key that
+// named the file) for a file that is not a regular file of at most `max_bytes`, has no header or
+// lacks a column, a row of the wrong width, or a cell that is not a finite number.
+SheaveTable read_sheave_table(const std::string& path, const std::string& key, std::size_t max_bytes = std::size_t(16) << 20);
+
 // Builds the Model. Throws InputError for what cannot be simulated (naming the scenario key): a
 // time step above the critical estimate, a belt that cannot be assembled.
 Model build_model(const Scenario& s);

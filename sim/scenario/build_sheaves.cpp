@@ -28,13 +28,13 @@ SheaveCompliance face_compliance(const PulleySetParams& set, const std::string& 
   }
   const std::string key = prefix + ".sheave.table";
   const std::string allowed = "a CSV influence table as docs/sheaves.md describes";
-  // Only a regular file below the size limit is opened: a FIFO would block the reader, a device
-  // would feed it without end (pulleys/ reads the table itself; this is the scenario layer's check).
+    // Only a regular file below the size limit is read: a FIFO would block the reader, a device
+  // would feed it without end.
   constexpr std::size_t max_table_bytes = std::size_t(16) << 20;
-  read_text_file(sh.table, max_table_bytes, key);
+  const SheaveTable rows = read_sheave_table(sh.table, key, max_table_bytes);
   SheaveCompliance c;
   try {
-    c = table_compliance(sh.table, sh.fourier_order, sh.hub_radius, set.sheave_outer_radius);
+    c = table_compliance(rows, sh.fourier_order, sh.hub_radius, set.sheave_outer_radius);
   } catch (const SheaveTableError& e) {
     throw InputError(sh.table, e.line(), key, e.what(), allowed);
   }
@@ -52,6 +52,29 @@ std::vector<double> flank_offsets(const BlockModel& b) {
 }
 
 }  // namespace
+
+SheaveTable read_sheave_table(const std::string& path, const std::string& key, std::size_t max_bytes) {
+  // The file through sim/core's CSV module (its errors name the file, the line and the column);
+  // pulleys/ gets the numbers and checks the grid, naming the lines of the rows it refuses.
+  const std::string text = read_text_file(path, max_bytes, key);
+  const CsvColumns c = CsvColumns::parse(text, path, CsvShortRow::is_error);
+  const std::string allowed = "a CSV influence table as docs/sheaves.md describes";
+  for (const char* need : {"load_radius", "radius", "angle_deg", "deflection"}) {
+    if (!c.has(need)) throw InputError(path, 0, key, std::string("the header has no column '") + need + "'", allowed);
+  }
+  for (std::size_t i = 0; i < c.header().size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (c.header()[i] == c.header()[j]) throw InputError(path, 0, key, "the header names column '" + c.header()[i] + "' twice", allowed);
+    }
+  }
+  SheaveTable t;
+  t.load_radius = c.finite_numbers("load_radius");
+  t.radius = c.finite_numbers("radius");
+  t.angle_deg = c.finite_numbers("angle_deg");
+  t.deflection = c.finite_numbers("deflection");
+  for (std::size_t i = 0; i < c.rows(); ++i) t.line.push_back(c.line_of(i));
+  return t;
+}
 
 void build_sheave_deflection(const Scenario& s, Model& m) {
   for (int pi = 0; pi < 2; ++pi) {

@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <Eigen/Dense>
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <numbers>
 
@@ -147,94 +147,88 @@ TEST(SheaveCompliance, InfluenceCoefficientsAreReciprocalAndConverge) {
 }
 
 // Writes an influence table sampled from a compliance: w(r_i, theta) for a unit load at r_j.
-void write_table(const std::string& path, const SheaveCompliance& c, int angles, bool half, int skip_row = -1) {
-  std::ofstream f(path);
-  f << "# influence table\nload_radius,radius,angle_deg,deflection\n";
+// The rows of the table of a compliance, as a user's FE program would write them (line numbers
+// as if one header line came first); skip_row leaves one row out.
+SheaveTable table_of(const SheaveCompliance& c, int angles, bool half, int skip_row = -1) {
+  SheaveTable t;
   int row = 0;
   const int na = half ? angles / 2 + 1 : angles;
   for (int j = 1; j < c.nodes(); ++j) {
     for (int i = 1; i < c.nodes(); ++i) {
       for (int k = 0; k < na; ++k) {
-        const double t = 2 * pi * k / angles;
+        const double th = 2 * pi * k / angles;
         double w = 0;
-        for (int n = 0; n < c.orders(); ++n) w += c.value[n](i, j) * std::cos(n * t);
+        for (int n = 0; n < c.orders(); ++n) w += c.value[n](i, j) * std::cos(n * th);
         if (row++ == skip_row) continue;
-        char line[200];
-        std::snprintf(line, sizeof line, "%.12g,%.12g,%.12g,%.17g\n", c.radius[j], c.radius[i], 360.0 * k / angles, w);
-        f << line;
+        t.load_radius.push_back(c.radius[j]);
+        t.radius.push_back(c.radius[i]);
+        t.angle_deg.push_back(360.0 * k / angles);
+        t.deflection.push_back(w);
+        t.line.push_back(row + 1);
       }
     }
   }
+  return t;
 }
 
-std::string temp_path(const std::string& name) { return (std::filesystem::temp_directory_path() / name).string(); }
+// A table of the given rows {load_radius, radius, angle_deg, deflection}, lines 2, 3, ...
+SheaveTable rows_of(const std::vector<std::array<double, 4>>& rows) {
+  SheaveTable t;
+  for (const auto& r : rows) {
+    t.load_radius.push_back(r[0]);
+    t.radius.push_back(r[1]);
+    t.angle_deg.push_back(r[2]);
+    t.deflection.push_back(r[3]);
+    t.line.push_back(int(t.line.size()) + 2);
+  }
+  return t;
+}
 
 TEST(SheaveCompliance, TableReproducesTheCoefficientsItWasWrittenFrom) {
   const SheavePlate p = uniform_plate();
   const SheaveCompliance c = plate_compliance(p, 9, 3);
   for (bool half : {false, true}) {
-    const std::string path = temp_path(half ? "pb_table_half.csv" : "pb_table_full.csv");
-    write_table(path, c, 16, half);
     // The table starts off the hub (node 0 has no response): the hub node is added back.
-    const SheaveCompliance t = table_compliance(path, 3, p.hub_radius, p.outer_radius);
+    const SheaveCompliance t = table_compliance(table_of(c, 16, half), 3, p.hub_radius, p.outer_radius);
     ASSERT_EQ(t.nodes(), c.nodes());
     for (int n = 0; n <= 3; ++n) {
       EXPECT_LT((t.value[n] - c.value[n]).cwiseAbs().maxCoeff(), 1e-9 * c.value[0].cwiseAbs().maxCoeff()) << "n " << n;
     }
     EXPECT_NEAR(t.radius[0], p.hub_radius, 1e-15);
-    std::filesystem::remove(path);
   }
 }
 
-void expect_table_error(const std::string& text, const std::string& expected_part, int order = 2) {
-  const std::string path = temp_path("pb_table_bad.csv");
-  std::ofstream(path) << text;
+void expect_table_error(const SheaveTable& t, const std::string& expected_part, int order = 2, int expected_line = -1) {
   try {
-    table_compliance(path, order, 0.025, 0.08);
-    ADD_FAILURE() << "accepted: " << text;
+    table_compliance(t, order, 0.025, 0.08);
+    ADD_FAILURE() << "accepted a table with " << t.line.size() << " rows";
   } catch (const SheaveTableError& e) {
     EXPECT_NE(std::string(e.what()).find(expected_part), std::string::npos) << e.what();
+    if (expected_line >= 0) EXPECT_EQ(e.line(), expected_line) << e.what();
   }
-  std::filesystem::remove(path);
 }
 
+// The grid's faults (the file's own, such as a missing column or a cell that is no number, are
+// the CSV reader's: tests/sim/scenario/build_sheaves_test.cpp).
 TEST(SheaveCompliance, BrokenTablesAreRefusedWithTheReason) {
-  try {
-    table_compliance(temp_path("pb_no_such_table.csv"), 2, 0.025, 0.08);
-    ADD_FAILURE();
-  } catch (const SheaveTableError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos);
-  }
-  expect_table_error("", "empty");
-  expect_table_error("load_radius,radius,deflection\n0.05,0.05,1e-9\n", "angle_deg");
-  expect_table_error("load_radius,radius,angle_deg,deflection\n", "no rows");
-  expect_table_error("load_radius,radius,angle_deg,deflection\n0.05,0.05,0,abc\n", "not a finite number");
-  expect_table_error("load_radius,radius,angle_deg,deflection\n0.05,0.2,0,1e-9\n", "outside the sheave");
+  expect_table_error(rows_of({}), "no rows");
+  expect_table_error(rows_of({{0.05, 0.05, 0, 1e-9}, {0.05, 0.2, 0, 1e-9}}), "outside the sheave", 2, 3);
   // Load radii not the response radii.
-  expect_table_error("load_radius,radius,angle_deg,deflection\n0.05,0.06,0,1e-9\n0.05,0.06,180,1e-9\n", "square grid");
+  expect_table_error(rows_of({{0.05, 0.06, 0, 1e-9}, {0.05, 0.06, 180, 1e-9}}), "square grid");
   // An incomplete grid: a row left out.
   const SheaveCompliance c = plate_compliance(uniform_plate(), 5, 2);
-  const std::string path = temp_path("pb_table_gap.csv");
-  write_table(path, c, 8, false, 3);
-  try {
-    table_compliance(path, 2, 0.025, 0.08);
-    ADD_FAILURE();
-  } catch (const SheaveTableError& e) {
-    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
-  }
+  expect_table_error(table_of(c, 8, false, 3), "expected");
   // Too few angles for the order asked.
-  write_table(path, c, 4, false);
-  try {
-    table_compliance(path, 2, 0.025, 0.08);
-    ADD_FAILURE();
-  } catch (const SheaveTableError& e) {
-    EXPECT_NE(std::string(e.what()).find("resolve"), std::string::npos) << e.what();
-  }
-  std::filesystem::remove(path);
+  expect_table_error(table_of(c, 4, false), "resolve");
   // Not reciprocal.
-  expect_table_error("load_radius,radius,angle_deg,deflection\n"
-                     "0.05,0.05,0,1e-9\n0.05,0.05,180,1e-9\n0.05,0.07,0,1e-9\n0.05,0.07,180,1e-9\n"
-                     "0.07,0.05,0,5e-9\n0.07,0.05,180,5e-9\n0.07,0.07,0,9e-9\n0.07,0.07,180,9e-9\n",
+  expect_table_error(rows_of({{0.05, 0.05, 0, 1e-9},
+                              {0.05, 0.05, 180, 1e-9},
+                              {0.05, 0.07, 0, 1e-9},
+                              {0.05, 0.07, 180, 1e-9},
+                              {0.07, 0.05, 0, 5e-9},
+                              {0.07, 0.05, 180, 5e-9},
+                              {0.07, 0.07, 0, 9e-9},
+                              {0.07, 0.07, 180, 9e-9}}),
                      "not reciprocal", 0);
 }
 
