@@ -43,6 +43,7 @@ struct BlockGeometry {
   double nose_length = 0;       // how far the nose protrudes [m]
   double nose_clearance = 0;    // radial clearance of the nose in the neighbour's hole [m]
   double density = 0;           // [kg/m^3]
+  double saddle_crown_radius = 0;  // saddle crowned across the belt about the running axis; 0: flat [m]
 
   // Derived heights in the block frame.
   double bottom_y() const { return saddle_height - flank_height; }

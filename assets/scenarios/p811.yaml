@@ -77,6 +77,8 @@ belt:
     nose_length: 0.0010         # m
     nose_clearance: 0.00005     # m
     density: 7850               # kg/m^3, steel
+    saddle_crown_radius_mm: 0   # mm, flat; real crowns are 100-200 mm, but on string rings a crown
+                                # only destabilises (no band tracking; docs/element_model.md)
     mesh: parametric            # or a mesh file in the block frame
   rings:
     layers: 12                  # per pack
@@ -146,6 +148,13 @@ contact:                        # element-level simulator penalty contacts (esti
     damping_ratio: 0.2
     tangential_stiffness: 2.0e7
     stick_relaxation_time: 0
+  ring_pillar:                  # per layer edge on one block's neck: E* L / 4 of a 1.8 mm line is
+    enabled: true               # 5e7 N/m; softer, so it never sets the step (0.1 um under 1 N)
+    stiffness: 1.0e7
+    damping_ratio: 0.2
+    tangential_stiffness: 5.0e6
+    stick_relaxation_time: 0
+  ring_ring_normal: blocks      # the lower layer's surface across the nearest block
   nose:
     stiffness: 1.0e8
     damping_ratio: 0.2

@@ -126,6 +126,13 @@ void assemble_belt(const Model& m, Data& d) {
       const Vec3* outer = &d.rings.pos[std::size_t(m.ring.layer_index(pack, m.ring.layers - 1)) * n];
       d.saddle_hint[b * 2 + pack] = seed_hint(inner, n, saddle);
       d.head_hint[b * 2 + pack] = seed_hint(outer, n, head);
+      if (m.ring_pillar_on) {
+        const Vec3 up = d.block_rot[b] * m.block.radial_axis;
+        for (int k = 0; k < m.ring.layers; ++k) {
+          const Vec3* layer = &d.rings.pos[std::size_t(m.ring.layer_index(pack, k)) * n];
+          d.pillar_hint[(b * 2 + pack) * m.ring.layers + k] = seed_hint(layer, n, saddle + ((k + 0.5) * m.ring.thickness) * up);
+        }
+      }
     }
   }
   for (int pack = 0; pack < m.ring.packs; ++pack) {
@@ -138,6 +145,21 @@ void assemble_belt(const Model& m, Data& d) {
         h = {sp.segment, sp.u};
         d.ring_hint[base + i] = h;
       }
+    }
+  }
+  // Every ring node's nearest block, once by search; the step walks from it.
+  if (m.ring_ring_normal_from_blocks) {
+    for (std::size_t i = 0; i < d.node_block.size(); ++i) {
+      int best = 0;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int b = 0; b < nb; ++b) {
+        const double dd = (d.blocks.pos[b] - d.rings.pos[i]).squaredNorm();
+        if (dd < best_d) {
+          best_d = dd;
+          best = b;
+        }
+      }
+      d.node_block[i] = best;
     }
   }
   d.time = 0;

@@ -28,6 +28,14 @@ Data make_data(const Model& m) {
   d.saddle_hint.assign(std::size_t(nb) * 2, SplineHint{});
   d.head_hint.assign(std::size_t(nb) * 2, SplineHint{});
   d.ring_hint.assign(nn, SplineHint{});
+  if (m.ring_pillar_on) {
+    d.pillar.assign(std::size_t(nb) * 2 * m.ring.layers, ContactPoint{});
+    d.pillar_hint.assign(std::size_t(nb) * 2 * m.ring.layers, SplineHint{});
+    d.acc.pillar.assign(std::size_t(nb) * 2 * m.ring.layers, RingCoupling{});
+    d.pillar_clear.assign(std::size_t(nb) * 2, 0.0);
+    d.pillar_touching.assign(std::size_t(nb) * 2, 0);
+  }
+  if (m.ring_ring_normal_from_blocks) d.node_block.assign(nn, 0);
   d.block_pulley.assign(nb, -1);
   if (m.pulley[primary].deformable || m.pulley[secondary].deformable) {
     d.flank_load.assign(std::size_t(nb) * m.block.flank_points.size(), FlankLoad{});

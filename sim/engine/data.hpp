@@ -101,6 +101,8 @@ struct Accumulators {
   // Per saddle and head (pack p, block b: p * blocks + b, so each pack's are contiguous) and per
   // outer-node contact (the node's index).
   std::vector<RingCoupling> saddle, head, layer;
+  // Per layer edge on a neck (layer l, block b: l * blocks + b, so each layer's are contiguous).
+  std::vector<RingCoupling> pillar;
   std::vector<SheaveReaction> sheave;             // per block
 };
 
@@ -109,7 +111,7 @@ struct Accumulators {
 struct ContactPowers {
   std::vector<double> flank;       // block b's flank points
   std::vector<double> pair;        // front faces and nose of pair b (block b with b+1)
-  std::vector<double> block_ring;  // saddles and heads of block b
+  std::vector<double> block_ring;  // saddles, heads and neck walls (ring_pillar) of block b
   std::vector<double> ring_ring;   // node of layer k >= 1 on the layer beneath (0 for k = 0)
 };
 
@@ -165,6 +167,12 @@ struct Data {
   std::vector<ContactPoint> head;        // block b, pack p (outer layer)
   std::vector<ContactPoint> ring_ring;   // node of layer k >= 1 on layer k-1: index of the outer node
   std::vector<SplineHint> saddle_hint, head_hint, ring_hint;
+  // Each layer's edge on each block's neck: block b, pack p, layer k at (b * 2 + p) * layers + k.
+  std::vector<ContactPoint> pillar;
+  std::vector<SplineHint> pillar_hint;
+  std::vector<double> pillar_clear;      // block b, pack p (b * 2 + p): its layers' least clearance [m]
+  std::vector<char> pillar_touching;     // and whether any of them has a force on the wall
+  std::vector<int> node_block;           // per ring node: the block nearest it (walked like the hints)
   std::vector<int> block_pulley;         // which pulley a block touches this step: -1 none
 
   // Deformable sheaves: every flank point's load (only when a pulley is deformable) and the

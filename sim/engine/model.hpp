@@ -162,6 +162,11 @@ struct Model {
   RingModel ring;
   std::array<PulleyModel, 2> pulley;
   ContactModel block_pulley, block_block, block_ring, ring_ring, nose;
+  // Lateral guidance of the packs (docs/element_model.md): each layer's inner edge on the neck's
+  // side walls, and the layer-on-layer normal of the lower layer's surface across the blocks.
+  ContactModel ring_pillar;
+  bool ring_pillar_on = false;
+  bool ring_ring_normal_from_blocks = false;
   Options opt;
 };
 

@@ -1,8 +1,11 @@
 // The ring packs: the shape and axial elasticity of every layer, blocks on the inner layer and
 // under the outer layer, layer on layer; then each layer gathers the forces on its nodes.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "belt/ring_layer.hpp"
+#include "contact/ring_slot.hpp"
 #include "contact/ring_spline.hpp"
 #include "sim/engine/stages.hpp"
 
@@ -26,6 +29,77 @@ void scatter_onto_layer(const RingCoupling* first, const RingCoupling* last, std
     const std::array<int, 4> node = spline_support(c->segment, n);
     for (int k = 0; k < 4; ++k) node_force[base + node[k]] += c->weight[k] * c->force;
   }
+}
+
+// Each layer's inner edge against the neck's side wall of block b (contact/ring_slot.hpp): the
+// layer's spline point across the saddle (layer 0: the saddle's own; the others walk their hints)
+// gives the pack's lateral position; the wall pushes the layer away from the neck. A pack whose
+// layers are all more than 20 um clear is looked at again only every 16th step, as the heads are:
+// the layers move across the blocks at mm/s, far below the 1 m/s that would close 20 um in 16
+// steps. Its couplings are zero then (so were they when it was last looked at).
+void pillar_contacts(const Model& m, Data& d, int b, int pack, const SplinePoint& inner, const Vec3& s, const Vec3& up,
+                     const Vec3& axial, Vec3& force, Vec3& torque, double& power) {
+  const int n = m.ring.nodes, nb = m.block.count, layers = m.ring.layers;
+  const double side = pack == 0 ? 1.0 : -1.0;  // the pack's side of the neck along the block's z
+  const double half_w = 0.5 * m.ring.width, neck_half = 0.5 * m.block.geom.neck_width;
+  const double pack_z = std::fabs(m.ring.pack_z[pack]);
+  const double slot = m.block.geom.slot_height;
+  PointContactLaw law = m.ring_pillar;
+  law.friction = m.opt.on(Part::block_ring_friction);
+  const Vec3& p = d.blocks.pos[b];
+  double& clear = d.pillar_clear[b * 2 + pack];
+  if (clear > 20e-6 && d.step % 16 != 0) return;
+  clear = std::numeric_limits<double>::infinity();
+  bool touching = false;
+  for (int k = 0; k < layers; ++k) {
+    const int c = (b * 2 + pack) * layers + k;
+    const int l = m.ring.layer_index(pack, k);
+    RingCoupling& coupling = d.acc.pillar[std::size_t(l) * nb + b];
+    ContactPoint& cp = d.pillar[c];
+    const std::size_t base = std::size_t(l) * n;
+    SplinePoint sp = inner;
+    if (k > 0) {
+      const Vec3 q = s + ((k + 0.5) * m.ring.thickness) * up;
+      SplineHint& h = d.pillar_hint[c];
+      sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, q, h.segment, h.u);
+      h = {sp.segment, sp.u};
+    }
+    // The wall stands between saddle and head only: a layer found outside the slot (a parked or
+    // far layer) does not touch it.
+    const Vec3 rel = sp.position - s;
+    const double height = rel.dot(up);
+    const bool in_slot = height > -slot && height < 2.0 * slot;
+    const double offset = pack_z + side * rel.dot(axial);
+    const double penetration = in_slot ? pillar_penetration(offset, half_w, neck_half) : -1.0;
+    const Vec3 normal = side * axial;  // on the layer, away from the neck
+    const Vec3 edge = sp.position - (side * half_w) * axial;
+    const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, edge);
+    const PointContactResult r = body_contact(law, d.block_rot[b], normal, penetration, v_rel, m.opt.dt, cp);
+    set_coupling(coupling, sp, r.force);
+    force -= r.force;
+    torque -= (edge - p).cross(r.force);
+    power += r.power;
+    clear = std::min(clear, -penetration);
+    touching = touching || r.force != Vec3::Zero();
+  }
+  d.pillar_touching[b * 2 + pack] = touching;
+}
+
+// The block nearest a ring node, walked from the last one along the belt's order (the node moves
+// by far less than a block per step, so the walk is a step or two).
+int walk_to_nearest_block(const Data& d, int nb, int b, const Vec3& x) {
+  auto dist = [&](int j) { return (d.blocks.pos[j] - x).squaredNorm(); };
+  double here = dist(b);
+  for (int dir : {+1, -1}) {
+    for (;;) {
+      const int next = (b + dir + nb) % nb;
+      const double there = dist(next);
+      if (!(there < here)) break;
+      b = next;
+      here = there;
+    }
+  }
+  return b;
 }
 
 }  // namespace
@@ -72,7 +146,8 @@ void stage_block_ring(const Model& m, Data& d) {
   for (int b = mine.begin; b < mine.end; ++b) {
     const Mat3& R = d.block_rot[b];
     const Vec3& p = d.blocks.pos[b];
-    const Vec3 up = R * m.block.radial_axis;  // the saddle normal, outward
+    const Vec3 up = R * m.block.radial_axis;  // the saddle's top normal, outward
+    const Vec3 axial = R * m.block.axial_axis;
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
     double power = 0;
     for (int pack = 0; pack < 2; ++pack) {
@@ -85,13 +160,20 @@ void stage_block_ring(const Model& m, Data& d) {
         SplineHint& h = d.saddle_hint[c];
         const SplinePoint sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, s, h.segment, h.u);
         h = {sp.segment, sp.u};
-        const double penetration = half_t - (sp.position - s).dot(up);
-        const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        const PointContactResult r = body_contact(law, R, up, penetration, v_rel, dt, d.saddle[c]);
+        // Crowned across the belt (contact/ring_slot.hpp): the normal tilts with the pack's
+        // lateral offset from the crown's top, and the force acts where the pack sits.
+        const Vec3 rel = sp.position - s;
+        const SaddleGap g = crowned_saddle_gap(rel.dot(up), rel.dot(axial), m.block.geom.saddle_crown_radius);
+        const Vec3 normal = g.normal_height * up + g.normal_lateral * axial;
+        const Vec3 at = s + g.contact_height * up + g.contact_lateral * axial;
+        const double penetration = half_t - g.gap;
+        const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, at);
+        const PointContactResult r = body_contact(law, R, normal, penetration, v_rel, dt, d.saddle[c]);
         set_coupling(d.acc.saddle[cc], sp, r.force);
         force -= r.force;
-        torque -= (s - p).cross(r.force);
+        torque -= (at - p).cross(r.force);
         power += r.power;
+        if (m.ring_pillar_on) pillar_contacts(m, d, b, pack, sp, s, up, axial, force, torque, power);
       }
       // Head underside over the outer layer: pushes the ring inward. The slot leaves the pack a
       // clearance of a few tenths of a millimetre, so the head is mostly far from the ring: a head
@@ -147,9 +229,27 @@ void stage_ring_ring(const Model& m, Data& d) {
     SplineHint& h = d.ring_hint[idx];
     const SplinePoint sp = closest_on_spline({&d.rings.pos[below], &d.ring_scale[below], n}, x, h.segment, h.u);
     h = {sp.segment, sp.u};
-    // Outward normal of the layer beneath, in the belt plane: tangent x z for a counter-clockwise
-    // loop.
-    const Vec3 normal = Vec3(sp.tangent.y(), -sp.tangent.x(), 0.0).normalized();
+    // Outward normal of the layer beneath: in the belt plane, tangent x z for a counter-clockwise
+    // loop; or the lower layer's own surface, its tangent crossed with its axial direction. A thin
+    // band's binormal is undefined in the strands (no curvature), so the axial direction comes from
+    // the nearest block: its z axis, turned with the saddle's crown at the band's lateral offset
+    // (the layers lie on the crown as the inner one does).
+    const Vec3 in_plane = Vec3(sp.tangent.y(), -sp.tangent.x(), 0.0).normalized();
+    Vec3 normal = in_plane;
+    if (m.ring_ring_normal_from_blocks) {
+      const int pack = l / layers;
+      // The nearest block changes when the layer has slid half a block over the blocks (ms);
+      // every 16th step is plenty.
+      if (d.step % 16 == 0) d.node_block[idx] = walk_to_nearest_block(d, m.block.count, d.node_block[idx], x);
+      const int b = d.node_block[idx];
+      const Mat3& R = d.block_rot[b];
+      const Vec3 up = R * m.block.radial_axis, axial = R * m.block.axial_axis;
+      const Vec3 rel = sp.position - (d.blocks.pos[b] + R * m.block.saddle_points[pack]);
+      const SaddleGap g = crowned_saddle_gap(rel.dot(up), rel.dot(axial), m.block.geom.saddle_crown_radius);
+      const Vec3 across = g.normal_height * axial - g.normal_lateral * up;
+      const Vec3 c = sp.tangent.cross(across);
+      normal = (c.dot(in_plane) < 0 ? -c : c).normalized();
+    }
     const double penetration = t - (x - sp.position).dot(normal);
     const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
     ContactPoint& cp = d.ring_ring[idx];
@@ -160,8 +260,8 @@ void stage_ring_ring(const Model& m, Data& d) {
   }
 }
 
-// One layer per iteration: its nodes' contact forces in a fixed order (saddles, heads, then the
-// layer above, as the couplings are laid out), then each node's own contact with the layer
+// One layer per iteration: its nodes' contact forces in a fixed order (saddles, heads, neck walls,
+// then the layer above, as the couplings are laid out), then each node's own contact with the layer
 // beneath and the tensions of its two segments.
 void stage_ring_gather(const Model& m, Data& d) {
   const int n = m.ring.nodes;
@@ -178,6 +278,12 @@ void stage_ring_gather(const Model& m, Data& d) {
     const RingCoupling* heads = &d.acc.head[std::size_t(pack) * nb];
     if (k == 0) scatter_onto_layer(saddles, saddles + nb, base, n, d.acc.node_force);
     if (k == layers - 1) scatter_onto_layer(heads, heads + nb, base, n, d.acc.node_force);
+    if (m.ring_pillar_on) {
+      const RingCoupling* walls = &d.acc.pillar[std::size_t(l) * nb];
+      for (int b = 0; b < nb; ++b) {
+        if (d.pillar_touching[b * 2 + pack]) scatter_onto_layer(walls + b, walls + b + 1, base, n, d.acc.node_force);
+      }
+    }
     if (k + 1 < layers) {
       const RingCoupling* above = &d.acc.layer[base + n];
       scatter_onto_layer(above, above + n, base, n, d.acc.node_force);

@@ -130,7 +130,7 @@ void evaluate_forces(const Model& m, Data& d) {
 
 double elastic_energy(const Model& m, const Data& d) {
   double e = total_elastic(d.flank) + total_elastic(d.face) + total_elastic(d.nose) + total_elastic(d.saddle) +
-             total_elastic(d.head) + total_elastic(d.ring_ring);
+             total_elastic(d.head) + total_elastic(d.ring_ring) + total_elastic(d.pillar);
   for (double s : d.segment_elastic) e += s;
   return e + sheave_stored_energy(m, d);
 }

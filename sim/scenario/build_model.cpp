@@ -258,6 +258,13 @@ double block_omega_sq(const Model& m) {
   for (const Vec3& lateral : {b.radial_axis, b.axial_axis}) {
     add_spring(K, b.nose_point, lateral, 2.0 * 2.0 * m.nose.stiffness);
   }
+  // Neck walls: every layer of a pack on its wall at once, halfway up the slot.
+  if (m.ring_pillar_on) {
+    for (double side : {+1.0, -1.0}) {
+      const Vec3 wall = b.body_point(Vec3(-0.5 * b.geom.thickness, b.geom.saddle_height + 0.5 * b.geom.slot_height, side * 0.5 * b.geom.neck_width));
+      add_spring(K, wall, b.axial_axis, 2.0 * m.ring.layers * m.ring_pillar.stiffness);
+    }
+  }
   Eigen::Matrix<double, 6, 1> inv_sqrt_mass;
   inv_sqrt_mass << Vec3::Constant(1.0 / std::sqrt(b.mass)), b.principal_inertia.cwiseSqrt().cwiseInverse();
   const Mat6 A = inv_sqrt_mass.asDiagonal() * K * inv_sqrt_mass.asDiagonal();
@@ -293,6 +300,10 @@ void choose_time_step(const Scenario& s, Model& m) {
     const double zeta_along = (4.0 * k_axial * s.belt.rings.axial_damping_ratio + 2.0 * (below_t + above_t) * zeta_contact) / along;
     c.push_back({critical_step(along / r.node_mass[k], zeta_along), "ring node along its layer (axial springs, contact friction)"});
     c.push_back({critical_step(across / r.node_mass[k], zeta_contact), "ring node across its layer (layer contacts)"});
+    if (m.ring_pillar_on) {
+      c.push_back({critical_step(2.0 * blocks_per_node * m.ring_pillar.stiffness / r.node_mass[k], s.contact.ring_pillar.damping_ratio),
+                   "ring node across the belt (neck walls)"});
+    }
   }
   // Modal sheave deflection on the blocks of a full groove.
   for (int p = 0; p < 2; ++p) {
@@ -370,6 +381,12 @@ Model build_model(const Scenario& s) {
   m.block_ring = make_contact(s.contact.block_ring, s.friction.block_ring, s.contact.tangential, ring_mass_per_block);
   m.ring_ring = make_contact(s.contact.ring_ring, s.friction.ring_ring, s.contact.tangential, 0.5 * m.ring.node_mass[0]);
   m.nose = make_contact(s.contact.nose, s.friction.block_block, s.contact.tangential, 0.5 * m.block.mass);
+  // The layer edge slides on the neck as the layer slides on the saddle: the same lubricated steel
+  // pair, so mu1's law (friction.block_ring); the damping is set on one layer's share of a block.
+  m.ring_pillar = make_contact(s.contact.ring_pillar, s.friction.block_ring, s.contact.tangential,
+                               ring_mass_per_block);
+  m.ring_pillar_on = s.contact.ring_pillar_enabled;
+  m.ring_ring_normal_from_blocks = s.contact.ring_ring_normal == "blocks";
   if (!m.block_pulley.spring_slider) {
     for (const FrictionParams* f : {&s.friction.block_pulley, &s.friction.block_ring, &s.friction.ring_ring, &s.friction.block_block}) {
       if (is_set_valued(friction_law(*f).model)) {

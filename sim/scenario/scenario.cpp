@@ -409,6 +409,11 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     fail("belt.rings.width", "a ring pack is wider than the saddle (" + number(s.belt.block.saddle_width() * 1e3) + " mm)",
          "value <= " + number(s.belt.block.saddle_width()) + " m");
   }
+  // A crown tighter than the saddle is wide is no longer a slightly convex saddle.
+  if (s.belt.block.saddle_crown_radius > 0 && s.belt.block.saddle_crown_radius < s.belt.block.saddle_width()) {
+    fail("belt.block.saddle_crown_radius_mm", "a crown tighter than the saddle is wide (" + number(s.belt.block.saddle_width() * 1e3) + " mm)",
+         "0 (flat) or value >= " + number(s.belt.block.saddle_width() * 1e3) + " mm");
+  }
   if (s.belt.block.thickness >= s.belt.length / 10) {
     fail("belt.block.thickness", "a belt needs at least ten blocks", "0 < value < " + number(s.belt.length / 10) + " m");
   }
@@ -456,7 +461,7 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   // stiffer than the contact itself would chatter unstably (or overflow), so it is bounded by it.
   for (const auto& [pair, c] : {std::pair{"contact.block_pulley", &s.contact.block_pulley}, std::pair{"contact.block_block", &s.contact.block_block},
                                 std::pair{"contact.block_ring", &s.contact.block_ring}, std::pair{"contact.ring_ring", &s.contact.ring_ring},
-                                std::pair{"contact.nose", &s.contact.nose}}) {
+                                std::pair{"contact.nose", &s.contact.nose}, std::pair{"contact.ring_pillar", &s.contact.ring_pillar}}) {
     if (c->stiffness > max_contact_stiffness) {
       fail(std::string(pair) + ".stiffness", "far out of scale: the critical step would collapse (the reference's are about 1e8 N/m)",
            "0 < value <= " + number(max_contact_stiffness) + " N/m");

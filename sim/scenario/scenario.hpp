@@ -92,6 +92,9 @@ struct Scenario {
     ContactParams block_ring;     // saddles and head underside against the packs
     ContactParams ring_ring;
     ContactParams nose;           // nose in the neighbour's hole, beyond the clearance
+    ContactParams ring_pillar;    // each layer's inner edge against the neck's side wall
+    bool ring_pillar_enabled = false;
+    std::string ring_ring_normal; // "blocks" (the layer beneath as a band across the blocks) or "belt-plane"
     std::string tangential;       // "spring-slider" or "law"
     int flank_points = 0;         // contact points per flank, over its height
   } contact;

@@ -289,6 +289,10 @@ Table build_table() {
   block("nose_length", "How far the nose protrudes from the front face.", &BlockGeometry::nose_length);
   t.real("belt.block.nose_clearance", "m", non_negative(), "Radial clearance of the nose in the neighbour's hole (lateral play).",
          [](Scenario& s) -> double& { return s.belt.block.nose_clearance; });
+  t.real("belt.block.saddle_crown_radius_mm", "mm", non_negative(),
+         "Crown radius of each saddle across the belt (a cylinder about the running axis, its top under the pack centre): "
+         "an off-centre pack's saddle force tilts towards the top and centres it (docs/element_model.md); 0: flat saddles.",
+         [](Scenario& s) -> double& { return s.belt.block.saddle_crown_radius; }, 1e-3);
   t.real("belt.block.density", "kg/m^3", positive(), "Density of the block steel.",
          [](Scenario& s) -> double& { return s.belt.block.density; });
   t.text("belt.block.mesh", "", "'parametric' (mass properties from the keys above) or a closed triangle mesh file (OBJ, STL, glTF) in the block frame, metres: the simulated block then takes its mass, centre of mass and inertia from the mesh (contacts stay on the parametric outline; summary.json block_mass_source compares the two).",
@@ -338,6 +342,14 @@ Table build_table() {
   t.contact("contact.block_ring", "saddle or head point on a ring layer", [](Scenario& s) -> ContactParams& { return s.contact.block_ring; });
   t.section("contact.ring_ring", "Ring layer on the layer beneath.");
   t.contact("contact.ring_ring", "ring node on the layer beneath", [](Scenario& s) -> ContactParams& { return s.contact.ring_ring; });
+  t.section("contact.ring_pillar", "Inner edge of each ring layer against the side wall of the block's neck (pillar), the only lateral guide of a pack (the slot is open towards the flank); friction: friction.block_ring.");
+  t.boolean("contact.ring_pillar.enabled", "Let the ring layers touch the neck's side walls (false: nothing guides a pack but the saddle).",
+            [](Scenario& s) -> bool& { return s.contact.ring_pillar_enabled; });
+  t.contact("contact.ring_pillar", "ring layer edge on one block's neck", [](Scenario& s) -> ContactParams& { return s.contact.ring_pillar; });
+  t.text("contact.ring_ring_normal", "blocks|belt-plane",
+         "Normal of a layer on the layer beneath: 'blocks' (the lower layer's surface, its tangent crossed with its axial direction "
+         "across the nearest block, following the saddle's crown) or 'belt-plane' (forced into the plane of the belt loop).",
+         [](Scenario& s) -> std::string& { return s.contact.ring_ring_normal; });
   t.section("contact.nose", "Nose of a block in the hole of the next, beyond the clearance.");
   t.contact("contact.nose", "nose in hole", [](Scenario& s) -> ContactParams& { return s.contact.nose; });
 
