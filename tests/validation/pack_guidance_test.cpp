@@ -7,6 +7,8 @@
 //  - The variator at LOW and OD (the belt planes of the two pulleys differ by the misalignment):
 //    after a short run every layer of both packs is on its saddle within the geometric clearance,
 //    (saddle width - ring width) / 2 each side of the saddle's middle.
+// For the numbers of docs/element_model.md: PB_OFFSETS=1 prints the offsets along the run,
+// PB_SECOND_HALF=<s> lengthens the measured part (default 0.003 s).
 #include <gtest/gtest.h>
 
 #include <algorithm>
