@@ -9,11 +9,11 @@ namespace pushbelt {
 // was written (gcc's libstdc++ on x86-64, where the project builds). A changed size means a member
 // was added or removed: put it in the list below, then update the size here.
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(Data) == 2392, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
+static_assert(sizeof(Data) == 2512, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
 static_assert(sizeof(PulleyState) == 11 * 8, "PulleyState changed: update io(StateArchive&, PulleyState&)");
 static_assert(sizeof(ContactPoint) == 120, "ContactPoint changed: update io(StateArchive&, ContactPoint&)");
 static_assert(sizeof(Energy) == 12 * 8, "Energy changed: update io(StateArchive&, Energy&)");
-static_assert(sizeof(Accumulators) == 10 * 24, "Accumulators changed: update io(StateArchive&, Accumulators&)");
+static_assert(sizeof(Accumulators) == 11 * 24, "Accumulators changed: update io(StateArchive&, Accumulators&)");
 static_assert(sizeof(ContactPowers) == 4 * 24, "ContactPowers changed: update io(StateArchive&, ContactPowers&)");
 static_assert(sizeof(SheaveFaceState) == 232, "SheaveFaceState changed: update io(StateArchive&, SheaveFaceState&)");
 #endif
@@ -36,7 +36,7 @@ void io(StateArchive& a, SheaveReaction& r) { io_all(a, r.pulley, r.torque, r.ax
 void io(StateArchive& a, FlankLoad& f) { io_all(a, f.face, f.radius, f.cos_t, f.sin_t, f.axial); }
 void io(StateArchive& a, Accumulators& s) {
   io_all(a, s.block_force, s.block_torque, s.node_force, s.pair_force, s.pair_torque_front, s.pair_torque_back, s.saddle, s.head,
-         s.layer, s.sheave);
+         s.layer, s.pillar, s.sheave);
 }
 void io(StateArchive& a, ContactPowers& p) { io_all(a, p.flank, p.pair, p.block_ring, p.ring_ring); }
 
@@ -72,6 +72,11 @@ void io(StateArchive& a, Data& d) {
   io(a, d.saddle_hint);
   io(a, d.head_hint);
   io(a, d.ring_hint);
+  io(a, d.pillar);
+  io(a, d.pillar_hint);
+  io(a, d.pillar_clear);
+  io(a, d.pillar_touching);
+  io(a, d.node_block);
   io(a, d.block_pulley);
   io(a, d.flank_load);
   io(a, d.sheave_face);

@@ -103,6 +103,11 @@ inline void io(StateArchive& a, bool& x) {
   a.byte(v);
   x = v != 0;
 }
+inline void io(StateArchive& a, char& x) {
+  unsigned char v = static_cast<unsigned char>(x);
+  a.byte(v);
+  x = static_cast<char>(v);
+}
 inline void io(StateArchive& a, std::string& s) {
   const std::size_t n = a.count(s.size(), 1);
   if (a.reading()) s.resize(n);
