@@ -85,6 +85,9 @@ belt:
     youngs_modulus: 2.0e11      # Pa, maraging steel
     density: 8000               # kg/m^3, maraging steel
     nodes_per_layer: 90         # element-level simulator: nodes per layer loop (7.2 mm apart)
+    node_placement: count       # count: nodes_per_layer; per_block: one node per block (1.8 mm)
+    axial_integration: explicit # explicit springs, or implicit (cyclic tridiagonal solve per layer)
+    implicit_theta: 1.0         # implicit only: 1 backward Euler, 0.5 midpoint
     fit_clearance: 0.0          # m, layers equally strained at assembly
     axial_damping_ratio: 0.05   # fraction of critical
 

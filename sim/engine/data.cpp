@@ -1,5 +1,7 @@
 #include "sim/engine/data.hpp"
 
+#include "belt/ring_axial_implicit.hpp"
+
 namespace pushbelt {
 
 const char* StageTimers::name(int i) {
@@ -48,6 +50,10 @@ Data make_data(const Model& m) {
   d.acc.sheave.assign(nb, SheaveReaction{});
   d.segment_power.assign(nn, 0.0);
   d.segment_elastic.assign(nn, 0.0);
+  if (m.ring.implicit_axial) {
+    d.ring_tau.assign(nn, 0.0);
+    d.ring_solve_scratch.assign(std::size_t(m.ring.layer_count()) * implicit_axial_scratch(m.ring.nodes), 0.0);
+  }
   d.acc.block_force.assign(nb, Vec3::Zero());
   d.acc.block_torque.assign(nb, Vec3::Zero());
   d.acc.node_force.assign(nn, Vec3::Zero());

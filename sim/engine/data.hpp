@@ -181,6 +181,8 @@ struct Data {
   std::vector<Vec3> segment_dir;         // unit vector from node i to node i+1
   std::vector<double> segment_power;     // damping dissipation of the segment [W]
   std::vector<double> segment_elastic;   // elastic energy of the segment [J]
+  std::vector<double> ring_tau;          // implicit axial update: tension increment of each segment [N]
+  std::vector<double> ring_solve_scratch;  // implicit axial update: the solve's scratch, per layer
   Accumulators acc;
   ContactPowers power;
   WorkPartition partition;  // which thread takes which bodies (sim/engine/work_partition.hpp)

@@ -66,6 +66,8 @@ struct RingModel {
   int packs = 2;
   int layers = 0;  // per pack
   int nodes = 0;   // per layer
+  bool implicit_axial = false;  // axial springs and dampers by the implicit update (belt/ring_axial_implicit.hpp)
+  double implicit_theta = 1;    // the elastic force at x + theta dt v+
   double thickness = 0, width = 0, youngs_modulus = 0, density = 0;
   double EA = 0;                      // axial stiffness of one layer [N]
   std::vector<double> offset;         // per layer k: mid-surface outside the pitch line [m]

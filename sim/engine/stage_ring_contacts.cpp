@@ -2,6 +2,7 @@
 // under the outer layer, layer on layer; then each layer gathers the forces on its nodes.
 #include <cmath>
 
+#include "belt/ring_axial_implicit.hpp"
 #include "belt/ring_layer.hpp"
 #include "contact/ring_spline.hpp"
 #include "sim/engine/stages.hpp"
@@ -34,7 +35,9 @@ void stage_ring_segments(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
   const double EA = m.ring.EA;
-  const bool damped = m.opt.on(Part::ring_damping);
+  // With the implicit update the dampers act in the layer's solve (stage_ring_gather), which
+  // also writes the segments' power then.
+  const bool damped = m.opt.on(Part::ring_damping) && !m.ring.implicit_axial;
   const IndexRange mine = my_nodes(m, d);
   for (int idx = mine.begin; idx < mine.end; ++idx) {
     const int l = idx / n;
@@ -160,9 +163,40 @@ void stage_ring_ring(const Model& m, Data& d) {
   }
 }
 
+namespace {
+
+// The implicit axial update of layer l (belt/ring_axial_implicit.hpp), once every other force on
+// its nodes is gathered: the tension increments of its segments, added to the tensions and to the
+// nodes' forces. What the increments dissipate is the segments' power for the energy books.
+void implicit_axial_update(const Model& m, Data& d, int l) {
+  const int n = m.ring.nodes;
+  const int k = l % m.ring.layers;
+  const std::size_t base = std::size_t(l) * n;
+  const double dt = m.opt.dt;
+  const double damping = m.opt.on(Part::ring_damping) ? m.ring.axial_damping[k] : 0.0;
+  const ImplicitAxial a{m.ring.implicit_theta * m.ring.EA * dt / m.ring.segment_rest[k] + damping, dt / m.ring.node_mass[k]};
+  double* tau = &d.ring_tau[base];
+  solve_implicit_axial(n, a, &d.segment_dir[base], &d.rings.vel[base], &d.acc.node_force[base], tau,
+                       &d.ring_solve_scratch[std::size_t(l) * implicit_axial_scratch(n)]);
+  for (int i = 0; i < n; ++i) {
+    const std::size_t idx = base + i;
+    const std::size_t prev = base + (i + n - 1) % n;
+    d.acc.node_force[idx] += tau[i] * d.segment_dir[idx] - tau[(i + n - 1) % n] * d.segment_dir[prev];
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::size_t idx = base + i;
+    const double rate = tau[i] / a.impedance;  // the segment's elongation rate at the step's end
+    d.segment_tension[idx] += tau[i];
+    d.segment_rate[idx] = rate;
+    d.segment_power[idx] = tau[i] * rate;
+  }
+}
+
+}  // namespace
+
 // One layer per iteration: its nodes' contact forces in a fixed order (saddles, heads, then the
 // layer above, as the couplings are laid out), then each node's own contact with the layer
-// beneath and the tensions of its two segments.
+// beneath and the tensions of its two segments; with the implicit axial update then its solve.
 void stage_ring_gather(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
@@ -189,6 +223,7 @@ void stage_ring_gather(const Model& m, Data& d) {
       if (k != 0) f += d.ring_ring[idx].normal * d.ring_ring[idx].normal_force + d.ring_ring[idx].friction;
       d.acc.node_force[idx] += f;
     }
+    if (m.ring.implicit_axial) implicit_axial_update(m, d, l);
   }
 }
 

@@ -26,8 +26,11 @@ void account_dissipation(const Model& m, Data& d) {
   e.dissipated_block_block += dt * total(d.power.pair);
   e.dissipated_block_ring += dt * total(d.power.block_ring);
   e.dissipated_ring_ring += dt * total(d.power.ring_ring);
-  e.dissipated_ring_damping += dt * total(d.segment_power);
 }
+
+// The ring dampers' share, once the ring gather has written it (the implicit axial update writes
+// the segments' power there).
+void account_ring_damping(const Model& m, Data& d) { d.energy.dissipated_ring_damping += m.opt.dt * total(d.segment_power); }
 
 double total_elastic(const std::vector<ContactPoint>& contacts) {
   double e = 0;
@@ -46,7 +49,7 @@ double total_elastic(const std::vector<ContactPoint>& contacts) {
 //   2. every block pair force (and the tangent factors, the flank reactions, the block angular
 //      velocities) before the blocks gather them and the ring contacts start
 //   3. every ring-ring coupling and contact power before the gather and the pulleys
-//   4. every node force before the nodes move
+//   4. every node force before the nodes move (and the ring damping books read the segments)
 //   5. (deformable sheaves) every face's work before the energy books take it
 //   6. the end of the region
 // Each thread's busy time between barriers moves work to the faster thread every 64 steps. The
@@ -99,6 +102,8 @@ void step(const Model& m, Data& d) {
     lap(Stage::pulleys);
     stage_ring_gather(m, d);
     timed_barrier(part);  // 4
+#pragma omp single nowait
+    account_ring_damping(m, d);
 #pragma omp master
     lap(Stage::ring_gather);
     if (sheaves) {

@@ -163,6 +163,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
 
   SteadyState steady(m.opt.average_window, m.opt.steady_tolerance, m.opt.ramp_time, m.pulley[secondary].cos_beta);
   Distributions steady_dist(m), tail_dist(m);
+  RingFollowMeter steady_follow, tail_follow;
   double next_progress = wall0;
   int frame = 0;
   report.status = run_files::status::end_time;
@@ -220,8 +221,14 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     ++report.samples;
     steady.add(s);
     if (ts.is_open()) ts.append(row);
-    if (steady.steady()) steady_dist.add(m, d);
-    if (d.time >= m.opt.end_time - m.opt.average_window) tail_dist.add(m, d);
+    if (steady.steady()) {
+      steady_dist.add(m, d);
+      steady_follow.add(m, d);
+    }
+    if (d.time >= m.opt.end_time - m.opt.average_window) {
+      tail_dist.add(m, d);
+      tail_follow.add(m, d);
+    }
     last_good = d;
     if (cfg.frame_every > 0 && cfg.on_frame && report.samples % cfg.frame_every == 0) cfg.on_frame(m, d, frame++);
 
@@ -245,6 +252,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
   if (report.status == run_files::status::end_time && steady.steady()) report.status = run_files::status::steady;
   report.average = steady.average();
   report.steady_since = steady.steady_since();
+  report.ring_follow = (steady.steady() ? steady_follow : tail_follow).result();
   // Far outside the operating point: the belt slips through (|slip| above 50 %).
   if ((report.status == run_files::status::steady || report.status == run_files::status::end_time) && report.samples > 0 &&
       std::fabs(report.average.slip) > runaway_slip) {
@@ -321,6 +329,17 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
   j.key("step_limits").begin_object();
   for (const auto& [what, dt] : m.opt.step_limits) j.measurement(what, dt);
   j.end_object();
+  // How closely the inner layers follow the saddles (sim/engine/ring_follow.hpp), over the samples
+  // of the averages (or of the last window).
+  {
+    const RingFollow& f = r.ring_follow;
+    j.key("ring_follow").begin_object();
+    j.field("samples", f.samples);
+    j.measurement("arc_max", f.arc_max).measurement("junction_max", f.junction_max).measurement("strand_max", f.strand_max);
+    j.measurement("arc_peak", f.arc_peak).measurement("junction_peak", f.junction_peak).measurement("strand_peak", f.strand_peak);
+    j.measurement("rms", f.rms);
+    j.end_object();
+  }
   j.field("steps", static_cast<long long>(d.step)).field(run_files::key::sim_time, d.time).field(run_files::key::wall_time, r.wall_time);
   j.field(run_files::key::steady_since, r.steady_since).field("samples", r.samples);
   j.field("threads", omp_get_max_threads());

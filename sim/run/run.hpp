@@ -17,6 +17,7 @@
 #include "sim/engine/data.hpp"
 #include "sim/engine/measurement.hpp"
 #include "sim/engine/model.hpp"
+#include "sim/engine/ring_follow.hpp"
 
 namespace pushbelt {
 
@@ -65,6 +66,7 @@ struct RunReport {
   long long diverged_at_step = -1;
   int interrupted_by = 0;  // the signal number of an interrupted run
   std::vector<std::pair<std::string, int>> rows_left_out;  // end-file rows with a non-finite cell
+  RingFollow ring_follow;  // over the samples of the averages (sim/engine/ring_follow.hpp)
 };
 
 // Runs from the assembled state in d until end_time (or steady, when asked) and writes the

@@ -126,7 +126,9 @@ RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path
   RingModel r;
   const auto& in = s.belt.rings;
   r.layers = in.layers;
-  r.nodes = in.nodes_per_layer;
+  r.nodes = in.node_placement == "per_block" ? b.count : in.nodes_per_layer;
+  r.implicit_axial = in.axial_integration == "implicit";
+  r.implicit_theta = in.implicit_theta;
   r.thickness = in.thickness;
   r.width = in.width;
   r.youngs_modulus = in.youngs_modulus;
@@ -287,10 +289,13 @@ void choose_time_step(const Scenario& s, Model& m) {
     const double below_t = k == 0 ? blocks_per_node * m.block_ring.tangential_stiffness : m.ring_ring.tangential_stiffness;
     const double above_n = k + 1 == r.layers ? blocks_per_node * m.block_ring.stiffness : m.ring_ring.stiffness;
     const double above_t = k + 1 == r.layers ? blocks_per_node * m.block_ring.tangential_stiffness : m.ring_ring.tangential_stiffness;
-    const double along = 4.0 * k_axial + 2.0 * (below_t + above_t);
+    // Implicit axial springs (belt/ring_axial_implicit.hpp) are stable at any step: only the
+    // contacts' tangential springs remain along the layer.
+    const double k_along = r.implicit_axial ? 0.0 : 4.0 * k_axial;
+    const double along = k_along + 2.0 * (below_t + above_t);
     const double across = 2.0 * (below_n + above_n);
     // Along the layer the axial spring dominates, with its own damping; across, the contacts.
-    const double zeta_along = (4.0 * k_axial * s.belt.rings.axial_damping_ratio + 2.0 * (below_t + above_t) * zeta_contact) / along;
+    const double zeta_along = (k_along * s.belt.rings.axial_damping_ratio + 2.0 * (below_t + above_t) * zeta_contact) / along;
     c.push_back({critical_step(along / r.node_mass[k], zeta_along), "ring node along its layer (axial springs, contact friction)"});
     c.push_back({critical_step(across / r.node_mass[k], zeta_contact), "ring node across its layer (layer contacts)"});
   }

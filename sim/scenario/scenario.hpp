@@ -73,7 +73,10 @@ struct Scenario {
       double width = 0;                // one pack [m]
       double youngs_modulus = 0;       // [Pa]
       double density = 0;              // [kg/m^3]
-      int nodes_per_layer = 0;         // nodes of each layer's closed loop
+      int nodes_per_layer = 0;         // nodes of each layer's closed loop (node_placement count)
+      std::string node_placement;      // "count" (nodes_per_layer) or "per_block" (one node per block)
+      std::string axial_integration;   // "explicit" or "implicit" (belt/ring_axial_implicit.hpp)
+      double implicit_theta = 1;       // where in the step the implicit axial force is taken [-]
       double fit_clearance = 0;        // length of a layer over 2 pi t plus the one beneath [m]
       double axial_damping_ratio = 0;  // of the axial springs between nodes [-]
     } rings;

@@ -306,6 +306,15 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.belt.rings.density; });
   t.integer("belt.rings.nodes_per_layer", closed_interval(12, 20000), "Nodes of each layer's closed loop in the element-level simulator.",
             [](Scenario& s) -> int& { return s.belt.rings.nodes_per_layer; });
+  t.text("belt.rings.node_placement", "count|per_block",
+         "'count': nodes_per_layer nodes per layer; 'per_block': as many nodes per layer as the belt has blocks (nodes_per_layer is then not used), so the layer's spline resolves the saddles (docs/element_model.md).",
+         [](Scenario& s) -> std::string& { return s.belt.rings.node_placement; });
+  t.text("belt.rings.axial_integration", "explicit|implicit",
+         "Axial elasticity and damping of the layers: 'explicit' springs (they limit the time step) or 'implicit', a linearised update along the segments solved per layer as a cyclic tridiagonal system (docs/element_model.md).",
+         [](Scenario& s) -> std::string& { return s.belt.rings.axial_integration; });
+  t.real("belt.rings.implicit_theta", "-", closed_interval(0.5, 1),
+         "Implicit axial update: the elastic force is taken at x + theta dt v (1 backward Euler, strongest damping of the fast axial modes; 0.5 the least that is stable for any step).",
+         [](Scenario& s) -> double& { return s.belt.rings.implicit_theta; });
   t.real("belt.rings.fit_clearance", "m", closed_interval(-1e-3, 1e-3),
          "Length by which each layer exceeds the one beneath beyond 2 pi t (0: all layers equally strained at assembly).",
          [](Scenario& s) -> double& { return s.belt.rings.fit_clearance; });

@@ -57,6 +57,30 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
+TEST(Determinism, ImplicitRingsOfOneNodePerBlockGiveIdenticalStates) {
+  // The implicit axial solve runs per layer on the thread that gathered it.
+  const Model m = test::reference_model({{"operation.primary_torque", "120"},
+                                         {"simulation.ramp_time", "0"},
+                                         {"belt.rings.node_placement", "per_block"},
+                                         {"belt.rings.axial_integration", "implicit"},
+                                         {"contact.ring_ring.stiffness", "7.5e6"},
+                                         {"contact.ring_ring.tangential_stiffness", "5e6"}});
+  ASSERT_EQ(m.ring.nodes, m.block.count);
+  const int steps = 200;
+  const Data one = run_steps(m, 1, steps);
+  const Data two = run_steps(m, 2, steps);
+  const Data three = run_steps(m, 3, steps);
+  expect_same_bodies(one, two);
+  expect_same_bodies(one, three);
+  EXPECT_TRUE(same_bits(one.rings.vel, two.rings.vel));
+  EXPECT_TRUE(same_bits(one.rings.vel, three.rings.vel));
+  EXPECT_TRUE(same_bits(one.segment_tension, three.segment_tension));
+  EXPECT_EQ(one.energy.dissipated_ring_damping, two.energy.dissipated_ring_damping);
+  EXPECT_EQ(one.energy.dissipated_ring_damping, three.energy.dissipated_ring_damping);
+  EXPECT_GT(one.energy.dissipated_ring_damping, 0.0);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
 TEST(Determinism, DeformableSheavesGiveIdenticalStatesOnOneAndTwoThreads) {
   // Both pulleys deformable, the primary force-controlled too, so the faces' fields, their loads
   // and the sheave motion all take part.

@@ -99,6 +99,35 @@ TEST(Model, RingTooCoarseForTheSmallRadiusIsRefusedWithTheCountThatWorks) {
   EXPECT_LT(0.3 * l * l / (8.0 * std::min(m.path.Rp, m.path.Rs)), m.ring.thickness);
 }
 
+// One node per block: as many nodes as blocks, each a quarter of the 90-node mass. Explicit, the
+// axial springs' alternating mode (omega = 2 sqrt(EA / (l0 m))) limits the step to a quarter of
+// the 90-node one; implicit, they leave the ring node's limit to its contacts.
+double ring_along_limit(const Model& m) {
+  for (const auto& [what, dt] : m.opt.step_limits) {
+    if (what.find("along its layer") != std::string::npos) return dt;
+  }
+  return 0;
+}
+
+TEST(Model, OneNodePerBlockAndImplicitAxialSprings) {
+  const Model coarse = test::reference_model();
+  const Model fine = test::reference_model({{"belt.rings.node_placement", "per_block"}});
+  ASSERT_EQ(fine.ring.nodes, fine.block.count);
+  EXPECT_NEAR(fine.ring.node_mass[0] * fine.ring.nodes, coarse.ring.node_mass[0] * coarse.ring.nodes,
+              2e-3 * coarse.ring.node_mass[0] * coarse.ring.nodes);  // the chords differ by l^2 / (24 R^2)
+  const double axial_limit = 2.0 / (2.0 * std::sqrt(fine.ring.EA / (fine.ring.segment_rest[0] * fine.ring.node_mass[0])));
+  EXPECT_LE(ring_along_limit(fine), axial_limit);
+  EXPECT_LT(ring_along_limit(fine), 0.3 * ring_along_limit(coarse));
+  const Model implicit = test::reference_model({{"belt.rings.node_placement", "per_block"},
+                                                {"belt.rings.axial_integration", "implicit"},
+                                                {"contact.ring_ring.stiffness", "7.5e6"},
+                                                {"contact.ring_ring.tangential_stiffness", "5e6"}});
+  EXPECT_TRUE(implicit.ring.implicit_axial);
+  EXPECT_GT(ring_along_limit(implicit), ring_along_limit(coarse));
+  // With the layer contacts at the same stiffness per length, the step is not below today's.
+  EXPECT_GE(implicit.opt.critical_dt, coarse.opt.critical_dt);
+}
+
 TEST(Model, BlockMeshGivesTheBlockItsMassAndInertia) {
   // A box of a x b x c at density rho: mass rho a b c, principal inertias m (b^2 + c^2) / 12 and
   // cyclic. The simulated block takes these from the mesh, not from the parametric outline.
