@@ -16,7 +16,10 @@ std::vector<double> ring_follow_errors(const Model& m, const Data& d) {
       double w[5];
       for (int j = 0; j < 5; ++j) w[j] = d.saddle[std::size_t((b + j - 2 + nb) % nb) * 2 + pack].penetration;
       std::nth_element(w, w + 2, w + 5);
-      out[std::size_t(b) * 2 + pack] = d.saddle[std::size_t(b) * 2 + pack].penetration - w[2];
+      const double own = d.saddle[std::size_t(b) * 2 + pack].penetration;
+      // Where neither the saddle nor its neighbourhood touches the ring (a loose block in a
+      // strand, within its slot's clearance), the ring has nothing to follow.
+      out[std::size_t(b) * 2 + pack] = own <= 0 && w[2] <= 0 ? 0.0 : own - w[2];
     }
   }
   return out;

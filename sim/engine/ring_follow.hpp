@@ -7,7 +7,9 @@
 // crushed and their neighbours lifted off. The follow error of saddle b is therefore its
 // penetration less the median of the penetrations of the five saddles b-2..b+2 of its pack: the
 // median keeps a step (the junction's) and a smooth trend, and takes out what a single saddle or
-// a pair does against its neighbours. In metres, radial, per saddle.
+// a pair does against its neighbours. Where neither the saddle nor that median is in contact (a
+// loose block in a strand, inside its slot's clearance) the ring has nothing to follow and the
+// error is 0. In metres, radial, per saddle.
 //
 // Saddles are grouped by where the block's rocking edge is: a junction (within 3 block
 // thicknesses of an arc-strand junction along the pitch curve), an arc, or a strand. Per sample

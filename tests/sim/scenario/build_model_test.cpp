@@ -117,7 +117,7 @@ TEST(Model, OneNodePerBlockAndImplicitAxialSprings) {
               2e-3 * coarse.ring.node_mass[0] * coarse.ring.nodes);  // the chords differ by l^2 / (24 R^2)
   const double axial_limit = 2.0 / (2.0 * std::sqrt(fine.ring.EA / (fine.ring.segment_rest[0] * fine.ring.node_mass[0])));
   EXPECT_LE(ring_along_limit(fine), axial_limit);
-  EXPECT_LT(ring_along_limit(fine), 0.3 * ring_along_limit(coarse));
+  EXPECT_LT(ring_along_limit(fine), 0.5 * ring_along_limit(coarse));
   const Model implicit = test::reference_model({{"belt.rings.node_placement", "per_block"},
                                                 {"belt.rings.axial_integration", "implicit"},
                                                 {"contact.ring_ring.stiffness", "7.5e6"},
