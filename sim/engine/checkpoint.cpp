@@ -9,7 +9,7 @@ namespace pushbelt {
 // was written (gcc's libstdc++ on x86-64, where the project builds). A changed size means a member
 // was added or removed: put it in the list below, then update the size here.
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(Data) == 2512, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
+static_assert(sizeof(Data) == 2560, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
 static_assert(sizeof(PulleyState) == 11 * 8, "PulleyState changed: update io(StateArchive&, PulleyState&)");
 static_assert(sizeof(ContactPoint) == 120, "ContactPoint changed: update io(StateArchive&, ContactPoint&)");
 static_assert(sizeof(Energy) == 12 * 8, "Energy changed: update io(StateArchive&, Energy&)");
@@ -56,7 +56,8 @@ void io(StateArchive& a, Energy& e) {
 }
 void io(StateArchive& a, StageTimers& t) { io(a, t.seconds); }
 
-// Every member of Data in the order of sim/engine/data.hpp, one line each, but `partition`.
+// Every member of Data in the order of sim/engine/data.hpp, one line each, but `partition` and
+// `ring_solve_scratch` (the implicit ring solve's work space, overwritten before it is read).
 void io(StateArchive& a, Data& d) {
   io(a, d.time);
   io(a, d.step);
@@ -88,6 +89,7 @@ void io(StateArchive& a, Data& d) {
   io(a, d.segment_dir);
   io(a, d.segment_power);
   io(a, d.segment_elastic);
+  io(a, d.ring_tau);
   io(a, d.acc);
   io(a, d.power);
   io(a, d.energy);
@@ -118,6 +120,13 @@ void io(StateArchive& a, Distributions& s) {
            b.slip_speed, b.running_speed, b.ring_count, b.band_tension, b.layer_tension, b.groove_width, b.deflection_fixed,
            b.deflection_moveable);
   }
+}
+
+void io(StateArchive& a, RingFollowMeter& s) {
+  io(a, s.samples_);
+  for (double& x : s.sum_max_) io(a, x);
+  for (double& x : s.peak_) io(a, x);
+  io_all(a, s.sum_sq_, s.count_);
 }
 
 std::string save_data(const Data& d) {

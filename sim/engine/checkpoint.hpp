@@ -7,6 +7,7 @@
 
 #include "sim/engine/data.hpp"
 #include "sim/engine/measurement.hpp"
+#include "sim/engine/ring_follow.hpp"
 #include "sim/engine/state_archive.hpp"
 
 namespace pushbelt {
@@ -15,6 +16,7 @@ void io(StateArchive& a, Data& d);
 void io(StateArchive& a, Sample& s);
 void io(StateArchive& a, SteadyState& s);
 void io(StateArchive& a, Distributions& s);
+void io(StateArchive& a, RingFollowMeter& s);
 
 // The bytes of a Data (timers included) and the inverse: `d` must be made for the same Model
 // (make_data); throws ArchiveError when the bytes end early or are left over.

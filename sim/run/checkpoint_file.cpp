@@ -28,6 +28,8 @@ void io_parts(StateArchive& a, const CheckpointParts& p) {
   io(a, p.steady);
   io(a, p.steady_dist);
   io(a, p.tail_dist);
+  io(a, p.steady_follow);
+  io(a, p.tail_follow);
 }
 
 std::uint64_t word_at(const std::string& bytes, std::size_t at) {

@@ -15,6 +15,7 @@
 
 #include "sim/engine/data.hpp"
 #include "sim/engine/measurement.hpp"
+#include "sim/engine/ring_follow.hpp"
 
 namespace pushbelt {
 
@@ -40,6 +41,8 @@ struct CheckpointParts {
   SteadyState& steady;
   Distributions& steady_dist;
   Distributions& tail_dist;
+  RingFollowMeter& steady_follow;
+  RingFollowMeter& tail_follow;
 };
 
 // Writes `path` atomically; throws WriteError.

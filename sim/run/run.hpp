@@ -17,6 +17,7 @@
 #include "sim/engine/data.hpp"
 #include "sim/engine/measurement.hpp"
 #include "sim/engine/model.hpp"
+#include "sim/engine/ring_follow.hpp"
 
 namespace pushbelt {
 
@@ -73,6 +74,7 @@ struct RunReport {
   long long diverged_at_step = -1;
   int interrupted_by = 0;  // the signal number of an interrupted run
   std::vector<std::pair<std::string, int>> rows_left_out;  // end-file rows with a non-finite cell
+  RingFollow ring_follow;  // over the samples of the averages (sim/engine/ring_follow.hpp)
   std::string source;            // summary.json's "scenario": the Model's source when the run started
   int checkpoints = 0;           // checkpoint files written
   double checkpoint_seconds = 0; // wall time they took
