@@ -152,6 +152,36 @@ std::array<Eigen::Vector3d, 4> front_face_points(const BlockGeometry& g) {
           Eigen::Vector3d(0.0, g.top_y(), -zh)};
 }
 
+std::vector<Eigen::Vector3d> saddle_sample_points(const BlockGeometry& g, double pack_z, int n) {
+  std::vector<Eigen::Vector3d> out;
+  for (int j = 0; j < n; ++j) out.emplace_back(lerp(-g.thickness, 0.0, (j + 0.5) / n), g.saddle_height, pack_z);
+  return out;
+}
+
+double taper_angle(const BlockGeometry& g) { return std::atan((g.thickness - g.bottom_thickness) / -g.bottom_y()); }
+
+RockingEdge rocking_edge(const BlockGeometry& g, double radius, double reference_pitch) {
+  return {radius, taper_angle(g), reference_pitch};
+}
+
+Eigen::Vector2d RockingEdge::center() const { return {-radius * std::cos(reference_pitch), radius * std::sin(reference_pitch)}; }
+
+// The nearest point of a convex cylinder to a plane is where its normal is opposite the plane's,
+// here along the neighbour's running axis; clamping the direction, not the angle, needs no trig.
+Eigen::Vector2d rocking_edge_contact(const RockingEdge& e, const Eigen::Vector2d& neighbour_running) {
+  if (e.radius == 0) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d& u = neighbour_running;
+  Eigen::Vector2d n;
+  if (u.y() >= 0) {
+    n = Eigen::Vector2d(1.0, 0.0);  // pitched up: the top of the cylinder, where the flat face begins
+  } else if (!(u.x() > 0) || -u.y() > std::tan(e.phi) * u.x()) {
+    n = Eigen::Vector2d(std::cos(e.phi), -std::sin(e.phi));  // beyond the taper angle: its lower end
+  } else {
+    n = u.normalized();
+  }
+  return e.center() + e.radius * n;
+}
+
 int block_count(double pitch_length, double play, double thickness) {
   return static_cast<int>(std::floor((pitch_length - play) / thickness + 1e-9));
 }

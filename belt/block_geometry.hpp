@@ -86,6 +86,36 @@ FlankPoints flank_sample_points(const BlockGeometry& g, int n_radial, int n_acro
 // arcs the blocks pivot on the first, in the strands they touch on all four.
 std::array<Eigen::Vector3d, 4> front_face_points(const BlockGeometry& g);
 
+// Points on one saddle (the pack's seat) at geometry height saddle_height, across the thickness:
+// n points at the centres of n equal parts of x in [-thickness, 0], at the pack centre z.
+std::vector<Eigen::Vector3d> saddle_sample_points(const BlockGeometry& g, double pack_z, int n);
+
+// Half-angle of the taper below the rocking edge, seen from the side: the front face runs back by
+// thickness - bottom_thickness over the depth -bottom_y, so tan(phi) = (t - t_bottom) / depth.
+double taper_angle(const BlockGeometry& g);
+
+// A convex rocking edge: the front face near the rocking edge is a cylinder of radius `radius`
+// whose axis runs along the block's axial direction (geometry z), spanning the surface normals
+// from the flat face's (+x) down to the taper's ((cos phi, -sin phi)), angles [-phi, 0] from +x.
+// Its centre is at radius (-cos theta_0, sin theta_0), theta_0 = reference_pitch: a neighbour
+// pitched by -theta_0 relative to this block touches it at the origin, the sharp edge's point, so
+// at that relative pitch the belt keeps the sharp edge's pitch length; at a relative pitch theta
+// the neighbour's back plane sits radius (1 - cos(theta_0 + theta)) further forward.
+struct RockingEdge {
+  double radius = 0;           // [m]; 0: the sharp edge at the origin
+  double phi = 0;              // taper angle [rad]
+  double reference_pitch = 0;  // [rad], >= 0
+  Eigen::Vector2d center() const;  // geometry (x, y)
+};
+RockingEdge rocking_edge(const BlockGeometry& g, double radius, double reference_pitch);
+
+// Where the rocking edge touches the neighbour's back plane: the cylinder point nearest to it,
+// i.e. centre + radius * u, u the neighbour's running axis in this block's geometry (x, y) plane
+// (its pitch theta relative to this block is atan2(u_y, u_x); on an arc theta < 0). theta is
+// limited to the cylinder's extent [-phi, 0]: beyond it the flat face or the taper would touch,
+// and the contact stays at the end of the cylinder. Returns geometry (x, y).
+Eigen::Vector2d rocking_edge_contact(const RockingEdge& e, const Eigen::Vector2d& neighbour_running);
+
 // Number of blocks of a belt: as many as leave at least `play` of the pitch length free.
 int block_count(double pitch_length, double play, double thickness);
 

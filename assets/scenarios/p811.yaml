@@ -78,6 +78,7 @@ belt:
     nose_clearance: 0.00005     # m
     density: 7850               # kg/m^3, steel
     mesh: parametric            # or a mesh file in the block frame
+    rocking_edge_radius: 0      # m, convex rocking edge (docs/element_model.md); 0: sharp
   rings:
     layers: 12                  # per pack
     thickness: 0.000185         # m per layer
@@ -126,7 +127,9 @@ friction:
 contact:                        # element-level simulator penalty contacts (estimates)
   tangential: spring-slider     # elastic stick, the friction law as sliding limit
   flank_points: 3               # per flank, over its height: 6 per block
-  block_pulley:                 # per flank point: 3 give 1.5e8 N/m per flank, a steel line contact
+  flank_rows: 1                 # across the thickness; 1: one point per level where the flank meets the cone
+  saddle_points: 1              # per saddle, across the thickness
+  block_pulley:                 # per flank level (split over the rows): 3 give 1.5e8 N/m per flank, a steel line contact
     stiffness: 5.0e7            # of the flank's length (E* L / 4); stiffer flanks share the load
     damping_ratio: 0.2          # unevenly between blocks (rigid sheaves amplify um of play)
     tangential_stiffness: 3.0e7
@@ -136,7 +139,7 @@ contact:                        # element-level simulator penalty contacts (esti
     damping_ratio: 0.2
     tangential_stiffness: 1.0e8
     stick_relaxation_time: 0
-  block_ring:                   # per saddle: a few um under the ring pressure at medium
+  block_ring:                   # per saddle (split over its points) and per head: a few um under the ring pressure at medium
     stiffness: 3.0e7
     damping_ratio: 0.2
     tangential_stiffness: 2.0e7

@@ -110,6 +110,7 @@ void assemble_belt(const Model& m, Data& d) {
       const double wrap = pi == primary ? m.path.wrap_primary : m.path.wrap_secondary;
       const double blocks_in_wrap = nb * R * wrap / pitch.length();
       const double flank_force = pm.clamping_force / (blocks_in_wrap * pm.cos_beta);
+      // The per-point stiffness is the level's split over the rows, so this holds for any layout.
       const double per_point = 2.0 * flank_force / m.block.flank_points.size();
       const double penetration = per_point / m.block_pulley.stiffness;
       ps.c += -pm.moveable_side() * 2.0 * penetration / pm.cos_beta;
@@ -120,11 +121,14 @@ void assemble_belt(const Model& m, Data& d) {
   // Seed the walking searches: every saddle and head finds its layer once here.
   for (int b = 0; b < nb; ++b) {
     for (int pack = 0; pack < 2; ++pack) {
-      const Vec3 saddle = d.blocks.pos[b] + d.block_rot[b] * m.block.saddle_points[pack];
       const Vec3 head = d.blocks.pos[b] + d.block_rot[b] * m.block.head_points[pack];
       const Vec3* inner = &d.rings.pos[std::size_t(m.ring.layer_index(pack, 0)) * n];
       const Vec3* outer = &d.rings.pos[std::size_t(m.ring.layer_index(pack, m.ring.layers - 1)) * n];
-      d.saddle_hint[b * 2 + pack] = seed_hint(inner, n, saddle);
+      const int sp = m.block.saddle_per_pack;
+      for (int i = 0; i < sp; ++i) {
+        const Vec3 saddle = d.blocks.pos[b] + d.block_rot[b] * m.block.saddle_points[std::size_t(pack) * sp + i];
+        d.saddle_hint[std::size_t(b * 2 + pack) * sp + i] = seed_hint(inner, n, saddle);
+      }
       d.head_hint[b * 2 + pack] = seed_hint(outer, n, head);
     }
   }

@@ -22,10 +22,11 @@ Data make_data(const Model& m) {
   d.flank.assign(std::size_t(nb) * m.block.flank_points.size(), ContactPoint{});
   d.face.assign(std::size_t(nb) * 4, ContactPoint{});
   d.nose.assign(nb, ContactPoint{});
-  d.saddle.assign(std::size_t(nb) * 2, ContactPoint{});
+  const std::size_t saddles = std::size_t(nb) * 2 * m.block.saddle_per_pack;
+  d.saddle.assign(saddles, ContactPoint{});
   d.head.assign(std::size_t(nb) * 2, ContactPoint{});
   d.ring_ring.assign(nn, ContactPoint{});
-  d.saddle_hint.assign(std::size_t(nb) * 2, SplineHint{});
+  d.saddle_hint.assign(saddles, SplineHint{});
   d.head_hint.assign(std::size_t(nb) * 2, SplineHint{});
   d.ring_hint.assign(nn, SplineHint{});
   d.block_pulley.assign(nb, -1);
@@ -42,7 +43,7 @@ Data make_data(const Model& m) {
   d.segment_rate.assign(nn, 0.0);
   d.ring_scale.assign(nn, 1.0);
   d.segment_dir.assign(nn, Vec3::Zero());
-  d.acc.saddle.assign(std::size_t(nb) * 2, RingCoupling{});
+  d.acc.saddle.assign(saddles, RingCoupling{});
   d.acc.head.assign(std::size_t(nb) * 2, RingCoupling{});
   d.acc.layer.assign(nn, RingCoupling{});
   d.acc.sheave.assign(nb, SheaveReaction{});

@@ -98,8 +98,9 @@ struct Accumulators {
   // Per-pair results of the block-block and nose contacts (pair b: block b and b+1), gathered by
   // both neighbours: force and torque on block b; block b+1 gets -force and its own torque.
   std::vector<Vec3> pair_force, pair_torque_front, pair_torque_back;
-  // Per saddle and head (pack p, block b: p * blocks + b, so each pack's are contiguous) and per
-  // outer-node contact (the node's index).
+  // Per saddle point and head (pack p, block b, saddle point i: (p * blocks + b) * saddle_per_pack
+  // + i, heads p * blocks + b, so each pack's are contiguous and in belt order) and per outer-node
+  // contact (the node's index).
   std::vector<RingCoupling> saddle, head, layer;
   std::vector<SheaveReaction> sheave;             // per block
 };
@@ -161,7 +162,7 @@ struct Data {
   std::vector<ContactPoint> flank;       // block b, point j: b * flank_points + j
   std::vector<ContactPoint> face;        // block b (front face, with block b+1), point j: b * 4 + j
   std::vector<ContactPoint> nose;        // block b with block b+1
-  std::vector<ContactPoint> saddle;      // block b, pack p: b * 2 + p (inner layer)
+  std::vector<ContactPoint> saddle;      // block b, pack p, point i: (b * 2 + p) * saddle_per_pack + i (inner layer)
   std::vector<ContactPoint> head;        // block b, pack p (outer layer)
   std::vector<ContactPoint> ring_ring;   // node of layer k >= 1 on layer k-1: index of the outer node
   std::vector<SplineHint> saddle_hint, head_hint, ring_hint;

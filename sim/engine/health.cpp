@@ -77,7 +77,7 @@ std::string check_health(const Model& m, const Data& d) {
     return why.str();
   }
   if (double w = deepest(d.saddle, i); w > ring_limit) {
-    why << "block " << i / 2 << ": saddle penetration " << w * 1e6 << " um into the inner ring layer exceeds "
+    why << "block " << i / (2 * m.block.saddle_per_pack) << ": saddle penetration " << w * 1e6 << " um into the inner ring layer exceeds "
         << ring_limit * 1e6 << " um (the ring load is too high for contact.block_ring.stiffness)";
     return why.str();
   }

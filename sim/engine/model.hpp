@@ -43,12 +43,20 @@ struct BlockModel {
   // (+1: the +z geometry flank), and how far it may move along the running axis within the
   // block (negative: back, positive: front), so the contact sits where the flat flank touches the
   // cone across the thickness.
+  // With rows >= 2 across the thickness the points stay where they are (flank_shift false).
   std::vector<Vec3> flank_points;
   std::vector<int> flank_side;
   std::vector<double> flank_back, flank_front;
+  bool flank_shift = true;
   std::array<Vec3, 4> front_points;
+  // Convex rocking edge (radius 0: the sharp edge of front_points[0, 1]); the contact point's
+  // geometry (x, y) follows the neighbour's pitch, z that of front_points[0, 1].
+  RockingEdge rocking_edge;
   Vec3 back_plane_point;           // a point of the back face (geometry x = -thickness)
-  std::array<Vec3, 2> saddle_points;  // per pack: saddle surface under the pack centre
+  // Saddle surface points, saddle_per_pack per pack across the thickness at the pack centre:
+  // pack p, point i at p * saddle_per_pack + i.
+  int saddle_per_pack = 1;
+  std::vector<Vec3> saddle_points;
   std::array<Vec3, 2> head_points;    // per pack: head underside over the pack centre
   Vec3 nose_point;                 // centre of the protruding nose
   Vec3 hole_axis_point;            // on the axis of the hole (back face)
@@ -161,7 +169,8 @@ struct Model {
   BlockModel block;
   RingModel ring;
   std::array<PulleyModel, 2> pulley;
-  ContactModel block_pulley, block_block, block_ring, ring_ring, nose;
+  // block_saddle: block_ring with its per-saddle stiffness split over the saddle's points.
+  ContactModel block_pulley, block_block, block_ring, block_saddle, ring_ring, nose;
   Options opt;
 };
 

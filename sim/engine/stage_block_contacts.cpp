@@ -1,5 +1,6 @@
 // Contacts of the blocks with the sheaves and with their neighbours.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "contact/ring_spline.hpp"
@@ -103,13 +104,17 @@ void stage_block_sheave(const Model& m, Data& d) {
       // The flat flank meets the cone where the gap is least across the thickness: along the
       // running axis e from the mid-thickness point x0, the gap (s (c - z) + r tan b) cos b is
       // least at xi = (s e_z r / tan b - d . e) / |e_xy|^2 (d: from the axis to x0, in the plane).
+      // Fixed rows across the thickness (contact.flank_rows >= 2) stay where they are.
       const Vec3 x0 = p + R * m.block.flank_points[j];
-      const Vec3 e = R * m.block.running_axis;
-      const double dx = x0.x() - pm.axis.x(), dy = x0.y() - pm.axis.y();
-      const double exy2 = e.x() * e.x() + e.y() * e.y();
-      double shift = (side * e.z() * std::sqrt(dx * dx + dy * dy) / pm.tan_beta - (dx * e.x() + dy * e.y())) / exy2;
-      shift = std::clamp(shift, m.block.flank_back[j], m.block.flank_front[j]);
-      const Vec3 x = x0 + shift * e;
+      Vec3 x = x0;
+      if (m.block.flank_shift) {
+        const Vec3 e = R * m.block.running_axis;
+        const double dx = x0.x() - pm.axis.x(), dy = x0.y() - pm.axis.y();
+        const double exy2 = e.x() * e.x() + e.y() * e.y();
+        double shift = (side * e.z() * std::sqrt(dx * dx + dy * dy) / pm.tan_beta - (dx * e.x() + dy * e.y())) / exy2;
+        shift = std::clamp(shift, m.block.flank_back[j], m.block.flank_front[j]);
+        x = x0 + shift * e;
+      }
       const SheaveContact sc = sheave_contact(face, x);
       const double penetration = -sc.gap;
       if (!sc.on_face || !(penetration > 0)) {
@@ -171,9 +176,20 @@ void stage_block_pairs(const Model& m, Data& d) {
     // Front-face points of b against the back-face plane of a; the contact pushes b backwards.
     const Vec3 n = -(Ra * m.block.running_axis);
     const Vec3 plane = pa + Ra * m.block.back_plane_point;
+    // A convex rocking edge touches where its cylinder is nearest a's back plane: a's running
+    // axis in b's geometry frame sets the point (belt/block_geometry.hpp rocking_edge_contact).
+    std::array<Vec3, 2> edge = {m.block.front_points[0], m.block.front_points[1]};
+    if (m.block.rocking_edge.radius > 0) {
+      const Vec3 u = m.block.R_gb * (Rb.transpose() * -n);
+      const Eigen::Vector2d c = rocking_edge_contact(m.block.rocking_edge, Eigen::Vector2d(u.x(), u.y()));
+      for (int j = 0; j < 2; ++j) {
+        const Vec3 g0 = m.block.R_gb * m.block.front_points[j] + m.block.com_geom;
+        edge[j] = m.block.body_point(Vec3(c.x(), c.y(), g0.z()));
+      }
+    }
     for (int j = 0; j < 4; ++j) {
       ContactPoint& cp = d.face[std::size_t(b) * 4 + j];
-      const Vec3 x = pb + Rb * m.block.front_points[j];
+      const Vec3 x = pb + Rb * (j < 2 ? edge[j] : m.block.front_points[j]);
       const double penetration = (x - plane).dot(-n);
       // Only where a's back face is: within its outline, and not through the whole block.
       const Vec3 g = m.block.R_gb * (Ra.transpose() * (x - pa)) + m.block.com_geom;

@@ -28,6 +28,21 @@ void scatter_onto_layer(const RingCoupling* first, const RingCoupling* last, std
   }
 }
 
+// One saddle point under the inner layer of its pack (the layer's nodes from `base`): the contact
+// that pushes the ring outward along the saddle normal `up`, its record, walking hint and ring
+// coupling. Returns the force on the ring. A crowned saddle changes only this function.
+Vec3 saddle_contact(const Model& m, Data& d, const PointContactLaw& law, int b, const Vec3& s, const Vec3& up, std::size_t base,
+                    ContactPoint& cp, SplineHint& h, RingCoupling& coupling) {
+  const int n = m.ring.nodes;
+  const SplinePoint sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, s, h.segment, h.u);
+  h = {sp.segment, sp.u};
+  const double penetration = 0.5 * m.ring.thickness - (sp.position - s).dot(up);
+  const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
+  const PointContactResult r = body_contact(law, d.block_rot[b], up, penetration, v_rel, m.opt.dt, cp);
+  set_coupling(coupling, sp, r.force);
+  return r.force;
+}
+
 }  // namespace
 
 void stage_ring_segments(const Model& m, Data& d) {
@@ -68,6 +83,9 @@ void stage_block_ring(const Model& m, Data& d) {
   const double dt = m.opt.dt;
   PointContactLaw law = m.block_ring;
   law.friction = m.opt.on(Part::block_ring_friction);
+  PointContactLaw saddle_law = m.block_saddle;
+  saddle_law.friction = law.friction;
+  const int sp = m.block.saddle_per_pack;
   const IndexRange mine = my_blocks(m, d);
   for (int b = mine.begin; b < mine.end; ++b) {
     const Mat3& R = d.block_rot[b];
@@ -78,20 +96,18 @@ void stage_block_ring(const Model& m, Data& d) {
     for (int pack = 0; pack < 2; ++pack) {
       const int c = b * 2 + pack;     // the contact records
       const int cc = pack * nb + b;   // the couplings
-      // Saddle under the inner layer: pushes the ring outward.
+      // Saddle points under the inner layer, across the thickness: push the ring outward.
       {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, 0)) * n;
-        const Vec3 s = p + R * m.block.saddle_points[pack];
-        SplineHint& h = d.saddle_hint[c];
-        const SplinePoint sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, s, h.segment, h.u);
-        h = {sp.segment, sp.u};
-        const double penetration = half_t - (sp.position - s).dot(up);
-        const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
-        const PointContactResult r = body_contact(law, R, up, penetration, v_rel, dt, d.saddle[c]);
-        set_coupling(d.acc.saddle[cc], sp, r.force);
-        force -= r.force;
-        torque -= (s - p).cross(r.force);
-        power += r.power;
+        for (int i = 0; i < sp; ++i) {
+          const std::size_t rec = std::size_t(c) * sp + i;  // record and hint: (b * 2 + pack) * sp + i
+          const std::size_t cpl = std::size_t(cc) * sp + i;  // coupling: (pack * nb + b) * sp + i
+          const Vec3 s = p + R * m.block.saddle_points[std::size_t(pack) * sp + i];
+          const Vec3 f = saddle_contact(m, d, saddle_law, b, s, up, base, d.saddle[rec], d.saddle_hint[rec], d.acc.saddle[cpl]);
+          force -= f;
+          torque -= (s - p).cross(f);
+          power += d.saddle[rec].power;
+        }
       }
       // Head underside over the outer layer: pushes the ring inward. The slot leaves the pack a
       // clearance of a few tenths of a millimetre, so the head is mostly far from the ring: a head
@@ -174,9 +190,10 @@ void stage_ring_gather(const Model& m, Data& d) {
     std::fill(d.acc.node_force.begin() + base, d.acc.node_force.begin() + base + n, Vec3::Zero());
     // The pack's saddles touch its inner layer, its heads the outer one; every layer but the
     // outer carries the one above.
-    const RingCoupling* saddles = &d.acc.saddle[std::size_t(pack) * nb];
+    const std::size_t sp = std::size_t(m.block.saddle_per_pack);
+    const RingCoupling* saddles = &d.acc.saddle[std::size_t(pack) * nb * sp];
     const RingCoupling* heads = &d.acc.head[std::size_t(pack) * nb];
-    if (k == 0) scatter_onto_layer(saddles, saddles + nb, base, n, d.acc.node_force);
+    if (k == 0) scatter_onto_layer(saddles, saddles + nb * sp, base, n, d.acc.node_force);
     if (k == layers - 1) scatter_onto_layer(heads, heads + nb, base, n, d.acc.node_force);
     if (k + 1 < layers) {
       const RingCoupling* above = &d.acc.layer[base + n];

@@ -67,22 +67,27 @@ BlockModel make_block(const Scenario& s) {
   b.radial_axis = b.R_gb.transpose() * Vec3::UnitY();
   b.axial_axis = b.R_gb.transpose() * Vec3::UnitZ();
 
-  const FlankPoints f = flank_sample_points(b.geom, s.contact.flank_points, 1);
+  // One row: each level's point slides along the running axis to where the flat flank meets the
+  // cone. Several rows: fixed points across the thickness, so the flank resists pitch.
+  const int rows = s.contact.flank_rows;
+  b.flank_shift = rows == 1;
+  const FlankPoints f = flank_sample_points(b.geom, s.contact.flank_points, rows);
   const std::size_t half = f.points.size() / 2;
   for (std::size_t i = 0; i < f.points.size(); ++i) {
     const Vec3& g = f.points[i];
     b.flank_points.push_back(b.body_point(g));
     b.flank_side.push_back(i < half ? +1 : -1);
-    b.flank_back.push_back(-b.geom.thickness - g.x());
-    b.flank_front.push_back(b.geom.front_x(g.y()) - g.x());
+    b.flank_back.push_back(b.flank_shift ? -b.geom.thickness - g.x() : 0.0);
+    b.flank_front.push_back(b.flank_shift ? b.geom.front_x(g.y()) - g.x() : 0.0);
   }
   const auto front = front_face_points(b.geom);
   for (int i = 0; i < 4; ++i) b.front_points[i] = b.body_point(front[i]);
   b.back_plane_point = b.body_point(Vec3(-b.geom.thickness, 0.0, 0.0));
   const double pack_z = 0.5 * (0.5 * b.geom.neck_width + b.geom.flank_half_width(b.geom.saddle_height));
+  b.saddle_per_pack = s.contact.saddle_points;
   for (int p = 0; p < 2; ++p) {
     const double z = p == 0 ? pack_z : -pack_z;
-    b.saddle_points[p] = b.body_point(Vec3(-0.5 * b.geom.thickness, b.geom.saddle_height, z));
+    for (const Vec3& g : saddle_sample_points(b.geom, z, b.saddle_per_pack)) b.saddle_points.push_back(b.body_point(g));
     b.head_points[p] = b.body_point(Vec3(-0.5 * b.geom.thickness, b.geom.head_bottom_y(), z));
   }
   b.nose_point = b.body_point(Vec3(0.5 * b.geom.nose_length, b.geom.nose_y(), 0.0));
@@ -251,8 +256,10 @@ double block_omega_sq(const Model& m) {
     add_contact(K, p + b.back_plane_point - b.body_point(Vec3::Zero()), run, 2.0 * m.block_block.stiffness,
                 2.0 * m.block_block.tangential_stiffness);
   }
+  for (const Vec3& sp : b.saddle_points) {
+    add_contact(K, sp, b.radial_axis, 2.0 * m.block_saddle.stiffness, 2.0 * m.block_saddle.tangential_stiffness);
+  }
   for (int p = 0; p < 2; ++p) {
-    add_contact(K, b.saddle_points[p], b.radial_axis, 2.0 * m.block_ring.stiffness, 2.0 * m.block_ring.tangential_stiffness);
     add_contact(K, b.head_points[p], -b.radial_axis, 2.0 * m.block_ring.stiffness, 2.0 * m.block_ring.tangential_stiffness);
   }
   for (const Vec3& lateral : {b.radial_axis, b.axial_axis}) {
@@ -339,6 +346,16 @@ Model build_model(const Scenario& s) {
   m.path = belt_path_for_ratio(m.dims, s.operation.ratio);
   const BeltPath aligned = belt_path_for_ratio(m.dims, s.variator.aligned_ratio);
   m.block = make_block(s);
+  // The rocking edge touches where the sharp one did at the blocks' mean relative pitch on the
+  // arcs, theta_0 = (alpha_p + alpha_s) / (blocks on the arcs) with theta = t / R on each: the
+  // pitch length then grows by radius / 2 sum (theta - theta_0)^2 over those blocks, the least
+  // any fixed centre gives (0 at MED; 0.09 mm at OD for a 5 mm edge).
+  {
+    const double t = m.block.geom.thickness;
+    const double reference = t * (m.path.wrap_primary + m.path.wrap_secondary) /
+                             (m.path.wrap_primary * m.path.Rp + m.path.wrap_secondary * m.path.Rs);
+    m.block.rocking_edge = rocking_edge(m.block.geom, s.belt.rocking_edge_radius, reference);
+  }
   if (m.block.count < 10 || m.block.play < 0) {
     throw InputError(s.source, 0, "belt.play", "the belt cannot be assembled: " + std::to_string(m.block.count) + " blocks",
                      "0 <= value < belt.length - 10 * belt.block.thickness");
@@ -365,7 +382,16 @@ Model build_model(const Scenario& s) {
 
   const double flank_pts = double(m.block.flank_points.size());
   const double ring_mass_per_block = m.ring.node_mass[0] * m.ring.nodes / m.block.count;
-  m.block_pulley = make_contact(s.contact.block_pulley, s.friction.block_pulley, s.contact.tangential, m.block.mass / flank_pts);
+  // The scenario's flank stiffness is per level and a saddle's per saddle: split over the points
+  // that sample them, so the block's total stiffness (and damping) does not depend on how many.
+  ContactParams flank = s.contact.block_pulley;
+  flank.stiffness /= s.contact.flank_rows;
+  flank.tangential_stiffness /= s.contact.flank_rows;
+  ContactParams saddle = s.contact.block_ring;
+  saddle.stiffness /= m.block.saddle_per_pack;
+  saddle.tangential_stiffness /= m.block.saddle_per_pack;
+  m.block_pulley = make_contact(flank, s.friction.block_pulley, s.contact.tangential, m.block.mass / flank_pts);
+  m.block_saddle = make_contact(saddle, s.friction.block_ring, s.contact.tangential, ring_mass_per_block / m.block.saddle_per_pack);
   m.block_block = make_contact(s.contact.block_block, s.friction.block_block, s.contact.tangential, 0.5 * m.block.mass / 4.0);
   m.block_ring = make_contact(s.contact.block_ring, s.friction.block_ring, s.contact.tangential, ring_mass_per_block);
   m.ring_ring = make_contact(s.contact.ring_ring, s.friction.ring_ring, s.contact.tangential, 0.5 * m.ring.node_mass[0]);

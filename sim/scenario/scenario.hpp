@@ -67,6 +67,7 @@ struct Scenario {
     double play = 0;    // total play between the blocks of the unloaded belt [m]
     BlockGeometry block;      // the belt.block.* keys (belt/block_geometry.hpp)
     std::string block_mesh;   // "parametric" or a mesh file for the block's mass properties
+    double rocking_edge_radius = 0;  // convex rocking edge [m]; 0: sharp
     struct Rings {
       int layers = 0;                  // layers per pack
       double thickness = 0;            // one layer [m]
@@ -94,6 +95,8 @@ struct Scenario {
     ContactParams nose;           // nose in the neighbour's hole, beyond the clearance
     std::string tangential;       // "spring-slider" or "law"
     int flank_points = 0;         // contact points per flank, over its height
+    int flank_rows = 0;           // rows of them across the block thickness
+    int saddle_points = 0;        // contact points per saddle, across the thickness
   } contact;
 
   struct Operation {

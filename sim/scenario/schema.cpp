@@ -82,11 +82,11 @@ struct Table {
 
   // The keys of one contact pair type of the element-level simulator, under contact.<pair>.
   void contact(const std::string& p, const std::string& what, std::function<ContactParams&(Scenario&)> c) {
-    real(p + ".stiffness", "N/m", positive(), "Normal penalty stiffness per contact point, " + what + ".",
+    real(p + ".stiffness", "N/m", positive(), "Normal penalty stiffness " + what + ".",
          [c](Scenario& s) -> double& { return c(s).stiffness; });
     real(p + ".damping_ratio", "-", closed_interval(0, 2), "Normal damping as a fraction of critical; the damped force never pulls.",
          [c](Scenario& s) -> double& { return c(s).damping_ratio; });
-    real(p + ".tangential_stiffness", "N/m", positive(), "Stick stiffness of the spring-slider friction per contact point.",
+    real(p + ".tangential_stiffness", "N/m", positive(), "Stick stiffness of the spring-slider friction " + what + ".",
          [c](Scenario& s) -> double& { return c(s).tangential_stiffness; });
     real(p + ".stick_relaxation_time", "s", non_negative(),
          "Creep of the stuck spring-slider (xi' = v_slip - xi / tau, a lubricated boundary contact that creeps at zero "
@@ -293,6 +293,11 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.belt.block.density; });
   t.text("belt.block.mesh", "", "'parametric' (mass properties from the keys above) or a closed triangle mesh file (OBJ, STL, glTF) in the block frame, metres: the simulated block then takes its mass, centre of mass and inertia from the mesh (contacts stay on the parametric outline; summary.json block_mass_source compares the two).",
          [](Scenario& s) -> std::string& { return s.belt.block_mesh; });
+  t.real("belt.block.rocking_edge_radius", "m", closed_interval(0, 0.05),
+         "Radius of a convex rocking edge: the front face near the edge is a cylinder along the block's axial direction, "
+         "spanning the taper angle, so neighbours roll on each other and their contact height changes with their relative pitch "
+         "(docs/element_model.md); 0: a sharp edge on which they pivot.",
+         [](Scenario& s) -> double& { return s.belt.rocking_edge_radius; });
   t.section("belt.rings", "The two ring packs (bands), each of nested layers.");
   t.integer("belt.rings.layers", closed_interval(1, 20), "Number of ring layers in each of the two packs.",
             [](Scenario& s) -> int& { return s.belt.rings.layers; });
@@ -329,17 +334,26 @@ Table build_table() {
   t.integer("contact.flank_points", closed_interval(1, 20),
             "Contact points per block flank over its height; across the thickness each sits where the flat flank meets the cone.",
             [](Scenario& s) -> int& { return s.contact.flank_points; });
+  t.integer("contact.flank_rows", closed_interval(1, 8),
+            "Rows of flank contact points across the block thickness. 1: one point per level that moves to where the flat flank "
+            "meets the cone; >= 2: fixed points at the centres of equal parts of the thickness, so the flanks resist the block's "
+            "pitch. contact.block_pulley stiffnesses are per flank level and are split evenly over the rows.",
+            [](Scenario& s) -> int& { return s.contact.flank_rows; });
+  t.integer("contact.saddle_points", closed_interval(1, 4),
+            "Contact points per saddle (per ring pack) across the block thickness, so the ring resists the block's pitch; "
+            "contact.block_ring stiffnesses are per saddle and are split evenly over its points.",
+            [](Scenario& s) -> int& { return s.contact.saddle_points; });
   t.section("contact.block_pulley", "Block flanks against the sheave faces.");
-  t.contact("contact.block_pulley", "flank sample point on a sheave", [](Scenario& s) -> ContactParams& { return s.contact.block_pulley; });
+  t.contact("contact.block_pulley", "per flank level on a sheave (contact.flank_points levels per flank; the level's contact.flank_rows points share it evenly, so the block's flank stiffness does not depend on the rows)", [](Scenario& s) -> ContactParams& { return s.contact.block_pulley; });
   t.section("contact.block_block", "Front face of a block against the back face of the next.");
-  t.contact("contact.block_block", "front-face point (two on the rocking edge, two at the head)",
+  t.contact("contact.block_block", "per front-face point (two on the rocking edge, two at the head)",
             [](Scenario& s) -> ContactParams& { return s.contact.block_block; });
   t.section("contact.block_ring", "Saddles against the inner ring layer, head underside against the outer layer.");
-  t.contact("contact.block_ring", "saddle or head point on a ring layer", [](Scenario& s) -> ContactParams& { return s.contact.block_ring; });
+  t.contact("contact.block_ring", "per saddle or head on a ring layer (a saddle's contact.saddle_points points share it evenly)", [](Scenario& s) -> ContactParams& { return s.contact.block_ring; });
   t.section("contact.ring_ring", "Ring layer on the layer beneath.");
-  t.contact("contact.ring_ring", "ring node on the layer beneath", [](Scenario& s) -> ContactParams& { return s.contact.ring_ring; });
+  t.contact("contact.ring_ring", "per ring node on the layer beneath", [](Scenario& s) -> ContactParams& { return s.contact.ring_ring; });
   t.section("contact.nose", "Nose of a block in the hole of the next, beyond the clearance.");
-  t.contact("contact.nose", "nose in hole", [](Scenario& s) -> ContactParams& { return s.contact.nose; });
+  t.contact("contact.nose", "of the nose in the hole", [](Scenario& s) -> ContactParams& { return s.contact.nose; });
 
   t.section("operation", "The operating point.");
   t.real("operation.ratio", "-", positive(), "Geometric ratio rg = Rp/Rs (eq 2.5); must lie within the reachable range of the variator.",

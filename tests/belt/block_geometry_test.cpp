@@ -115,5 +115,72 @@ TEST(BlockGeometry, ImpossibleGeometryIsNamed) {
   EXPECT_EQ(block_geometry_problem(g).rfind("flank_height", 0), 0u);
 }
 
+// The taper runs the front face back by t - t_bottom over the depth below the rocking edge.
+TEST(BlockGeometry, TaperAngleIsTheFrontFaceSlopeBelowTheRockingEdge) {
+  const BlockGeometry g = reference_block();
+  const double phi = taper_angle(g);
+  // From the face itself: front_x(y) = y tan(phi) below the edge.
+  EXPECT_NEAR(std::tan(phi), g.front_x(g.bottom_y()) / g.bottom_y(), 1e-12);
+  EXPECT_NEAR(std::tan(phi), (0.0018 - 0.0012) / 0.0048, 1e-12);  // the reference: 0.6 mm over 4.8 mm
+}
+
+TEST(BlockGeometry, SaddlePointsSplitTheThicknessEvenlyOnTheSaddle) {
+  const BlockGeometry g = reference_block();
+  for (int n : {1, 2, 3, 4}) {
+    const auto pts = saddle_sample_points(g, 0.007, n);
+    ASSERT_EQ(int(pts.size()), n);
+    double mean = 0;
+    for (int j = 0; j < n; ++j) {
+      EXPECT_DOUBLE_EQ(pts[j].y(), g.saddle_height);
+      EXPECT_DOUBLE_EQ(pts[j].z(), 0.007);
+      EXPECT_NEAR(pts[j].x(), -g.thickness + (j + 0.5) * g.thickness / n, 1e-15);
+      mean += pts[j].x() / n;
+    }
+    EXPECT_NEAR(mean, -0.5 * g.thickness, 1e-15);  // centred: no pitch moment from an even load
+  }
+}
+
+// Rolling on a cylinder of radius rho centred at rho (-cos t0, sin t0): a neighbour pitched by
+// theta touches at centre + rho (cos theta, sin theta), so the contact height (the lever arm of
+// the compression about the nominal edge) changes by rho d(theta), and the neighbour's back plane
+// there is at distance rho from the centre whatever theta (the point lies on the plane's normal
+// through the centre). theta is limited to [-phi, 0]; at theta = -t0 the contact is the origin.
+TEST(BlockGeometry, RockingEdgeContactRollsOnTheCylinderWithinTheTaperAngle) {
+  const BlockGeometry g = reference_block();
+  const double rho = 0.005, ref = 0.04;
+  const RockingEdge e = rocking_edge(g, rho, ref);
+  const double phi = taper_angle(g);
+  EXPECT_NEAR(e.center().x(), -rho * std::cos(ref), 1e-15);
+  EXPECT_NEAR(e.center().y(), rho * std::sin(ref), 1e-15);
+  for (double theta : {-0.11, -0.08, -0.04, -0.02, -0.001}) {
+    ASSERT_GT(theta, -phi);
+    const Eigen::Vector2d u(std::cos(theta), std::sin(theta));
+    const Eigen::Vector2d c = rocking_edge_contact(e, 3.0 * u);  // the direction's length does not matter
+    EXPECT_NEAR(c.x(), -rho * std::cos(ref) + rho * std::cos(theta), 1e-15) << theta;
+    // The back plane's offset ahead of the origin along its normal: rho (1 - cos(ref + theta)).
+    EXPECT_NEAR(c.dot(u), rho * (1 - std::cos(ref + theta)), 1e-15) << theta;
+    EXPECT_NEAR(c.y(), rho * std::sin(ref) + rho * std::sin(theta), 1e-15) << theta;
+    // The plane through c with normal u is tangent: the centre lies rho behind it.
+    EXPECT_NEAR((c - e.center()).dot(u), rho, 1e-15);
+    // Lever arm against pitch: dy/dtheta = rho cos(theta) (central difference).
+    const double h = 1e-6;
+    const Eigen::Vector2d up = rocking_edge_contact(e, {std::cos(theta + h), std::sin(theta + h)});
+    const Eigen::Vector2d dn = rocking_edge_contact(e, {std::cos(theta - h), std::sin(theta - h)});
+    EXPECT_NEAR((up.y() - dn.y()) / (2 * h), rho * std::cos(theta), 1e-6 * rho);
+  }
+  // At the reference pitch the neighbour touches the sharp edge's point.
+  EXPECT_NEAR(rocking_edge_contact(e, {std::cos(-ref), std::sin(-ref)}).norm(), 0.0, 1e-15);
+  // Pitched up: the top of the cylinder, where the flat face begins.
+  const Eigen::Vector2d top = rocking_edge_contact(e, {std::cos(0.03), std::sin(0.03)});
+  EXPECT_NEAR(top.x(), rho * (1 - std::cos(ref)), 1e-15);
+  EXPECT_NEAR(top.y(), rho * std::sin(ref), 1e-15);
+  // Beyond the taper angle: the cylinder's lower end, where the taper begins (normal at -phi).
+  const Eigen::Vector2d low = rocking_edge_contact(e, {std::cos(phi + 0.05), -std::sin(phi + 0.05)});
+  EXPECT_NEAR(low.x(), -rho * std::cos(ref) + rho * std::cos(phi), 1e-15);
+  EXPECT_NEAR(low.y(), rho * std::sin(ref) - rho * std::sin(phi), 1e-15);
+  // A sharp edge is the origin, whatever the neighbour.
+  EXPECT_EQ(rocking_edge_contact(rocking_edge(g, 0.0, ref), {0.99, -0.1}), Eigen::Vector2d::Zero());
+}
+
 }  // namespace
 }  // namespace pushbelt
