@@ -80,6 +80,7 @@ belt:
     saddle_crown_radius_mm: 0   # mm, flat; real crowns are 100-200 mm, but on string rings a crown
                                 # only destabilises (no band tracking; docs/element_model.md)
     mesh: parametric            # or a mesh file in the block frame
+    rocking_edge_radius: 0      # m, convex rocking edge (docs/element_model.md); 0: sharp
   rings:
     layers: 12                  # per pack
     thickness: 0.000185         # m per layer
@@ -131,7 +132,9 @@ friction:
 contact:                        # element-level simulator penalty contacts (estimates)
   tangential: spring-slider     # elastic stick, the friction law as sliding limit
   flank_points: 3               # per flank, over its height: 6 per block
-  block_pulley:                 # per flank point: 3 give 1.5e8 N/m per flank, a steel line contact
+  flank_rows: 1                 # across the thickness; 1: one point per level where the flank meets the cone
+  saddle_points: 1              # per saddle, across the thickness
+  block_pulley:                 # per flank level (split over the rows): 3 give 1.5e8 N/m per flank, a steel line contact
     stiffness: 5.0e7            # of the flank's length (E* L / 4); stiffer flanks share the load
     damping_ratio: 0.2          # unevenly between blocks (rigid sheaves amplify um of play)
     tangential_stiffness: 3.0e7
@@ -141,7 +144,7 @@ contact:                        # element-level simulator penalty contacts (esti
     restitution: 0.57174        # damping ratio 0.2 (contact/restitution.hpp); docs/element_model.md
     tangential_stiffness: 1.0e8
     stick_relaxation_time: 0
-  block_ring:                   # per saddle: a few um under the ring pressure at medium
+  block_ring:                   # per saddle (split over its points) and per head: a few um under the ring pressure at medium
     stiffness: 3.0e7
     damping_ratio: 0.2
     tangential_stiffness: 2.0e7

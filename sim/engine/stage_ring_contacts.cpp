@@ -103,6 +103,31 @@ int walk_to_nearest_block(const Data& d, int nb, int b, const Vec3& x) {
   return b;
 }
 
+// One saddle point under the inner layer of its pack (the layer's nodes from `base`): the contact
+// that pushes the ring outward, its record, walking hint and ring coupling. Crowned across the
+// belt (contact/ring_slot.hpp): the normal tilts with the pack's lateral offset from the crown's
+// top, and the force acts where the pack sits.
+struct SaddleResult {
+  Vec3 force;      // on the ring
+  Vec3 at;         // where it acts
+  SplinePoint sp;  // the inner layer's point over the saddle point
+};
+SaddleResult saddle_contact(const Model& m, Data& d, const PointContactLaw& law, int b, const Vec3& s, const Vec3& up,
+                            const Vec3& axial, std::size_t base, ContactPoint& cp, SplineHint& h, RingCoupling& coupling) {
+  const int n = m.ring.nodes;
+  const SplinePoint sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, s, h.segment, h.u);
+  h = {sp.segment, sp.u};
+  const Vec3 rel = sp.position - s;
+  const SaddleGap g = crowned_saddle_gap(rel.dot(up), rel.dot(axial), m.block.geom.saddle_crown_radius);
+  const Vec3 normal = g.normal_height * up + g.normal_lateral * axial;
+  const Vec3 at = s + g.contact_height * up + g.contact_lateral * axial;
+  const double penetration = 0.5 * m.ring.thickness - g.gap;
+  const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, at);
+  const PointContactResult r = body_contact(law, d.block_rot[b], normal, penetration, v_rel, m.opt.dt, cp);
+  set_coupling(coupling, sp, r.force);
+  return {r.force, at, sp};
+}
+
 }  // namespace
 
 void stage_ring_segments(const Model& m, Data& d) {
@@ -145,6 +170,9 @@ void stage_block_ring(const Model& m, Data& d) {
   const double dt = m.opt.dt;
   PointContactLaw law = m.block_ring;
   law.friction = m.opt.on(Part::block_ring_friction);
+  PointContactLaw saddle_law = m.block_saddle;
+  saddle_law.friction = law.friction;
+  const int n_saddle = m.block.saddle_per_pack;
   const IndexRange mine = my_blocks(m, d);
   for (int b = mine.begin; b < mine.end; ++b) {
     const Mat3& R = d.block_rot[b];
@@ -156,27 +184,26 @@ void stage_block_ring(const Model& m, Data& d) {
     for (int pack = 0; pack < 2; ++pack) {
       const int c = b * 2 + pack;     // the contact records
       const int cc = pack * nb + b;   // the couplings
-      // Saddle under the inner layer: pushes the ring outward.
+      // Saddle points under the inner layer, across the thickness: push the ring outward.
       {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, 0)) * n;
-        const Vec3 s = p + R * m.block.saddle_points[pack];
-        SplineHint& h = d.saddle_hint[c];
-        const SplinePoint sp = closest_on_spline({&d.rings.pos[base], &d.ring_scale[base], n}, s, h.segment, h.u);
-        h = {sp.segment, sp.u};
-        // Crowned across the belt (contact/ring_slot.hpp): the normal tilts with the pack's
-        // lateral offset from the crown's top, and the force acts where the pack sits.
-        const Vec3 rel = sp.position - s;
-        const SaddleGap g = crowned_saddle_gap(rel.dot(up), rel.dot(axial), m.block.geom.saddle_crown_radius);
-        const Vec3 normal = g.normal_height * up + g.normal_lateral * axial;
-        const Vec3 at = s + g.contact_height * up + g.contact_lateral * axial;
-        const double penetration = half_t - g.gap;
-        const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, at);
-        const PointContactResult r = body_contact(law, R, normal, penetration, v_rel, dt, d.saddle[c]);
-        set_coupling(d.acc.saddle[cc], sp, r.force);
-        force -= r.force;
-        torque -= (at - p).cross(r.force);
-        power += r.power;
-        if (m.ring_pillar_on) pillar_contacts(m, d, b, pack, sp, s, up, axial, force, torque, power);
+        // The walls take the pack's position over the middle saddle point.
+        const int mid = n_saddle / 2;
+        SaddleResult middle;
+        for (int i = 0; i < n_saddle; ++i) {
+          const std::size_t rec = std::size_t(c) * n_saddle + i;  // record and hint: (b * 2 + pack) * n_saddle + i
+          const std::size_t cpl = std::size_t(cc) * n_saddle + i;  // coupling: (pack * nb + b) * n_saddle + i
+          const Vec3 s = p + R * m.block.saddle_points[std::size_t(pack) * n_saddle + i];
+          const SaddleResult r = saddle_contact(m, d, saddle_law, b, s, up, axial, base, d.saddle[rec], d.saddle_hint[rec], d.acc.saddle[cpl]);
+          force -= r.force;
+          torque -= (r.at - p).cross(r.force);
+          power += d.saddle[rec].power;
+          if (i == mid) middle = r;
+        }
+        if (m.ring_pillar_on) {
+          const Vec3 s = p + R * m.block.saddle_points[std::size_t(pack) * n_saddle + mid];
+          pillar_contacts(m, d, b, pack, middle.sp, s, up, axial, force, torque, power);
+        }
       }
       // Head underside over the outer layer: pushes the ring inward. The slot leaves the pack a
       // clearance of a few tenths of a millimetre, so the head is mostly far from the ring: a head
@@ -308,9 +335,10 @@ void stage_ring_gather(const Model& m, Data& d) {
     std::fill(d.acc.node_force.begin() + base, d.acc.node_force.begin() + base + n, Vec3::Zero());
     // The pack's saddles touch its inner layer, its heads the outer one; every layer but the
     // outer carries the one above.
-    const RingCoupling* saddles = &d.acc.saddle[std::size_t(pack) * nb];
+    const std::size_t sp = std::size_t(m.block.saddle_per_pack);
+    const RingCoupling* saddles = &d.acc.saddle[std::size_t(pack) * nb * sp];
     const RingCoupling* heads = &d.acc.head[std::size_t(pack) * nb];
-    if (k == 0) scatter_onto_layer(saddles, saddles + nb, base, n, d.acc.node_force);
+    if (k == 0) scatter_onto_layer(saddles, saddles + nb * sp, base, n, d.acc.node_force);
     if (k == layers - 1) scatter_onto_layer(heads, heads + nb, base, n, d.acc.node_force);
     if (m.ring_pillar_on) {
       const RingCoupling* walls = &d.acc.pillar[std::size_t(l) * nb];
