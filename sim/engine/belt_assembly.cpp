@@ -131,6 +131,8 @@ void assemble_belt(const Model& m, Data& d) {
       }
       d.head_hint[b * 2 + pack] = seed_hint(outer, n, head);
       if (m.ring_pillar_on) {
+        // The walls look across the middle saddle point (sim/engine/stage_ring_contacts.cpp).
+        const Vec3 saddle = d.blocks.pos[b] + d.block_rot[b] * m.block.saddle_points[std::size_t(pack) * sp + sp / 2];
         const Vec3 up = d.block_rot[b] * m.block.radial_axis;
         for (int k = 0; k < m.ring.layers; ++k) {
           const Vec3* layer = &d.rings.pos[std::size_t(m.ring.layer_index(pack, k)) * n];

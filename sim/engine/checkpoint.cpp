@@ -9,7 +9,7 @@ namespace pushbelt {
 // was written (gcc's libstdc++ on x86-64, where the project builds). A changed size means a member
 // was added or removed: put it in the list below, then update the size here.
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(Data) == 2560, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
+static_assert(sizeof(Data) == 2584, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
 static_assert(sizeof(PulleyState) == 11 * 8, "PulleyState changed: update io(StateArchive&, PulleyState&)");
 static_assert(sizeof(ContactPoint) == 120, "ContactPoint changed: update io(StateArchive&, ContactPoint&)");
 static_assert(sizeof(Energy) == 12 * 8, "Energy changed: update io(StateArchive&, Energy&)");

@@ -46,7 +46,9 @@ Data one_block_one_layer(const Model& m, const Vec3& centre) {
   return d;
 }
 
-Vec3 saddle_point_world(const Model& m, const Data& d, int pack) { return d.blocks.pos[0] + d.block_rot[0] * m.block.saddle_points[pack]; }
+Vec3 saddle_point_world(const Model& m, const Data& d, int pack) {
+  return d.blocks.pos[0] + d.block_rot[0] * m.block.saddle_points[std::size_t(pack) * m.block.saddle_per_pack];
+}
 
 TEST(PackGuidance, CrownedSaddleForceFollowsTheCrownNormal) {
   const Model m = test::reference_model({{"belt.block.saddle_crown_radius_mm", "150"}, {"belt.rings.layers", "3"}});
@@ -129,7 +131,7 @@ Offsets pack_offsets(const Model& m, const Data& d) {
     const Mat3& R = d.block_rot[b];
     const Vec3 up = R * m.block.radial_axis, axial = R * m.block.axial_axis;
     for (int pack = 0; pack < 2; ++pack) {
-      const Vec3 s = d.blocks.pos[b] + R * m.block.saddle_points[pack];
+      const Vec3 s = d.blocks.pos[b] + R * m.block.saddle_points[std::size_t(pack) * m.block.saddle_per_pack];
       const SplineHint& h = d.saddle_hint[b * 2 + pack];
       for (int k = 0; k < m.ring.layers; ++k) {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, k)) * n;

@@ -150,10 +150,11 @@ struct RefusalFolder {
     Data d = make_data(m);
     SteadyState steady(m.opt.average_window, m.opt.steady_tolerance, m.opt.ramp_time, m.pulley[secondary].cos_beta);
     Distributions a(m), b(m);
+    RingFollowMeter fa, fb;
     RunLoopState loop;
     loop.timeseries_bytes = (long long)rf::header_line(rf::timeseries_columns()).size();
     checkpoint = dir + "/" + rf::checkpoint;
-    write_checkpoint(checkpoint, written_for.empty() ? yaml : written_for, {loop, d, steady, a, b});
+    write_checkpoint(checkpoint, written_for.empty() ? yaml : written_for, {loop, d, steady, a, b, fa, fb});
   }
   ~RefusalFolder() { fs::remove_all(dir); }
   std::string bytes() const { return test::slurp(checkpoint); }
