@@ -204,7 +204,9 @@ void expect_table_error(const SheaveTable& t, const std::string& expected_part, 
     ADD_FAILURE() << "accepted a table with " << t.line.size() << " rows";
   } catch (const SheaveTableError& e) {
     EXPECT_NE(std::string(e.what()).find(expected_part), std::string::npos) << e.what();
-    if (expected_line >= 0) EXPECT_EQ(e.line(), expected_line) << e.what();
+    if (expected_line >= 0) {
+      EXPECT_EQ(e.line(), expected_line) << e.what();
+    }
   }
 }
 
