@@ -147,6 +147,17 @@ TEST(RingAxialImplicit, ModeFollowsTheSchemesMapAtAnyStep) {
   }
 }
 
+// Every node displaced and set moving at random (normal, the given standard deviations): a rough
+// start that excites all of the chain's modes.
+void kick_at_random(Chain& c, unsigned seed, double dx, double dv) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> u(0.0, 1.0);
+  for (int j = 0; j < c.n; ++j) {
+    c.x[j] += dx * u(rng);
+    c.v[j] = dv * u(rng);
+  }
+}
+
 // Far beyond the explicit limit a rough start (every node kicked at random) stays bounded: the
 // energy never grows, and the books' dissipation is what the energy lost.
 TEST(RingAxialImplicit, StableFarBeyondTheExplicitLimitAndBooksBalance) {
@@ -154,12 +165,7 @@ TEST(RingAxialImplicit, StableFarBeyondTheExplicitLimitAndBooksBalance) {
     Chain c(90, 0.65, 0.65);
     c.theta = theta;
     c.damping = 0.2;
-    std::mt19937 rng(7);
-    std::normal_distribution<double> u(0.0, 1.0);
-    for (int j = 0; j < c.n; ++j) {
-      c.x[j] += 1e-6 * u(rng);
-      c.v[j] = 0.01 * u(rng);
-    }
+    kick_at_random(c, 7, 1e-6, 0.01);
     const double h = 30.0 * c.explicit_limit();
     const double e0 = c.energy();
     double e_prev = e0;
@@ -187,12 +193,7 @@ TEST(RingAxialImplicit, StableFarBeyondTheExplicitLimitAndBooksBalance) {
 TEST(RingAxialImplicit, StretchedLoopRelaxesToStaticTension) {
   Chain c(60, 0.65 * (1.0 + 1e-3), 0.65);
   c.damping = 1.0;
-  std::mt19937 rng(11);
-  std::normal_distribution<double> u(0.0, 1.0);
-  for (int j = 0; j < c.n; ++j) {
-    c.x[j] += 2e-6 * u(rng);
-    c.v[j] = 0.02 * u(rng);
-  }
+  kick_at_random(c, 11, 2e-6, 0.02);
   double momentum = 0;
   for (double vj : c.v) momentum += vj;
   for (double& vj : c.v) vj -= momentum / c.n;  // no drift of the whole loop
