@@ -25,6 +25,13 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PNG REQUIRED)
+# results.h5 (sim/core/hdf5_file.hpp): Debian's serial HDF5 through its C API.
+find_package(HDF5 REQUIRED COMPONENTS C)
+# The Python module (sim/python) is built for Debian's /usr/bin/python3, the one python3-numpy
+# and python3-h5py belong to, whatever python3 comes first on PATH.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 REQUIRED CONFIG)
 find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -8,8 +8,8 @@ packages=(
   libeigen3-dev libbullet-dev libassimp-dev libosmesa6-dev
   libyaml-cpp-dev libcli11-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libopenmpi-dev openmpi-bin
-  python3 python3-matplotlib python3-numpy
+  libopenmpi-dev openmpi-bin libhdf5-dev
+  python3 python3-dev python3-matplotlib python3-numpy python3-h5py pybind11-dev
 )
 
 missing=()

@@ -262,6 +262,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
         tail_follow.add(m, d);
       }
       last_good = d;
+      if (cfg.on_sample) cfg.on_sample(m, d, s);
       if (cfg.frame_every > 0 && cfg.on_frame && report.samples % cfg.frame_every == 0) cfg.on_frame(m, d, loop.frame++);
 
       const double now = omp_get_wtime();
@@ -315,6 +316,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     report.diagnosis = why;
   }
   report.wall_time = loop.wall_time + omp_get_wtime() - wall0;
+  report.wrap_csv = (steady.steady() ? steady_dist : tail_dist).csv(m);
 
   if (!cfg.out_dir.empty()) {
     ts.close();
@@ -327,7 +329,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     };
     end_file(run_files::blocks, blocks_csv(m, d), run_files::blocks_columns());
     end_file(run_files::rings, rings_csv(m, d), run_files::rings_columns());
-    end_file(run_files::wrap, (steady.steady() ? steady_dist : tail_dist).csv(m), run_files::wrap_columns(m.ring.layers));
+    end_file(run_files::wrap, report.wrap_csv, run_files::wrap_columns(m.ring.layers));
     atomic_write_file(path_in(cfg.out_dir, run_files::summary), summary_json(m, d, report));
     // A checkpoint stays only beside a run that can go on: an interrupted one.
     if (report.status != run_files::status::interrupted) std::filesystem::remove(checkpoint_path);

@@ -48,6 +48,9 @@ struct RunConfig {
   std::function<void(const Model&, const Data&, int frame)> on_frame;
   // Called once before the first step.
   std::function<void(const RunPlan&)> on_start;
+  // Called after every sample with its measurement (the row timeseries.csv gets), before the
+  // steady-state stop: a front end (the Python module) keeps the series or checks for a signal.
+  std::function<void(const Model&, const Data&, const Sample&)> on_sample;
   // Set (to the signal number) by a signal handler: the run ends after the current step with
   // status "interrupted" and writes its files (sim/run/interrupt.hpp).
   const volatile std::sig_atomic_t* interrupt = nullptr;
@@ -80,6 +83,7 @@ struct RunReport {
   int checkpoints = 0;           // checkpoint files written
   double checkpoint_seconds = 0; // wall time they took
   long long checkpoint_bytes = 0;  // size of the last one
+  std::string wrap_csv;          // the text of wrap.csv: the distributions along the belt (also without out_dir)
 };
 
 // Runs from the assembled state in d until end_time (or steady, when asked) and writes the
