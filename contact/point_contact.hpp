@@ -25,8 +25,9 @@ struct PointContactResult {
   Eigen::Vector3d friction = Eigen::Vector3d::Zero();  // its tangential part
   double normal_force = 0;
   double slip_speed = 0;
-  double power = 0;    // dissipated by the normal damper and by friction [W]
-  double elastic = 0;  // energy in the normal and tangential springs [J]
+  double power = 0;           // dissipated by the normal damper and by friction [W]
+  double friction_power = 0;  // the friction's part of it [W]
+  double elastic = 0;         // energy in the normal and tangential springs [J]
   bool sliding = false;
 };
 
@@ -58,6 +59,7 @@ struct PointContactResult {
   r.force = nc.force * n + t.force;
   r.slip_speed = slip.norm();
   r.power = nc.dissipation + t.dissipation;
+  r.friction_power = t.dissipation;
   r.elastic = nc.elastic_energy + t.elastic_energy;
   r.sliding = t.sliding;
   return r;

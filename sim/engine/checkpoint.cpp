@@ -9,9 +9,9 @@ namespace pushbelt {
 // was written (gcc's libstdc++ on x86-64, where the project builds). A changed size means a member
 // was added or removed: put it in the list below, then update the size here.
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(Data) == 2584, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
+static_assert(sizeof(Data) == 2760, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
 static_assert(sizeof(PulleyState) == 11 * 8, "PulleyState changed: update io(StateArchive&, PulleyState&)");
-static_assert(sizeof(ContactPoint) == 120, "ContactPoint changed: update io(StateArchive&, ContactPoint&)");
+static_assert(sizeof(ContactPoint) == 144, "ContactPoint changed: update io(StateArchive&, ContactPoint&)");
 static_assert(sizeof(Energy) == 12 * 8, "Energy changed: update io(StateArchive&, Energy&)");
 static_assert(sizeof(Accumulators) == 11 * 24, "Accumulators changed: update io(StateArchive&, Accumulators&)");
 static_assert(sizeof(ContactPowers) == 4 * 24, "ContactPowers changed: update io(StateArchive&, ContactPowers&)");
@@ -29,7 +29,8 @@ void io(StateArchive& a, PulleyState& s) {
 // Contact history and results.
 void io(StateArchive& a, SplineHint& h) { io_all(a, h.segment, h.u); }
 void io(StateArchive& a, ContactPoint& c) {
-  io_all(a, c.xi, c.normal, c.friction, c.normal_force, c.penetration, c.slip_speed, c.power, c.elastic, c.active, c.sliding);
+  io_all(a, c.xi, c.normal, c.friction, c.normal_force, c.penetration, c.slip_speed, c.power, c.friction_power, c.elastic, c.work, c.friction_work,
+         c.active, c.sliding);
 }
 void io(StateArchive& a, RingCoupling& c) { io_all(a, c.weight, c.force, c.segment); }
 void io(StateArchive& a, SheaveReaction& r) { io_all(a, r.pulley, r.torque, r.axial_fixed, r.axial_moveable); }
@@ -56,8 +57,9 @@ void io(StateArchive& a, Energy& e) {
 }
 void io(StateArchive& a, StageTimers& t) { io(a, t.seconds); }
 
-// Every member of Data in the order of sim/engine/data.hpp, one line each, but `partition` and
-// `ring_solve_scratch` (the implicit ring solve's work space, overwritten before it is read).
+// Every member of Data in the order of sim/engine/data.hpp, one line each, but `partition`,
+// `ring_solve_scratch` (the implicit ring solve's work space, overwritten before it is read) and
+// `capture` (the recorded steps' contact details, refilled by the step before a record reads them).
 void io(StateArchive& a, Data& d) {
   io(a, d.time);
   io(a, d.step);

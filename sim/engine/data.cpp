@@ -95,4 +95,15 @@ double kinetic_energy(const Model& m, const Data& d) {
   return e;
 }
 
+void allocate_capture(Data& d) {
+  ContactCapture& c = d.capture;
+  c.flank.assign(d.flank.size(), ContactDetail{});
+  c.face.assign(d.face.size(), ContactDetail{});
+  c.nose.assign(d.nose.size(), ContactDetail{});
+  c.saddle.assign(d.saddle.size(), ContactDetail{});
+  c.head.assign(d.head.size(), ContactDetail{});
+  c.ring_ring.assign(d.ring_ring.size(), ContactDetail{});
+  c.pillar.assign(d.pillar.size(), ContactDetail{});
+}
+
 }  // namespace pushbelt

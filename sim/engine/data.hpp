@@ -59,9 +59,28 @@ struct ContactPoint {
   double penetration = 0;
   double slip_speed = 0;
   double power = 0;    // dissipation rate of this contact (normal damping and friction) [W]
+  double friction_power = 0;  // the friction's part of it [W]
   double elastic = 0;  // elastic energy in its normal and tangential springs [J]
+  // Energy this contact point has dissipated since the run started, all of it and the friction's
+  // part [J]: counters the outputs difference (results.h5's per-contact records, the wear maps),
+  // kept while the contact is open.
+  double work = 0, friction_work = 0;
   bool active = false;
   bool sliding = false;
+};
+
+// Where a contact point acted and the relative velocity it saw, kept only for the steps whose
+// contacts an output records (results.h5): the step itself does not need them.
+struct ContactDetail {
+  Vec3 at = Vec3::Zero();     // world position of the contact point [m]
+  Vec3 v_rel = Vec3::Zero();  // first body relative to the second there [m/s]
+};
+
+// The details of every contact point, laid out as Data's contact records (flank[i] belongs to
+// Data::flank[i]); filled by the contact stages while `on`, empty and untouched otherwise.
+struct ContactCapture {
+  bool on = false;
+  std::vector<ContactDetail> flank, face, nose, saddle, head, ring_ring, pillar;
 };
 
 // A force on a ring layer at a spline point, spread over the four support nodes of its segment
@@ -194,6 +213,7 @@ struct Data {
   std::vector<double> ring_solve_scratch;  // implicit axial update: the solve's scratch, per layer
   Accumulators acc;
   ContactPowers power;
+  ContactCapture capture;  // scratch of the recording steps (not checkpointed: the next one refills it)
   WorkPartition partition;  // which thread takes which bodies (sim/engine/work_partition.hpp)
 
   Energy energy;
@@ -203,6 +223,10 @@ struct Data {
 
 // Allocates every array of Data for the Model (no state yet: see assemble_belt).
 Data make_data(const Model& m);
+
+// Sizes d.capture's arrays like the contact records, so the contact stages can fill them
+// whenever d.capture.on is set.
+void allocate_capture(Data& d);
 
 // Total kinetic energy of blocks, ring nodes, shafts and moveable sheaves [J].
 double kinetic_energy(const Model& m, const Data& d);

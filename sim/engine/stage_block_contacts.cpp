@@ -79,7 +79,7 @@ void stage_block_sheave(const Model& m, Data& d) {
     ContactPoint* cps = &d.flank[std::size_t(b) * np];
     FlankLoad* loads = record ? &d.flank_load[std::size_t(b) * np] : nullptr;
     if (pi < 0) {
-      for (int j = 0; j < np; ++j) cps[j] = ContactPoint{};
+      for (int j = 0; j < np; ++j) release_contact(cps[j]);
       if (record) {
         for (int j = 0; j < np; ++j) clear_load(loads[j]);
       }
@@ -118,12 +118,13 @@ void stage_block_sheave(const Model& m, Data& d) {
       const SheaveContact sc = sheave_contact(face, x);
       const double penetration = -sc.gap;
       if (!sc.on_face || !(penetration > 0)) {
-        cp = ContactPoint{};
+        release_contact(cp);
         if (record) clear_load(loads[j]);
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - sc.velocity;
       const PointContactResult r = body_contact(law, R, sc.normal, penetration, v_rel, dt, cp);
+      capture_contact(d, &ContactCapture::flank, std::size_t(b) * np + j, x, v_rel);
       force += r.force;
       torque += (x - p).cross(r.force);
       power += r.power;
@@ -155,8 +156,8 @@ void stage_block_pairs(const Model& m, Data& d) {
   const IndexRange mine = my_blocks(m, d);
   if (!m.opt.on(Part::block_block_contact)) {
     for (int b = mine.begin; b < mine.end; ++b) {
-      for (int j = 0; j < 4; ++j) d.face[std::size_t(b) * 4 + j] = ContactPoint{};
-      d.nose[b] = ContactPoint{};
+      for (int j = 0; j < 4; ++j) release_contact(d.face[std::size_t(b) * 4 + j]);
+      release_contact(d.nose[b]);
       d.power.pair[b] = 0;
       d.acc.pair_force[b].setZero();
       d.acc.pair_torque_front[b].setZero();
@@ -196,11 +197,12 @@ void stage_block_pairs(const Model& m, Data& d) {
       const bool on_face = penetration < m.block.geom.thickness && g.y() > m.block.geom.bottom_y() - m.block.geom.thickness &&
                            g.y() < m.block.geom.top_y() + m.block.geom.thickness && std::fabs(g.z()) < m.block.geom.width;
       if (!(penetration > 0) || !on_face) {
-        cp = ContactPoint{};
+        release_contact(cp);
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - block_point_velocity(d, a, x);
       const PointContactResult r = body_contact(m.block_block, Rb, n, penetration, v_rel, dt, cp);
+      capture_contact(d, &ContactCapture::face, std::size_t(b) * 4 + j, x, v_rel);
       force_b += r.force;
       torque_b += (x - pb).cross(r.force);
       torque_a -= (x - pa).cross(r.force);
@@ -209,7 +211,7 @@ void stage_block_pairs(const Model& m, Data& d) {
 
     // Nose of b in the hole of a: beyond the radial clearance the hole wall pushes it back.
     ContactPoint& nc = d.nose[b];
-    nc = ContactPoint{};
+    release_contact(nc);
     const Vec3 nose = pb + Rb * m.block.nose_point;
     const Vec3 local = Ra.transpose() * (nose - pa) - m.block.hole_axis_point;
     const double along = local.dot(m.block.running_axis);
@@ -229,8 +231,10 @@ void stage_block_pairs(const Model& m, Data& d) {
       nc.normal_force = r.force;
       nc.penetration = offset - clearance;
       nc.power = r.dissipation;
+      nc.work += dt * r.dissipation;
       nc.elastic = r.elastic_energy;
       nc.active = true;
+      capture_contact(d, &ContactCapture::nose, std::size_t(b), nose, v_rel);
       power += r.dissipation;
     }
     d.power.pair[b] = power;

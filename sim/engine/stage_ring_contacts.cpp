@@ -76,6 +76,7 @@ void pillar_contacts(const Model& m, Data& d, int b, int pack, const SplinePoint
     const Vec3 edge = sp.position - (side * half_w) * axial;
     const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, edge);
     const PointContactResult r = body_contact(law, d.block_rot[b], normal, penetration, v_rel, m.opt.dt, cp);
+    capture_contact(d, &ContactCapture::pillar, std::size_t(c), edge, v_rel);
     set_coupling(coupling, sp, r.force);
     force -= r.force;
     torque -= (edge - p).cross(r.force);
@@ -124,6 +125,7 @@ SaddleResult saddle_contact(const Model& m, Data& d, const PointContactLaw& law,
   const double penetration = 0.5 * m.ring.thickness - g.gap;
   const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, at);
   const PointContactResult r = body_contact(law, d.block_rot[b], normal, penetration, v_rel, m.opt.dt, cp);
+  capture_contact(d, &ContactCapture::saddle, std::size_t(&cp - d.saddle.data()), at, v_rel);
   set_coupling(coupling, sp, r.force);
   return {r.force, at, sp};
 }
@@ -224,6 +226,7 @@ void stage_block_ring(const Model& m, Data& d) {
         const double penetration = (sp.position - s).dot(up) + half_t;
         const Vec3 v_rel = spline_velocity(&d.rings.vel[base], sp) - block_point_velocity(d, b, s);
         const PointContactResult r = body_contact(law, R, -up, penetration, v_rel, dt, d.head[c]);
+        capture_contact(d, &ContactCapture::head, std::size_t(c), s, v_rel);
         set_coupling(d.acc.head[cc], sp, r.force);
         force -= r.force;
         torque -= (s - p).cross(r.force);
@@ -283,7 +286,8 @@ void stage_ring_ring(const Model& m, Data& d) {
     const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
     ContactPoint& cp = d.ring_ring[idx];
     const PointContactResult r = point_contact(law, normal, penetration, v_rel, dt, cp.xi);
-    record_contact(cp, normal, penetration, r);
+    record_contact(cp, normal, penetration, r, dt);
+    capture_contact(d, &ContactCapture::ring_ring, idx, x, v_rel);
     set_coupling(coupling, sp, -r.force);
     d.power.ring_ring[idx] = r.power;
   }

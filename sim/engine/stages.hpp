@@ -58,17 +58,34 @@ inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {
   return d.blocks.vel[b] + d.block_omega[b].cross(x - d.blocks.pos[b]);
 }
 
-// Keeps the result of a contact point in its record.
-inline void record_contact(ContactPoint& cp, const Vec3& n, double penetration, const PointContactResult& r) {
+// Keeps the result of a contact point of a step of length dt in its record.
+inline void record_contact(ContactPoint& cp, const Vec3& n, double penetration, const PointContactResult& r, double dt) {
   cp.normal = n;
   cp.normal_force = r.normal_force;
   cp.friction = r.friction;
   cp.penetration = penetration;
   cp.slip_speed = r.slip_speed;
   cp.power = r.power;
+  cp.friction_power = r.friction_power;
+  cp.work += dt * r.power;
+  cp.friction_work += dt * r.friction_power;
   cp.elastic = r.elastic;
   cp.active = r.normal_force > 0 || penetration > 0;
   cp.sliding = r.sliding;
+}
+
+// An open contact point: its record cleared, its energy counters kept.
+inline void release_contact(ContactPoint& cp) {
+  const double work = cp.work, friction_work = cp.friction_work;
+  cp = ContactPoint{};
+  cp.work = work;
+  cp.friction_work = friction_work;
+}
+
+// Keeps where a contact point acted and its relative velocity, on the steps an output records.
+inline void capture_contact(Data& d, std::vector<ContactDetail> ContactCapture::*which, std::size_t i, const Vec3& at,
+                            const Vec3& v_rel) {
+  if (d.capture.on) (d.capture.*which)[i] = {at, v_rel};
 }
 
 // A contact point fixed to a body of rotation R: its spring-slider displacement is kept in the
@@ -78,7 +95,7 @@ inline PointContactResult body_contact(const PointContactLaw& law, const Mat3& R
   Vec3 xi = R * cp.xi;
   const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi);
   cp.xi = R.transpose() * xi;
-  record_contact(cp, n, penetration, r);
+  record_contact(cp, n, penetration, r, dt);
   return r;
 }
 
