@@ -32,6 +32,11 @@ pushbelt_test_folder(sim/cli pb_cli)
 pushbelt_test_folder(render pb_render)
 pushbelt_test_folder(validation pb_run)
 
+# results.h5 and results.xmf of a real run, read with h5py and an XML parser (Debian's python3).
+add_test(NAME results_file_h5 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/run/results_file_test.py
+         $<TARGET_FILE:pushbelt> ${CMAKE_CURRENT_BINARY_DIR}/results_file_test)
+set_tests_properties(results_file_h5 PROPERTIES LABELS sim_run ENVIRONMENT OMP_NUM_THREADS=1)
+
 # The layering of the sources: every #include of a project header against the order of the rooms.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
 set_tests_properties(layering PROPERTIES LABELS layering)

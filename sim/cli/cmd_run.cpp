@@ -41,7 +41,49 @@ struct RunOptions {
   std::string video;
   double checkpoint_every = 0;  // simulated seconds between checkpoints
   std::string resume;           // a run folder to go on from
+  double history_interval = 0;  // simulated seconds between results.h5 records (0: the end state only)
+  std::string history_blocks;   // "0-20,100": the blocks whose contacts the records hold (empty: all)
+  std::string history_pulley;   // "primary" or "secondary": only contacts there (empty: both)
 };
+
+// --history-blocks: comma-separated ids and ranges a-b, each within the belt's blocks.
+std::vector<int> parse_block_list(const std::string& text, int blocks) {
+  std::vector<int> ids;
+  const std::string allowed = "comma-separated block ids and ranges a-b, 0 <= id <= " + std::to_string(blocks - 1);
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    int a = 0, b = 0;
+    char extra = 0;
+    const int n = std::sscanf(item.c_str(), "%d-%d%c", &a, &b, &extra);
+    if (n == 1) b = a;
+    if (!(n == 1 || n == 2) || a < 0 || b >= blocks || a > b) bad_option("--history-blocks", "'" + item + "' is not a block id or range", allowed);
+    for (int i = a; i <= b; ++i) ids.push_back(i);
+  }
+  if (ids.empty()) bad_option("--history-blocks", "no block given", allowed);
+  return ids;
+}
+
+// The history options of the command line, checked against the Model.
+HistoryOptions history_options(const RunOptions& o, const Model& m) {
+  HistoryOptions h;
+  if (!std::isfinite(o.history_interval) || o.history_interval < 0 || o.history_interval > m.opt.end_time) {
+    bad_option("--history-interval", "out of range", "0 (the end state only) or dt <= value <= simulation.end_time [s]");
+  }
+  if (o.history_interval > 0 && o.history_interval < m.opt.dt) {
+    bad_option("--history-interval", "shorter than the time step " + std::to_string(m.opt.dt) + " s", "dt <= value <= simulation.end_time [s], or 0");
+  }
+  h.interval = o.history_interval;
+  if (!o.history_blocks.empty()) h.contacts.blocks = parse_block_list(o.history_blocks, m.block.count);
+  if (o.history_pulley == "primary") {
+    h.contacts.pulley = primary;
+  } else if (o.history_pulley == "secondary") {
+    h.contacts.pulley = secondary;
+  } else if (!o.history_pulley.empty()) {
+    bad_option("--history-pulley", "unknown pulley '" + o.history_pulley + "'", "primary or secondary");
+  }
+  return h;
+}
 
 // Frames of the run: every frame with the colour range of the first, so they compare.
 struct FrameWriter {
@@ -80,7 +122,7 @@ void print_summary(const RunReport& r, const std::string& out) {
   std::printf("  status %s%s%s\n", r.status.c_str(), r.diagnosis.empty() ? "" : ": ", r.diagnosis.c_str());
   if (r.status == run_files::status::diverged) {
     std::printf("  no averages: the run diverged (the files show its last healthy sample)\n");
-    if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
+    if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,results.h5,results.xmf,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
     return;
   }
   std::printf("  averages %s\n", r.status == "steady" ? "over the steady state" : "over the last window (not steady)");
@@ -91,7 +133,7 @@ void print_summary(const RunReport& r, const std::string& out) {
               a.band_tension, r.last.energy_balance_error);
   if (r.samples == 0) std::printf("  (no sample was taken: the run stopped before the first sample interval)\n");
   std::printf("  simulated %.4f s in %.1f s wall\n", r.last.time, r.wall_time);
-  if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
+  if (!out.empty()) std::printf("  written: %s/{summary.json,timeseries.csv,results.h5,results.xmf,blocks.csv,rings.csv,wrap.csv,scenario.yaml}\n", out.c_str());
 }
 
 void print_checkpoints(const RunReport& r) {
@@ -166,6 +208,9 @@ int run_command(const RunOptions& o) {
       bad_option("--out", "a resumed run writes into the folder it resumes", "--resume DIR alone (or with --out DIR)");
     }
     if (o.render_every > 0) bad_option("--render-every", "frames are not resumed", "--resume DIR without --render-every");
+    if (o.history_interval != 0 || !o.history_blocks.empty() || !o.history_pulley.empty()) {
+      bad_option("--history-interval", "a resumed run records as its checkpoint says", "--resume DIR without --history-*");
+    }
     return resume_command(o, sets);
   }
   if (o.out.empty()) bad_option("--out", "a run needs an output directory", "a writable directory path");
@@ -174,6 +219,7 @@ int run_command(const RunOptions& o) {
   const Scenario s = load_scenario(o.scenario.file_or_reference(), sets);
   const Model m = build_model(s);
   check_run_plan(m);
+  const HistoryOptions history = history_options(o, m);
   const std::string scenario_yaml = resolved_scenario_yaml(o.scenario.file_or_reference(), sets);
   prepare_run_directory(o.out, scenario_yaml, o.force);
 
@@ -184,6 +230,7 @@ int run_command(const RunOptions& o) {
   cfg.progress = !o.quiet;
   cfg.scenario_yaml = scenario_yaml;
   cfg.checkpoint_every = o.checkpoint_every;
+  cfg.history = history;
   cfg.on_start = [&m](const RunPlan& p) { print_header(m, p); };
   std::shared_ptr<FrameWriter> writer;
   if (o.render_every > 0) {
@@ -225,6 +272,10 @@ Command add_run_command(CLI::App& parent) {
                   "Write the whole state to DIR/checkpoint.bin every T seconds of simulated time (a signal writes one too)");
   app->add_option("--resume", o->resume,
                   "Go on from DIR/checkpoint.bin with DIR/scenario.yaml, appending to the run's files (--threads may differ)");
+  app->add_option("--history-interval", o->history_interval,
+                  "Record every block, ring node and contact into DIR/results.h5 every T seconds of simulated time (default 0: the end state only)");
+  app->add_option("--history-blocks", o->history_blocks, "Contacts of these blocks only in the records: ids and ranges, e.g. 0-20,100");
+  app->add_option("--history-pulley", o->history_pulley, "Contacts on this pulley only in the records: primary or secondary");
   return {app, [o] { return run_command(*o); }};
 }
 

@@ -30,6 +30,7 @@ void io_parts(StateArchive& a, const CheckpointParts& p) {
   io(a, p.tail_dist);
   io(a, p.steady_follow);
   io(a, p.tail_follow);
+  io(a, p.results);
 }
 
 std::uint64_t word_at(const std::string& bytes, std::size_t at) {

@@ -43,6 +43,7 @@ struct CheckpointParts {
   Distributions& tail_dist;
   RingFollowMeter& steady_follow;
   RingFollowMeter& tail_follow;
+  std::string& results;  // results.h5's recorders (ResultsFile::save_state; empty without the file)
 };
 
 // Writes `path` atomically; throws WriteError.

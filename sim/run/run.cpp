@@ -1,6 +1,7 @@
 #include "sim/run/run.hpp"
 #include "sim/run/checkpoint_file.hpp"
 #include "sim/run/run_files.hpp"
+#include "sim/run/xdmf.hpp"
 
 #include <omp.h>
 
@@ -23,23 +24,30 @@
 namespace pushbelt {
 namespace {
 
-// One row of timeseries.csv, built whole in a buffer (cells in the order of timeseries_columns()).
-std::string timeseries_row(const Sample& s, const Data& d) {
-  char line[1536];
-  int n = std::snprintf(line, sizeof line,
-                        "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                        "%.12g,%.12g",
-                        s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, s.slip, s.traction, s.psi,
-                        s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
-                        d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error,
-                        s.Rp_sheave, s.Rs_sheave);
-  std::string row(line, std::size_t(std::clamp(n, 0, int(sizeof line) - 1)));
-  // The dissipation by contact type, so the loss split of any stretch of the run can be formed.
+// The cells of one row of timeseries.csv, in the order of timeseries_columns() (results.h5's
+// /series takes the same values).
+std::vector<double> timeseries_values(const Sample& s, const Data& d) {
   const Energy& e = d.energy;
-  n = std::snprintf(line, sizeof line, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", e.dissipated_block_pulley, e.dissipated_block_block,
-                    e.dissipated_block_ring, e.dissipated_ring_ring, e.dissipated_ring_damping, e.dissipated_sheave_damping,
-                    e.dissipated_sheave_deflection);
-  row.append(line, std::size_t(std::clamp(n, 0, int(sizeof line) - 1)));
+  return {s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, s.slip, s.traction, s.psi,
+          s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
+          d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error, s.Rp_sheave,
+          s.Rs_sheave,
+          // The dissipation by contact type, so the loss split of any stretch of the run can be formed.
+          e.dissipated_block_pulley, e.dissipated_block_block, e.dissipated_block_ring, e.dissipated_ring_ring,
+          e.dissipated_ring_damping, e.dissipated_sheave_damping, e.dissipated_sheave_deflection};
+}
+
+// The row, built whole in a buffer; the sheave radii with more digits (they differ in the 10th).
+std::string timeseries_row(const std::vector<double>& v) {
+  std::string row;
+  char cell[40];
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const bool fine = i == 23 || i == 24;
+    const int n = std::snprintf(cell, sizeof cell, fine ? "%.12g" : "%.9g", v[i]);
+    if (i > 0) row += ',';
+    row.append(cell, std::size_t(std::clamp(n, 0, int(sizeof cell) - 1)));
+  }
+  row += '\n';
   return row;
 }
 
@@ -157,7 +165,9 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
   RingFollowMeter steady_follow, tail_follow;
   RunLoopState loop;
   loop.source = m.source;
-  const CheckpointParts parts{loop, d, steady, steady_dist, tail_dist, steady_follow, tail_follow};
+  std::string results_state;
+  const CheckpointParts parts{loop, d, steady, steady_dist, tail_dist, steady_follow, tail_follow, results_state};
+  std::unique_ptr<ResultsFile> results;
   if (cfg.resume) {
     read_checkpoint(checkpoint_path, cfg.scenario_yaml, parts);
     // The rows the checkpoint covers must all be there: a shorter file is another run's.
@@ -170,6 +180,9 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     }
     report.samples = loop.samples;
     report.last = loop.last;
+    if (!results_state.empty()) {
+      results = std::make_unique<ResultsFile>(m, path_in(cfg.out_dir, run_files::results), results_state);
+    }
     // The interrupted run's summary goes first: a resumed run killed again leaves none.
     std::filesystem::remove(path_in(cfg.out_dir, run_files::summary), ec);
   } else {
@@ -188,8 +201,13 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
       if (!cfg.scenario_yaml.empty()) atomic_write_file(path_in(cfg.out_dir, run_files::scenario), cfg.scenario_yaml);
       ts.open(path_in(cfg.out_dir, run_files::timeseries));
       ts.append(run_files::header_line(run_files::timeseries_columns()));
+      if (cfg.write_results) {
+        results = std::make_unique<ResultsFile>(m, path_in(cfg.out_dir, run_files::results), cfg.history, cfg.scenario_yaml);
+      }
     }
   }
+  // The contact details only where records need them (a copy of Data per sample carries them).
+  if (results && results->records_history()) allocate_capture(d);
   if (cfg.on_start) cfg.on_start(plan);
   // The whole state after step k, timeseries.csv's rows on the disk first (the checkpoint counts them).
   auto save_checkpoint = [&](long k) {
@@ -200,6 +218,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     loop.samples = report.samples;
     loop.last = report.last;
     loop.timeseries_bytes = ts.size();
+    if (results) results_state = results->save_state();
     loop.wall_time += t0 - wall0;
     write_checkpoint(checkpoint_path, cfg.scenario_yaml, parts);
     loop.wall_time -= t0 - wall0;
@@ -226,7 +245,10 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
   }
 
   for (long k = long(loop.next_step); k <= total_steps && report.status != run_files::status::diverged; ++k) {
+    const bool record_step = results && results->records_step(k);
+    d.capture.on = record_step;
     step(m, d);
+    d.capture.on = false;
     const bool sample_step = k % steps_per_sample == 0;
     if (k % 100 == 0 || sample_step) {
       if (std::string why = check_health(m, d); !why.empty()) {
@@ -244,7 +266,8 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
         break;
       }
       // Every cell of the row finite before it is written.
-      const std::string row = timeseries_row(s, d);
+      const std::vector<double> values = timeseries_values(s, d);
+      const std::string row = timeseries_row(values);
       if (const std::string bad = first_non_finite_cell(row, run_files::timeseries_columns()); !bad.empty()) {
         diverge("the measured " + bad + " is not finite");
         break;
@@ -253,13 +276,16 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
       ++report.samples;
       steady.add(s);
       if (ts.is_open()) ts.append(row);
+      if (results) results->add_sample(m, d, values);
       if (steady.steady()) {
         steady_dist.add(m, d);
         steady_follow.add(m, d);
+        if (results) results->add_window_sample(m, d, true);
       }
       if (d.time >= m.opt.end_time - m.opt.average_window) {
         tail_dist.add(m, d);
         tail_follow.add(m, d);
+        if (results) results->add_window_sample(m, d, false);
       }
       last_good = d;
       if (cfg.on_sample) cfg.on_sample(m, d, s);
@@ -276,6 +302,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
         break;
       }
     }
+    if (record_step) results->add_record(m, d, true);
     // A signal ends the run after the step (and its sample), with a checkpoint to go on from.
     if (cfg.interrupt && *cfg.interrupt != 0) {
       report.interrupted_by = int(*cfg.interrupt);
@@ -330,6 +357,11 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     end_file(run_files::blocks, blocks_csv(m, d), run_files::blocks_columns());
     end_file(run_files::rings, rings_csv(m, d), run_files::rings_columns());
     end_file(run_files::wrap, report.wrap_csv, run_files::wrap_columns(m.ring.layers));
+    if (results) {
+      results->finish(m, d, steady.steady());
+      results.reset();
+      write_xdmf(path_in(cfg.out_dir, run_files::results), path_in(cfg.out_dir, run_files::xdmf));
+    }
     atomic_write_file(path_in(cfg.out_dir, run_files::summary), summary_json(m, d, report));
     // A checkpoint stays only beside a run that can go on: an interrupted one.
     if (report.status != run_files::status::interrupted) std::filesystem::remove(checkpoint_path);

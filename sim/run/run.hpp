@@ -18,6 +18,7 @@
 #include "sim/engine/measurement.hpp"
 #include "sim/engine/model.hpp"
 #include "sim/engine/ring_follow.hpp"
+#include "sim/run/results_file.hpp"
 
 namespace pushbelt {
 
@@ -62,6 +63,10 @@ struct RunConfig {
   // to the rows the checkpoint covers and appended to, so the folder ends as the run's would have
   // without the break. Throws InputError naming the file when the checkpoint is refused.
   bool resume = false;
+  // results.h5 (and results.xmf) beside the other files: its history records and the contacts they
+  // hold. A resumed run takes them from its checkpoint.
+  bool write_results = true;
+  HistoryOptions history;
 };
 
 struct RunReport {

@@ -3,7 +3,7 @@
 namespace pushbelt::run_files {
 
 const std::vector<std::string>& written_files() {
-  static const std::vector<std::string> f = {scenario, timeseries, blocks, rings, wrap, summary};
+  static const std::vector<std::string> f = {scenario, timeseries, results, xdmf, blocks, rings, wrap, summary};
   return f;
 }
 

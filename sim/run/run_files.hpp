@@ -17,6 +17,10 @@ inline constexpr const char* blocks = "blocks.csv";
 inline constexpr const char* rings = "rings.csv";
 inline constexpr const char* wrap = "wrap.csv";
 inline constexpr const char* scenario = "scenario.yaml";
+// The HDF5 superset of the files above (sim/run/results_file.hpp) and its XDMF description for
+// ParaView (sim/run/xdmf.hpp).
+inline constexpr const char* results = "results.h5";
+inline constexpr const char* xdmf = "results.xmf";
 // The state to go on from (sim/run/checkpoint_file.hpp): written by --checkpoint-every and when a
 // signal interrupts the run; not among written_files (a run that ends without one has none).
 inline constexpr const char* checkpoint = "checkpoint.bin";

@@ -2,6 +2,8 @@
 // every class of bad input, never a crash.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "tests/support/process.hpp"
 
 namespace pushbelt {
@@ -71,6 +73,19 @@ TEST(Cli, CommandLineErrorsExitWithStatusTwo) {
   expect_refused("geometry --primary-position 1.0", "--primary-position");
   expect_refused("nosuchcommand", "nosuchcommand");
   expect_refused("", "subcommand");
+}
+
+TEST(Cli, HistoryOptionsOutOfRangeAreRefusedBeforeTheFolderIsTouched) {
+  const std::string out = " --out /tmp/pushbelt_history_refused";
+  expect_refused("run --history-interval -1" + out, "--history-interval");
+  expect_refused("run --history-interval 1e-9" + out, "shorter than the time step");
+  expect_refused("run --history-interval 100" + out, "simulation.end_time");
+  expect_refused("run --history-interval nan" + out, "--history-interval");
+  expect_refused("run --history-blocks 0-9999" + out, "0 <= id <= 360");
+  expect_refused("run --history-blocks 5-2" + out, "--history-blocks");
+  expect_refused("run --history-blocks x" + out, "--history-blocks");
+  expect_refused("run --history-pulley middle" + out, "primary or secondary");
+  EXPECT_FALSE(std::filesystem::exists("/tmp/pushbelt_history_refused"));
 }
 
 TEST(Cli, ScenarioCommandShowsOrigins) {

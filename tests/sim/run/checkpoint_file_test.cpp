@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/core/hdf5_file.hpp"
 #include "sim/engine/belt_assembly.hpp"
 #include "sim/engine/checkpoint.hpp"
 #include "sim/run/run.hpp"
@@ -72,6 +73,7 @@ TEST(CheckpointFile, ResumedRunEndsBitForBitWhereTheStraightRunEnds) {
   RunConfig cs;
   cs.out_dir = straight;
   cs.scenario_yaml = yaml;
+  cs.history.interval = 0.0001;  // results.h5 records every 140 steps, across the breaks
   const RunReport rs = run_simulation(one, ds, cs);
   ASSERT_EQ(rs.status, rf::status::end_time) << rs.diagnosis;
   EXPECT_FALSE(fs::exists(straight + "/" + rf::checkpoint)) << "an ended run keeps no checkpoint";
@@ -121,12 +123,22 @@ TEST(CheckpointFile, ResumedRunEndsBitForBitWhereTheStraightRunEnds) {
   omp_set_num_threads(omp_get_num_procs());
 
   for (const std::string& dir : {broken, crashed}) {
-    for (const char* f : {rf::timeseries, rf::blocks, rf::rings, rf::wrap, rf::scenario}) {
+    for (const char* f : {rf::timeseries, rf::blocks, rf::rings, rf::wrap, rf::scenario, rf::xdmf}) {
       const std::string a = test::slurp(straight + "/" + f), b = test::slurp(dir + "/" + f);
       EXPECT_FALSE(a.empty()) << f;
       EXPECT_TRUE(a == b) << dir << "/" << f << " differs from the straight run's";
     }
     EXPECT_EQ(summary_without_clocks(straight), summary_without_clocks(dir)) << dir;
+    // results.h5: every table cut back to the checkpoint and gone on with, as if never broken.
+    const H5File a = H5File::open(straight + "/" + rf::results, false), b = H5File::open(dir + "/" + rf::results, false);
+    for (const char* name : {"/series/time", "/series/Tp", "/series/dissipated_block_pulley", "/blocks/time", "/blocks/position",
+                             "/rings/tension", "/contacts/first_row", "/contacts/normal_force", "/contacts/friction_work",
+                             "/wear/fv/normal_force", "/wear/passes/friction_work", "/wear/sheave/friction_work_density",
+                             "/wear/flank/friction_power_density"}) {
+      EXPECT_EQ(a.shape(name), b.shape(name)) << dir << " " << name;
+      EXPECT_TRUE(a.read_doubles(name) == b.read_doubles(name)) << dir << " " << name << " differs from the straight run's";
+    }
+    EXPECT_GT(a.shape("/blocks/time")[0], 10);
     EXPECT_FALSE(fs::exists(dir + "/" + rf::checkpoint));
   }
   EXPECT_TRUE(state_bits(ds) == state_bits(resumed)) << "the final state of the resumed run differs";
@@ -154,7 +166,8 @@ struct RefusalFolder {
     RunLoopState loop;
     loop.timeseries_bytes = (long long)rf::header_line(rf::timeseries_columns()).size();
     checkpoint = dir + "/" + rf::checkpoint;
-    write_checkpoint(checkpoint, written_for.empty() ? yaml : written_for, {loop, d, steady, a, b, fa, fb});
+    std::string results;
+    write_checkpoint(checkpoint, written_for.empty() ? yaml : written_for, {loop, d, steady, a, b, fa, fb, results});
   }
   ~RefusalFolder() { fs::remove_all(dir); }
   std::string bytes() const { return test::slurp(checkpoint); }
