@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Draws the figures of a `pushbelt validate` report from the case's CSV tables.
 
-Usage: validation_plots.py KIND CASE_DIR     (KIND: psi, distribution, traction, play, efficiency)
+Usage: validation_plots.py KIND CASE_DIR     (KIND: psi, distribution, traction, play, efficiency, wear)
 
-Reads CASE_DIR/*.csv as `pushbelt validate` writes them and writes CASE_DIR/KIND.png. Run with
+Reads CASE_DIR/*.csv as `pushbelt validate` writes them (wear: the run's results.h5 that
+CASE_DIR/source.txt names, with h5py) and writes CASE_DIR/KIND.png. Run with
 /usr/bin/python3, the interpreter Debian's python3-matplotlib belongs to.
 Exit status: 0 drawn, 2 bad arguments or tables, 3 no matplotlib.
 """
@@ -151,7 +152,47 @@ def plot_efficiency(plt, d):
     return fig
 
 
-PLOTS = {"psi": plot_psi, "distribution": plot_distribution, "traction": plot_traction, "play": plot_play, "efficiency": plot_efficiency}
+def plot_wear(plt, d):
+    """The F-v diagram of thesis fig 5.4 and each pulley's sheave friction power density."""
+    try:
+        import h5py
+        import numpy as np
+    except ImportError as e:
+        fail("h5py and numpy are needed for the wear plot (%s); on Debian: apt-get install python3-h5py" % e, 3)
+    with open(os.path.join(d, "source.txt")) as s:
+        source = s.read().strip()
+    with h5py.File(source, "r") as f:
+        fv = {k: f["/wear/fv/" + k][:] for k in ("pulley", "normal_force", "slip_speed")}
+        power = f["/wear/sheave/friction_power_density"][:]
+        r = f["/wear/sheave/radius_edges"][:]
+        a = f["/wear/sheave/angle_edges"][:]
+    fig = plt.figure(figsize=(14, 4.6))
+    ax = fig.add_subplot(1, 3, 1)
+    for q, (name, colour) in enumerate((("primary", "C0"), ("secondary", "C3"))):
+        m = fv["pulley"] == q
+        ax.scatter(1e3 * fv["slip_speed"][m], fv["normal_force"][m], s=2, alpha=0.3, color=colour, label=name)
+    ax.set_xlabel("absolute slip speed of the element [mm/s]")
+    ax.set_ylabel("element normal force, both flanks [N]")
+    ax.set_title("F-v diagram (thesis fig 5.4), every block and sample")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small", markerscale=4)
+    for q, name in enumerate(("primary", "secondary")):
+        px = fig.add_subplot(1, 3, 2 + q, projection="polar")
+        px.grid(False)
+        both = power[2 * q] + power[2 * q + 1]
+        # The colour range to the 98th percentile of the cells in use: the entry and exit peaks
+        # would leave the wrap black.
+        used = both[both > 0]
+        top = np.percentile(used, 98) if used.size else 1.0
+        mesh = px.pcolormesh(a, 1e3 * r, both / 1e3, cmap="inferno", vmin=0, vmax=top / 1e3, shading="flat")
+        px.set_title("%s sheaves: friction power density" % name, fontsize="medium")
+        px.set_ylim(0, 1e3 * r[-1])
+        px.set_yticklabels([])
+        fig.colorbar(mesh, ax=px, label="mu p v_s, both faces [kW/m^2]", shrink=0.8)
+    return fig
+
+
+PLOTS = {"wear": plot_wear, "psi": plot_psi, "distribution": plot_distribution, "traction": plot_traction, "play": plot_play, "efficiency": plot_efficiency}
 
 
 def main():

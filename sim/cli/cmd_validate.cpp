@@ -138,6 +138,7 @@ int validate_command(const ValidateOptions& o) {
   if (plan.has(ValidationCase::psi)) {
     sections.push_back(validate_psi(c));
     sections.push_back(validate_band_slip(c));
+    sections.push_back(validate_wear(c));
   }
   if (plan.has(ValidationCase::distribution)) sections.push_back(validate_distribution(c));
   if (plan.has(ValidationCase::traction)) sections.push_back(validate_traction(c));

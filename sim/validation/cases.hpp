@@ -74,6 +74,9 @@ ReportSection validate_band_slip(ValidationContext& c);
 ReportSection validate_traction(ValidationContext& c);
 ReportSection validate_play(ValidationContext& c);
 ReportSection validate_efficiency(ValidationContext& c);
+// The F-v diagram and the sheave friction power map of the MED run at the largest positive torque
+// of the Psi case, from its results.h5 (reported, not checked).
+ReportSection validate_wear(ValidationContext& c);
 // Case 6 reads the shift experiment in DIR/shift (make validate-shift); without one, a section that says so.
 ReportSection validate_shifting(ValidationContext& c);
 
