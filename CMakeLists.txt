@@ -18,6 +18,15 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
 # GCC 12 false positives inside libstdc++ and yaml-cpp headers.
 add_compile_options(-Wno-restrict -Wno-dangling-pointer)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Python module (sim/python) links the project's static libraries into a shared object, so
+# they are built position-independent; -fno-semantic-interposition keeps GCC inlining across
+# functions as in the executable. `make test-sanitize` turns the module off (an ASan-instrumented
+# module cannot load into a plain python).
+option(PUSHBELT_PYTHON "Build the Python module into build/python" ON)
+if(PUSHBELT_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

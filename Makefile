@@ -33,7 +33,7 @@ test: build
 # and UndefinedBehaviorSanitizer in their own build directory; any report fails the run. CI runs it.
 SANITIZE_BUILD ?= build-sanitize
 test-sanitize: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPUSHBELT_BENCH=OFF -DPUSHBELT_NATIVE=OFF \
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPUSHBELT_BENCH=OFF -DPUSHBELT_NATIVE=OFF -DPUSHBELT_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)

@@ -6,9 +6,13 @@
 #   run         the run loop, the files of a run directory (writers and readers), the shift experiment
 #   validation  the validation plan, its runs, cases, metrics and report
 #   cli         main, the command table, one file per command
+#   python      the Python module pushbelt (pybind11): run, Simulation, the reduced models; beside cli, never using it
 add_subdirectory(core)
 add_subdirectory(engine)
 add_subdirectory(scenario)
 add_subdirectory(run)
 add_subdirectory(validation)
 add_subdirectory(cli)
+if(PUSHBELT_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -35,3 +35,8 @@ pushbelt_test_folder(validation pb_run)
 # The layering of the sources: every #include of a project header against the order of the rooms.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
 set_tests_properties(layering PROPERTIES LABELS layering)
+
+# The Python module's tests (tests/python), run with Debian's /usr/bin/python3.
+if(PUSHBELT_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -1,7 +1,7 @@
 # The layering of the sources (sim/CMakeLists.txt): every #include "..." of a project header must
 # name a room the including file's room may use, and CLI11 belongs to sim/cli alone. Run by ctest
 # as `layering`; prints every offending line and fails.
-set(rooms contact pulleys belt sim/core sim/engine sim/scenario sim/run sim/validation render sim/cli)
+set(rooms contact pulleys belt sim/core sim/engine sim/scenario sim/run sim/validation render sim/cli sim/python)
 set(uses_contact contact)
 set(uses_pulleys pulleys contact)
 set(uses_belt belt pulleys contact)
@@ -12,6 +12,7 @@ set(uses_sim/run sim/run ${uses_sim/scenario})
 set(uses_sim/validation sim/validation ${uses_sim/run})
 set(uses_render render ${uses_sim/run})
 set(uses_sim/cli sim/cli sim/validation render ${uses_sim/run})
+set(uses_sim/python sim/python sim/validation render ${uses_sim/run})
 
 set(problems "")
 foreach(room ${rooms})

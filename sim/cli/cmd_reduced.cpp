@@ -150,19 +150,10 @@ int run_traction(const TractionArgs& a) {
       const BeltPath path = belt_path_for_ratio(s.variator_dims(), rg);
       const PsiSolver solver = belt_solver(s, kind, rg, v.overrides);
       const double Fs = secondary_clamping_force(s, v.overrides);
-      auto slip_at = [&](double tau, std::string* why) -> std::optional<std::pair<VariatorForces, PlaySlipPoint>> {
-        std::optional<VariatorForces> f = solver.solve(tau * solver.reference_torque(Fs, tau >= 0 ? 1 : -1), Fs);
-        if (!f) {
-          if (why) *why = "beyond the torque capacity";
-          return std::nullopt;
-        }
-        const std::optional<PlaySlipPoint> p = play_slip(pp, path, s.variator.center_distance, s.variator.wedge_angle, *f, why);
-        if (!p) return std::nullopt;
-        return std::pair{std::move(*f), *p};
-      };
+      auto slip_at = [&](double tau, std::string* why) { return traction_point(s, solver, pp, path, Fs, tau, why); };
       // Slip relative to the unloaded belt: what a slip estimate from the zero-load ratio reads (3.26-3.28).
       const auto zero = slip_at(0.0, nullptr);
-      const double nu_zero = zero ? zero->second.slip : 0.0;
+      const double nu_zero = zero ? zero->slip.slip : 0.0;
       for (double tau : taus) {
         std::string why;
         const auto point = slip_at(tau, &why);
@@ -173,7 +164,8 @@ int run_traction(const TractionArgs& a) {
           bad_option(tau_option(tau), "tau = " + tau_text(tau) + ": " + why + " (" + describe_run(kind, v, rg) + ")",
                      std::string(tau >= 0 ? "tau <= " : "tau >= ") + tau_text(ok));
         }
-        const auto& [f, p] = *point;
+        const VariatorForces& f = point->forces;
+        const PlaySlipPoint& p = point->slip;
         std::vector<CsvCell> row = t.row(rg, v);
         row.insert(row.end(), {tau, p.slip, 1.0 - (1.0 - p.slip) / (1.0 - nu_zero), p.traction, f.Tp, f.Fp, f.Fs, p.gap_arc,
                                p.belt_lengthening});

@@ -144,6 +144,18 @@ PlaySlipParams play_slip_params(const Scenario& s) {
   return p;
 }
 
+std::optional<TractionPoint> traction_point(const Scenario& s, const PsiSolver& solver, const PlaySlipParams& pp, const BeltPath& path,
+                                            double Fs, double tau, std::string* why) {
+  std::optional<VariatorForces> f = solver.solve(tau * solver.reference_torque(Fs, tau >= 0 ? 1 : -1), Fs);
+  if (!f) {
+    if (why) *why = "beyond the torque capacity";
+    return std::nullopt;
+  }
+  const std::optional<PlaySlipPoint> p = play_slip(pp, path, s.variator.center_distance, s.variator.wedge_angle, *f, why);
+  if (!p) return std::nullopt;
+  return TractionPoint{std::move(*f), *p};
+}
+
 ShiftParams shift_params(const Scenario& s) {
   const auto& r = s.reduced.shift;
   return {r.ide_gain, r.shafai_damping, r.cmm_gain, r.cmm_force_exponent, r.cmm_reference_force};

@@ -51,6 +51,17 @@ PsiSolver belt_solver(const Scenario& s, BeltModelKind kind, double rg, const Re
 PsiMap clamping_balance_map(const Scenario& s, BeltModelKind kind, const ReducedOverrides& o = {});
 
 PlaySlipParams play_slip_params(const Scenario& s);
+
+// A point of the traction curve (thesis 3.1): the force state of a belt model (`solver`, at the
+// ratio of `path`) at torque ratio tau (Tp = tau Tmax(Fs), eq 2.36), and the slip from the play
+// between the blocks there. nullopt, with `why` set, beyond the torque capacity or in macro-slip.
+// `pushbelt reduced traction` and the Python module's pushbelt.traction share it.
+struct TractionPoint {
+  VariatorForces forces;
+  PlaySlipPoint slip;
+};
+std::optional<TractionPoint> traction_point(const Scenario& s, const PsiSolver& solver, const PlaySlipParams& pp, const BeltPath& path,
+                                            double Fs, double tau, std::string* why = nullptr);
 ShiftParams shift_params(const Scenario& s);
 TractionCurve traction_curve(const Scenario& s);
 SlipDynamicsParams slip_dynamics_params(const Scenario& s, const ClampingBalance& balance);
