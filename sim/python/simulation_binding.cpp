@@ -3,6 +3,8 @@
 // view keeps it alive; Data allocates every array once (make_data), so the views stay valid.
 #include <pybind11/stl.h>
 
+#include <omp.h>
+
 #include <memory>
 
 #include "sim/engine/belt_assembly.hpp"
@@ -41,6 +43,8 @@ class Simulation {
     std::string why;
     {
       py::gil_scoped_release nogil;
+      // simulation.threads, as run_simulation applies it (0: OpenMP's default, one per core).
+      if (m_->opt.threads > 0) omp_set_num_threads(m_->opt.threads);
       for (long k = 0; k < n; ++k) {
         pushbelt::step(*m_, *d_);
         if ((k + 1) % 100 == 0 || k + 1 == n) {
