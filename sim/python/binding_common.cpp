@@ -24,10 +24,10 @@ std::string override_text(const std::string& key, const py::handle& value) {
   if (value.is_none()) return "null";
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
-  // numpy scalars and other numbers: through float (a numpy int64 through int, exactly).
-  if (py::hasattr(value, "__index__")) return py::repr(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
-  if (py::hasattr(value, "__float__")) return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
+  // Numbers through a plain int or float first (a numpy scalar's own repr may name its type).
+  const py::object v = py::reinterpret_borrow<py::object>(value);
+  if (py::isinstance<py::int_>(value) || py::hasattr(value, "__index__")) return py::repr(py::int_(v)).cast<std::string>();
+  if (py::isinstance<py::float_>(value) || py::hasattr(value, "__float__")) return py::repr(py::float_(v)).cast<std::string>();
   throw InputError("overrides", 0, key, "a value of type " + py::str(py::type::of(value).attr("__name__")).cast<std::string>(),
                    "a number, a string, a bool or None");
 }

@@ -47,6 +47,13 @@ class ScenarioTest(unittest.TestCase):
         self.assertEqual(t['belt.rings.layers'], 3)
         self.assertIn('simulation.end_time', ref.keys())
 
+    def test_numpy_values(self):
+        s = pushbelt.Scenario(overrides={'simulation.end_time': np.float64(0.004), 'belt.rings.layers': np.int64(3),
+                                         'operation.ratio': 2 / 3})
+        self.assertEqual(s['simulation.end_time'], 0.004)
+        self.assertEqual(s['belt.rings.layers'], 3)
+        self.assertEqual(s['operation.ratio'], 2 / 3)  # a float arrives exactly (its repr)
+
     def test_file(self):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, 'short.yaml')
