@@ -6,6 +6,9 @@ times the time step (the views are the state, and dt is the step taken); quatern
 in the documented (x, y, z, w) order; the energy book of measure() closes.
 """
 import gc
+import os
+import signal
+import threading
 import unittest
 import weakref
 
@@ -138,6 +141,22 @@ class SimulationTest(unittest.TestCase):
         self.assertGreater(m['omega_p'], 0)
         for k in ('Tp', 'Ts', 'Fp', 'Fs', 'slip', 'psi', 'stored', 'input_work'):
             self.assertTrue(np.isfinite(m[k]), k)
+
+    def test_ctrl_c_stops_stepping(self):
+        s = pushbelt.Simulation(overrides=SMALL)
+        timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+        timer.start()
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                s.step(10 ** 8)  # hours of stepping without the signal
+        finally:
+            timer.cancel()
+        # Stopped between two steps: the state is whole and steps on.
+        self.assertGreater(s.steps, 0)
+        self.assertLess(s.steps, 10 ** 8)
+        self.assertAlmostEqual(s.time, s.steps * s.dt, delta=1e-9)
+        self.assertTrue(np.all(np.isfinite(s.block_positions)))
+        s.step(1)
 
     def test_bad_step(self):
         with self.assertRaises(ValueError) as e:
