@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <memory>
 
 #include "sim/engine/belt_assembly.hpp"
@@ -24,7 +25,9 @@ static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doub
 class Simulation {
  public:
   Simulation(ScenarioSource src) : src_(std::move(src)), m_(std::make_unique<const Model>(build_model(src_.scenario))) {
-    check_run_plan(*m_);
+    // A step that is not a positive finite number is refused as a run refuses it; the run's
+    // length (simulation.end_time) does not matter here, the caller steps.
+    if (!(m_->opt.dt > 0) || !std::isfinite(m_->opt.dt)) check_run_plan(*m_);
     d_ = std::make_unique<Data>(make_data(*m_));
     py::gil_scoped_release nogil;
     assemble_belt(*m_, *d_);
