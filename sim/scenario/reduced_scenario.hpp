@@ -62,6 +62,7 @@ struct TractionPoint {
 };
 std::optional<TractionPoint> traction_point(const Scenario& s, const PsiSolver& solver, const PlaySlipParams& pp, const BeltPath& path,
                                             double Fs, double tau, std::string* why = nullptr);
+
 ShiftParams shift_params(const Scenario& s);
 TractionCurve traction_curve(const Scenario& s);
 SlipDynamicsParams slip_dynamics_params(const Scenario& s, const ClampingBalance& balance);
