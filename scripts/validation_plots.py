@@ -162,20 +162,25 @@ def plot_wear(plt, d):
     with open(os.path.join(d, "source.txt")) as s:
         source = s.read().strip()
     with h5py.File(source, "r") as f:
-        fv = {k: f["/wear/fv/" + k][:] for k in ("pulley", "normal_force", "slip_speed")}
+        passes = {k: f["/wear/passes/" + k][:] for k in ("pulley", "peak_normal_force", "slip_at_peak_force", "peak_slip_speed",
+                                                         "force_at_peak_slip")}
         power = f["/wear/sheave/friction_power_density"][:]
         r = f["/wear/sheave/radius_edges"][:]
         a = f["/wear/sheave/angle_edges"][:]
     fig = plt.figure(figsize=(14, 4.6))
     ax = fig.add_subplot(1, 3, 1)
     for q, (name, colour) in enumerate((("primary", "C0"), ("secondary", "C3"))):
-        m = fv["pulley"] == q
-        ax.scatter(1e3 * fv["slip_speed"][m], fv["normal_force"][m], s=2, alpha=0.3, color=colour, label=name)
+        m = passes["pulley"] == q
+        ax.scatter(1e3 * passes["slip_at_peak_force"][m], passes["peak_normal_force"][m], s=6, color=colour,
+                   label=name + ": peak force of a pass")
+        ax.scatter(1e3 * passes["peak_slip_speed"][m], passes["force_at_peak_slip"][m], s=6, marker="x", color=colour,
+                   label=name + ": peak slip of a pass")
+    ax.set_xscale("symlog", linthresh=1.0)
     ax.set_xlabel("absolute slip speed of the element [mm/s]")
     ax.set_ylabel("element normal force, both flanks [N]")
-    ax.set_title("F-v diagram (thesis fig 5.4), every block and sample")
+    ax.set_title("F-v diagram (thesis fig 5.4), every block pass")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize="small", markerscale=4)
+    ax.legend(fontsize="x-small")
     for q, name in enumerate(("primary", "secondary")):
         px = fig.add_subplot(1, 3, 2 + q, projection="polar")
         px.grid(False)

@@ -237,26 +237,22 @@ ResultsFile::ResultsFile(const Model& m, const std::string& path, const std::str
 
 ResultsFile::~ResultsFile() = default;
 
-void ResultsFile::add_sample(const Model& m, const Data& d, const std::vector<double>& row) {
-  for (std::size_t i = 0; i < series_.size() && i < row.size(); ++i) series_[i].append(&row[i], 1);
-  fv_samples_.clear();
+// The passes that ended since the last call, into /wear/passes.
+void ResultsFile::write_passes(const Model& m, const Data& d) {
   passes_.clear();
-  wear_steady_.track_passes(m, d, fv_samples_, passes_);
+  wear_steady_.track_passes(m, d, passes_);
   FvTables& f = *fv_;
-  std::vector<double> t, a, fn, v, p;
-  std::vector<int> b, pu, pa;
-  for (const FvSample& s : fv_samples_) {
-    t.push_back(s.time), a.push_back(s.angle), fn.push_back(s.normal_force), v.push_back(s.slip_speed), p.push_back(s.friction_power);
-    b.push_back(s.block), pu.push_back(s.pulley), pa.push_back(s.pass);
-  }
-  f.time.append(t), f.angle.append(a), f.normal_force.append(fn), f.slip_speed.append(v), f.friction_power.append(p);
-  f.block.append(b), f.pulley.append(pu), f.pass.append(pa);
   for (const BlockPass& s : passes_) {
     f.p_block.append(&s.block, 1), f.p_pulley.append(&s.pulley, 1), f.p_pass.append(&s.pass, 1);
     f.p_entry.append(&s.entry_time, 1), f.p_exit.append(&s.exit_time, 1), f.p_peak_force.append(&s.peak_normal_force, 1);
     f.p_slip_at_peak.append(&s.slip_at_peak_force, 1), f.p_peak_slip.append(&s.peak_slip_speed, 1);
     f.p_force_at_peak.append(&s.force_at_peak_slip, 1), f.p_work.append(&s.friction_work, 1);
   }
+}
+
+void ResultsFile::add_sample(const Model& m, const Data& d, const std::vector<double>& row) {
+  for (std::size_t i = 0; i < series_.size() && i < row.size(); ++i) series_[i].append(&row[i], 1);
+  write_passes(m, d);
 }
 
 void ResultsFile::add_record(const Model& m, const Data& d, bool captured) {
@@ -311,6 +307,19 @@ void ResultsFile::add_record(const Model& m, const Data& d, bool captured) {
   c.friction.append(rows_.friction), c.penetration.append(rows_.penetration), c.penetration_rate.append(rows_.penetration_rate);
   c.mu.append(rows_.mu), c.normal_force.append(rows_.normal_force), c.friction_power.append(rows_.friction_power);
   c.power.append(rows_.power), c.dissipated.append(rows_.dissipated), c.friction_work.append(rows_.friction_work);
+  // The F-v samples of the record: every block in a groove, in the pass it is in.
+  write_passes(m, d);
+  fv_samples_.clear();
+  wear_steady_.fv_samples(m, d, fv_samples_);
+  FvTables& f = *fv_;
+  std::vector<double> ft, fa, fn, fvs, fp;
+  std::vector<int> fb, fpu, fpa;
+  for (const FvSample& x : fv_samples_) {
+    ft.push_back(x.time), fa.push_back(x.angle), fn.push_back(x.normal_force), fvs.push_back(x.slip_speed), fp.push_back(x.friction_power);
+    fb.push_back(x.block), fpu.push_back(x.pulley), fpa.push_back(x.pass);
+  }
+  f.time.append(ft), f.angle.append(fa), f.normal_force.append(fn), f.slip_speed.append(fvs), f.friction_power.append(fp);
+  f.block.append(fb), f.pulley.append(fpu), f.pass.append(fpa);
   last_record_time_ = time;
 }
 

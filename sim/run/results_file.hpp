@@ -57,7 +57,7 @@ class ResultsFile {
   bool records_history() const { return history_steps_ > 0; }
   // Whether the step that makes step number k's state must capture its contacts.
   bool records_step(long k) const { return history_steps_ > 0 && k % history_steps_ == 0; }
-  // One sample: a /series row, and the F-v samples of the blocks on the pulleys.
+  // One sample: a /series row, and the blocks followed through the pulleys (/wear/passes).
   void add_sample(const Model& m, const Data& d, const std::vector<double>& series_row);
   // One history record of the state in d (its contacts captured by the step that made it, or
   // evaluated again here when `captured` is false).
@@ -74,6 +74,7 @@ class ResultsFile {
 
  private:
   void open_tables(bool create, const Model& m);
+  void write_passes(const Model& m, const Data& d);
   ResultsProgress progress() const;
   H5File file_;
   HistoryOptions options_;
@@ -89,6 +90,7 @@ class ResultsFile {
   std::unique_ptr<FvTables> fv_;
   ContactRecorder recorder_;
   ContactRows rows_;
+  // The maps of the two windows; the steady one also follows the blocks' passes, for the run.
   WearMaps wear_steady_, wear_tail_;
   std::vector<FvSample> fv_samples_;
   std::vector<BlockPass> passes_;

@@ -49,24 +49,39 @@ int WearMaps::cell(const Model& m, int pulley, const Vec3& x) const {
   return ri * angle_bins + ai;
 }
 
-void WearMaps::track_passes(const Model& m, const Data& d, std::vector<FvSample>& samples, std::vector<BlockPass>& passes) {
-  const int np = points_;
+namespace {
+
+// A block's flank contacts at one instant: both flanks' normal force, the mean slip speed of its
+// closed points, the friction power, and its counters' friction work.
+struct FlankState {
+  double force = 0, slip = 0, power = 0, work = 0;
+  int closed = 0;
+};
+
+FlankState flank_state(const Data& d, int b, int np) {
+  FlankState f;
+  const ContactPoint* cps = &d.flank[std::size_t(b) * np];
+  for (int j = 0; j < np; ++j) {
+    f.work += cps[j].friction_work;
+    if (!(cps[j].normal_force > 0)) continue;
+    f.force += cps[j].normal_force;
+    f.slip += cps[j].slip_speed;
+    f.power += cps[j].friction_power;
+    ++f.closed;
+  }
+  if (f.closed > 0) f.slip /= f.closed;
+  return f;
+}
+
+}  // namespace
+
+void WearMaps::track_passes(const Model& m, const Data& d, std::vector<BlockPass>& passes) {
   for (int b = 0; b < m.block.count; ++b) {
-    const ContactPoint* cps = &d.flank[std::size_t(b) * np];
-    double force = 0, slip = 0, power = 0, work = 0;
-    int closed = 0;
-    for (int j = 0; j < np; ++j) {
-      work += cps[j].friction_work;
-      if (!(cps[j].normal_force > 0)) continue;
-      force += cps[j].normal_force;
-      slip += cps[j].slip_speed;
-      power += cps[j].friction_power;
-      ++closed;
-    }
-    const int on = closed > 0 ? d.block_pulley[std::size_t(b)] : -1;
+    const FlankState f = flank_state(d, b, points_);
+    const int on = f.closed > 0 ? d.block_pulley[std::size_t(b)] : -1;
     BlockPass& open = open_[std::size_t(b)];
-    if (open.pulley >= 0) open.friction_work += work - pass_last_work_[std::size_t(b)];
-    pass_last_work_[std::size_t(b)] = work;
+    if (open.pulley >= 0) open.friction_work += f.work - pass_last_work_[std::size_t(b)];
+    pass_last_work_[std::size_t(b)] = f.work;
     // A block leaving its groove (or crossing to the other) ends its pass.
     if (open.pulley >= 0 && open.pulley != on) {
       open.exit_time = d.time;
@@ -81,24 +96,33 @@ void WearMaps::track_passes(const Model& m, const Data& d, std::vector<FvSample>
       open.pass = pass_count_[std::size_t(b)]++;
       open.entry_time = d.time;
     }
+    if (f.force > open.peak_normal_force) {
+      open.peak_normal_force = f.force;
+      open.slip_at_peak_force = f.slip;
+    }
+    if (f.slip > open.peak_slip_speed) {
+      open.peak_slip_speed = f.slip;
+      open.force_at_peak_slip = f.force;
+    }
+  }
+}
+
+void WearMaps::fv_samples(const Model& m, const Data& d, std::vector<FvSample>& samples) const {
+  for (int b = 0; b < m.block.count; ++b) {
+    const FlankState f = flank_state(d, b, points_);
+    const int on = f.closed > 0 ? d.block_pulley[std::size_t(b)] : -1;
+    if (on < 0) continue;
+    const BlockPass& open = open_[std::size_t(b)];
     FvSample s;
     s.time = d.time;
     s.block = b;
     s.pulley = on;
-    s.pass = open.pass;
+    s.pass = open.pulley == on ? open.pass : pass_count_[std::size_t(b)];
     s.angle = angle_about(m.pulley[on], d.blocks.pos[b]);
-    s.normal_force = force;
-    s.slip_speed = slip / closed;
-    s.friction_power = power;
+    s.normal_force = f.force;
+    s.slip_speed = f.slip;
+    s.friction_power = f.power;
     samples.push_back(s);
-    if (force > open.peak_normal_force) {
-      open.peak_normal_force = force;
-      open.slip_at_peak_force = s.slip_speed;
-    }
-    if (s.slip_speed > open.peak_slip_speed) {
-      open.peak_slip_speed = s.slip_speed;
-      open.force_at_peak_slip = force;
-    }
   }
 }
 

@@ -4,9 +4,9 @@
 //     the run's averaging window;
 //   - the same on the block flank over its height, per pulley and flank point (the points are the
 //     flank's contact levels: each stands for its share of the flank's area);
-//   - the F-v diagram of thesis fig 5.4: every block on a pulley at every sample, its flanks'
-//     normal force against its absolute slip speed, numbered by its pass through the pulley, and
-//     one row per finished pass with its peaks.
+//   - the F-v diagram of thesis fig 5.4: one row per finished pass of a block through a pulley
+//     with its peaks of flank normal force and absolute slip speed (every pass of the run), and
+//     at every history record every block in a groove with its normal force and slip speed.
 // The maps take the friction energy from each contact point's counter (ContactPoint::friction_work),
 // so their work is the dissipation of the window exactly; power and pressure are sample means.
 #pragma once
@@ -43,9 +43,12 @@ class WearMaps {
   static constexpr int radial_bins = 32, angle_bins = 144;
   explicit WearMaps(const Model& m);
 
-  // The F-v samples and finished passes of the state in d (every sample of the run): appended to
-  // `samples` and `passes`, which the caller writes and clears.
-  void track_passes(const Model& m, const Data& d, std::vector<FvSample>& samples, std::vector<BlockPass>& passes);
+  // Follows every block through the pulleys (every sample of the run): the passes that ended are
+  // appended to `passes`, which the caller writes and clears.
+  void track_passes(const Model& m, const Data& d, std::vector<BlockPass>& passes);
+  // The F-v samples of the state in d (a history record): every block in a groove, numbered by the
+  // pass track_passes() has open for it.
+  void fv_samples(const Model& m, const Data& d, std::vector<FvSample>& samples) const;
   // One sample of the averaging window into the maps. The window's first call only marks its start.
   void add(const Model& m, const Data& d);
   int samples() const { return samples_; }
