@@ -48,6 +48,14 @@ int ContactRecorder::nearest_block(const Data& d, std::size_t node) {
   const int nb = int(d.blocks.pos.size());
   const Vec3& x = d.rings.pos[node];
   auto dist = [&](int j) { return (d.blocks.pos[std::size_t(j)] - x).squaredNorm(); };
+  // The first time, every block: a walk from anywhere could stop on the other strand.
+  if (!nearest_known_) {
+    int best = 0;
+    for (int j = 1; j < nb; ++j) {
+      if (dist(j) < dist(best)) best = j;
+    }
+    nearest_[node] = best;
+  }
   int b = nearest_[node];
   double here = dist(b);
   for (int dir : {+1, -1}) {
@@ -182,6 +190,7 @@ void ContactRecorder::collect(const Model& m, const Data& d, ContactRows& out) {
               m.ring_ring, ring_work, idx);
     }
   }
+  if (!everything_) nearest_known_ = true;
 }
 
 }  // namespace pushbelt

@@ -65,6 +65,7 @@ class ContactRecorder {
   bool everything_ = true;  // every block on both pulleys: no selection to apply
   int pulley_ = -1;
   std::vector<int> nearest_;  // per ring node: the block nearest it at the last record
+  bool nearest_known_ = false;  // false: found by a search over every block (the first record)
   std::array<std::vector<double>, contact_kind_count> last_work_, last_friction_;
 };
 

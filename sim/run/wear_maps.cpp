@@ -183,8 +183,7 @@ std::vector<double> WearMaps::angle_edges() const {
 }
 
 // Sums over cells divided by each cell's area on the cone face (r dr dtheta / cos beta) and `per`.
-std::vector<double> WearMaps::per_area(const std::vector<double>& sums, int face, double per) const {
-  (void)face;
+std::vector<double> WearMaps::per_area(const std::vector<double>& sums, double per) const {
   std::vector<double> out(sums.size(), 0.0);
   const double dr = (r_hi_ - r_lo_) / radial_bins, da = two_pi / angle_bins;
   for (int ri = 0; ri < radial_bins; ++ri) {
@@ -197,9 +196,9 @@ std::vector<double> WearMaps::per_area(const std::vector<double>& sums, int face
   return out;
 }
 
-std::vector<double> WearMaps::sheave_power_density(int face) const { return per_area(sheave_power_[face], face, samples_); }
-std::vector<double> WearMaps::sheave_work_density(int face) const { return per_area(sheave_work_[face], face, 1.0); }
-std::vector<double> WearMaps::sheave_pressure(int face) const { return per_area(sheave_normal_[face], face, samples_); }
+std::vector<double> WearMaps::sheave_power_density(int face) const { return per_area(sheave_power_[face], samples_); }
+std::vector<double> WearMaps::sheave_work_density(int face) const { return per_area(sheave_work_[face], 1.0); }
+std::vector<double> WearMaps::sheave_pressure(int face) const { return per_area(sheave_normal_[face], samples_); }
 
 std::vector<double> WearMaps::flank_heights(const Model& m) const {
   std::vector<double> h(std::size_t(2 * points_));
@@ -212,31 +211,19 @@ std::vector<double> WearMaps::flank_heights(const Model& m) const {
   return h;
 }
 
-std::vector<double> WearMaps::flank_power_density() const {
-  std::vector<double> out(flank_power_.size(), 0.0);
+// Per pulley and flank point: a sum over the window divided by that pulley's count (blocks in the
+// groove, or passes) times `scale`; 0 where the count is.
+std::vector<double> WearMaps::per_pulley(const std::vector<double>& sums, const std::vector<double>& counts, double scale) const {
+  std::vector<double> out(sums.size(), 0.0);
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const double blocks = block_samples_[i / points_];
-    out[i] = blocks > 0 ? flank_power_[i] / (blocks * flank_point_area_) : 0.0;
+    const double n = counts[i / std::size_t(points_)];
+    out[i] = n > 0 ? sums[i] / (n * scale) : 0.0;
   }
   return out;
 }
 
-std::vector<double> WearMaps::flank_work_per_pass() const {
-  std::vector<double> out(flank_work_.size(), 0.0);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double passes = passes_in_window_[i / points_];
-    out[i] = passes > 0 ? flank_work_[i] / passes : 0.0;
-  }
-  return out;
-}
-
-std::vector<double> WearMaps::flank_normal_force() const {
-  std::vector<double> out(flank_normal_.size(), 0.0);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double blocks = block_samples_[i / points_];
-    out[i] = blocks > 0 ? flank_normal_[i] / blocks : 0.0;
-  }
-  return out;
-}
+std::vector<double> WearMaps::flank_power_density() const { return per_pulley(flank_power_, block_samples_, flank_point_area_); }
+std::vector<double> WearMaps::flank_work_per_pass() const { return per_pulley(flank_work_, passes_in_window_, 1.0); }
+std::vector<double> WearMaps::flank_normal_force() const { return per_pulley(flank_normal_, block_samples_, 1.0); }
 
 }  // namespace pushbelt

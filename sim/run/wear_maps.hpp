@@ -75,7 +75,8 @@ class WearMaps {
  private:
   friend void io(StateArchive& a, WearMaps& w);
   int cell(const Model& m, int pulley, const Vec3& x) const;  // radial * angle_bins + angle, -1 outside
-  std::vector<double> per_area(const std::vector<double>& sums, int face, double per) const;
+  std::vector<double> per_area(const std::vector<double>& sums, double per) const;
+  std::vector<double> per_pulley(const std::vector<double>& sums, const std::vector<double>& counts, double scale) const;
 
   double r_lo_ = 0, r_hi_ = 1;
   double flank_point_area_ = 0;      // flank area each contact level stands for [m^2]

@@ -175,9 +175,36 @@ class ResultsFile(unittest.TestCase):
             covered = (work[face].sum(axis=0) > 0).mean()
             self.assertGreater(covered, 0.2, face)
             self.assertLess(covered, 0.8, face)
+        # The maps' friction work over the faces' area is the flanks' friction energy of the
+        # window, as the contact rows count it (the records and the window's samples coincide).
+        scenario = self.f.attrs["scenario"]
+        beta = np.radians(float(re.search(r"wedge_angle_deg:\s*([0-9.eE+-]+)", scenario).group(1)))
+        start = self.f["/wear/sheave"].attrs["window_start"]
+        t = self.f["/contacts/time"][:]
+        rows = per_record(self.f, "friction_work", kind=0)
+        window = sum(w.sum() for w, time in zip(rows, t) if start < time <= self.f["/wear/sheave"].attrs["window_end"] + 1e-12)
+        self.assertAlmostEqual(face_work.sum() / np.cos(beta) / window, 1.0, delta=1e-6)
         fv_force = self.f["/wear/fv/normal_force"][:]
         self.assertTrue(np.all(fv_force > 0))
         self.assertGreater(self.f["/wear/passes/block"].shape[0], 10)
+
+
+class Selection(unittest.TestCase):
+    def test_records_hold_only_the_selected_blocks_on_the_selected_pulley(self):
+        out = os.path.join(WORK, "selected")
+        subprocess.run([BINARY, "run", "--quiet", "--out", out, "--set", "simulation.end_time=0.0015", "--history-interval", "5e-4",
+                        "--history-blocks", "0-40,300", "--history-pulley", "primary"], check=True,
+                       env=dict(os.environ, OMP_NUM_THREADS="1"))
+        with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+            kind, first, second = f["/contacts/kind"][:], f["/contacts/first"][:], f["/contacts/second"][:]
+            self.assertGreater(kind.size, 0)
+            on_blocks = kind != 6
+            self.assertTrue(np.all((first[on_blocks] <= 40) | (first[on_blocks] == 300)))
+            # Flank rows only on the primary's two faces (face index 2 pulley + side).
+            self.assertTrue(np.all(np.isin(second[kind == 0], [0, 1])))
+            self.assertIn(0, kind)
+            # The bodies and rings are whole in every record, whatever the contacts hold.
+            self.assertEqual(f["/blocks/position"].shape[1], 361)
 
 
 class Xdmf(unittest.TestCase):
