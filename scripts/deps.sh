@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin libhdf5-dev
   python3 python3-dev python3-matplotlib python3-numpy python3-h5py pybind11-dev
+  ffmpeg
 )
 
 missing=()

@@ -10,3 +10,7 @@ target_include_directories(pb_python PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_options(pb_python PRIVATE -Wl,--exclude-libs,ALL)
 set_target_properties(pb_python PROPERTIES OUTPUT_NAME pushbelt LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_compile_definitions(pb_python PRIVATE PUSHBELT_VERSION="${PROJECT_VERSION}")
+# `cmake --install build --prefix P`: the module where Debian's python3 looks in P
+# (P/lib/python3/dist-packages; PYTHONPATH for another prefix).
+include(GNUInstallDirs)
+install(TARGETS pb_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
