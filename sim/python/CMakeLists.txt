@@ -12,5 +12,5 @@ set_target_properties(pb_python PROPERTIES OUTPUT_NAME pushbelt LIBRARY_OUTPUT_D
 target_compile_definitions(pb_python PRIVATE PUSHBELT_VERSION="${PROJECT_VERSION}")
 # `cmake --install build --prefix P`: the module where Debian's python3 looks in P
 # (P/lib/python3/dist-packages; PYTHONPATH for another prefix).
-include(GNUInstallDirs)
-install(TARGETS pb_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+
+install(TARGETS pb_python LIBRARY DESTINATION lib/python3/dist-packages)
