@@ -59,11 +59,11 @@ ReportSection validate_wear(ValidationContext& c) {
   const std::vector<double> peak_force = f.read_doubles("/wear/passes/peak_normal_force"),
                             peak_slip = f.read_doubles("/wear/passes/peak_slip_speed"),
                             work = f.read_doubles("/wear/passes/friction_work");
-  md << "From the run `" << p->id << "` (MED, tau " << p->tau << "), its `results.h5`: every block on a pulley at every sample, "
-     << "the normal force on its flanks against its absolute slip speed (thesis fig 5.4), and the mean friction power "
-     << "density mu p v_s on each pulley's sheave faces over the averaging window (angle fixed in space, the wrap where it "
-     << "is). The thesis draws the boundary of adhesive wear in the F-v diagram only as a sketch, so the diagram is shown, "
-     << "not checked.\n\n";
+  md << "From the run `" << p->id << "` (MED, tau " << p->tau << "), its `results.h5`: every pass of a block through a "
+     << "pulley in the run, its peak normal force on both flanks against its absolute slip speed at that moment, and its peak "
+     << "slip speed against the force then (thesis fig 5.4); and the mean friction power density mu p v_s on each pulley's "
+     << "sheave faces over the averaging window (angle fixed in space, so the wrap shows where it is). The thesis draws the "
+     << "boundary of adhesive wear in the F-v diagram only as a sketch, so the diagram is shown, not checked.\n\n";
   md << "| pulley | passes | peak normal force [N] | peak slip speed [m/s] | friction work per pass [mJ] |\n|---|---|---|---|---|\n";
   const char* names[] = {"primary", "secondary"};
   for (int q = 0; q < 2; ++q) {
