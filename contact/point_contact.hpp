@@ -17,6 +17,7 @@ struct PointContactLaw {
   FrictionLaw law;
   bool spring_slider = true;
   double stick_relaxation_time = 0;  // spring-slider creep time [s]; 0: none
+  double stick_creep_velocity = 0;   // creep speed of a stuck contact at its sliding limit [m/s]; 0: none
   bool friction = true;  // false: a frictionless contact (the ablation switches of sim/engine)
 };
 
@@ -51,7 +52,7 @@ struct PointContactResult {
     xi.setZero();
   } else {
     t = c.spring_slider ? spring_slider(c.law, c.tangential_stiffness, c.tangential_damping, nc.force, slip, dt, xi,
-                                        c.stick_relaxation_time)
+                                        c.stick_relaxation_time, c.stick_creep_velocity)
                         : direct_friction(c.law, nc.force, slip);
   }
   r.normal_force = nc.force;

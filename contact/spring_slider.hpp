@@ -27,11 +27,25 @@ inline double sliding_limit(const FrictionLaw& law, double speed, double normal_
 
 // One step of the spring-slider. slip: relative tangential velocity of the first body against the
 // second (in the tangent plane); xi: elastic displacement, already in the current tangent plane,
-// updated in place; dt: the time step. relaxation_time tau > 0 lets the stuck spring creep,
-// xi' = slip - xi / tau (an oil-film boundary contact that creeps at zero nominal speed, so a stuck
-// contact forgets its entry history in a few tau); 0 keeps an elastic stick that never relaxes.
+// updated in place; dt: the time step. The stuck spring may creep, xi' = slip - r xi (an oil-film
+// boundary contact that creeps at zero nominal speed, so a stuck contact forgets its entry
+// history), at the rate r = 1 / relaxation_time + k creep_velocity / limit, each term only when its
+// parameter is > 0:
+//  - relaxation_time tau: a fixed Maxwell time;
+//  - creep_velocity v_c: the speed at which a contact loaded to its sliding limit creeps, so the
+//    Maxwell time limit / (k v_c) follows the normal force and a steady slip v < v_c carries
+//    limit v / v_c: the contact reaches its sliding limit at v_c whatever its load.
+// Both 0 keep an elastic stick that never relaxes.
 inline TangentialResult spring_slider(const FrictionLaw& law, double stiffness, double damping, double normal_force,
-                                      const Eigen::Vector3d& slip, double dt, Eigen::Vector3d& xi, double relaxation_time = 0);
+                                      const Eigen::Vector3d& slip, double dt, Eigen::Vector3d& xi, double relaxation_time = 0,
+                                      double creep_velocity = 0);
+
+// The creep rate r of the stuck spring (above) [1/s]; 0 for an elastic stick.
+inline double stick_creep_rate(double stiffness, double limit, double relaxation_time, double creep_velocity) {
+  double rate = relaxation_time > 0 ? 1.0 / relaxation_time : 0.0;
+  if (creep_velocity > 0 && limit > 0) rate += stiffness * creep_velocity / limit;
+  return rate;
+}
 
 // Friction straight from the law (no history): -friction_force(law, slip, FN).
 inline TangentialResult direct_friction(const FrictionLaw& law, double normal_force, const Eigen::Vector3d& slip);
@@ -51,20 +65,20 @@ inline double sliding_limit(const FrictionLaw& law, double speed, double fn, boo
 }
 
 inline TangentialResult spring_slider(const FrictionLaw& law, double k, double c, double fn, const Eigen::Vector3d& slip, double dt,
-                               Eigen::Vector3d& xi, double relaxation_time) {
+                               Eigen::Vector3d& xi, double relaxation_time, double creep_velocity) {
   TangentialResult r;
   if (!(fn > 0)) {
     xi.setZero();
     return r;
   }
   const double stored_before = 0.5 * k * xi.squaredNorm();
-  // Creep by implicit Euler, (xi_new - xi) / dt = slip - xi_new / tau: stable for any step.
-  const Eigen::Vector3d xi_trial = relaxation_time > 0 ? Eigen::Vector3d((xi + slip * dt) / (1.0 + dt / relaxation_time))
-                                                        : Eigen::Vector3d(xi + slip * dt);
-  const Eigen::Vector3d trial = -k * xi_trial - c * slip;
-  const double trial_norm = trial.norm();
   const double speed = slip.norm();
   const double limit = sliding_limit(law, speed, fn, true);
+  // Creep by implicit Euler, (xi_new - xi) / dt = slip - r xi_new: stable for any step.
+  const double rate = stick_creep_rate(k, limit, relaxation_time, creep_velocity);
+  const Eigen::Vector3d xi_trial = rate > 0 ? Eigen::Vector3d((xi + slip * dt) / (1.0 + dt * rate)) : Eigen::Vector3d(xi + slip * dt);
+  const Eigen::Vector3d trial = -k * xi_trial - c * slip;
+  const double trial_norm = trial.norm();
   if (trial_norm <= limit) {
     xi = xi_trial;
     r.force = trial;

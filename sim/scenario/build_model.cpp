@@ -216,6 +216,7 @@ ContactModel make_contact(const ContactParams& c, const FrictionParams& f, const
   m.law = friction_law(f);
   m.spring_slider = tangential == "spring-slider";
   m.stick_relaxation_time = c.stick_relaxation_time;
+  m.stick_creep_velocity = c.stick_creep_velocity;
   return m;
 }
 

@@ -52,6 +52,7 @@ struct ContactParams {
   double restitution = 0;           // instead of damping_ratio where the pair's keys give it (> 0) [-]
   double tangential_stiffness = 0;  // stick stiffness of the spring-slider per point [N/m]
   double stick_relaxation_time = 0; // creep of the stuck spring-slider, xi' = v - xi / tau; 0: none [s]
+  double stick_creep_velocity = 0;  // creep speed of a stuck contact loaded to its sliding limit; 0: none [m/s]
 };
 
 // The pair's normal damping ratio: its own, or the one that gives its restitution.

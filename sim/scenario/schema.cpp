@@ -103,6 +103,11 @@ struct Table {
          "Creep of the stuck spring-slider (xi' = v_slip - xi / tau, a lubricated boundary contact that creeps at zero "
          "nominal speed); 0: an elastic stick that never relaxes.",
          [c](Scenario& s) -> double& { return c(s).stick_relaxation_time; });
+    real(p + ".stick_creep_velocity", "m/s", non_negative(),
+         "Creep of the stuck spring-slider at a rate that follows the load: a stuck contact loaded to its sliding limit "
+         "creeps at this speed (Maxwell time limit / (k v_c)), so a steady slip v below it carries limit v / v_c and the "
+         "contact reaches its limit at v_c whatever its normal force; adds to stick_relaxation_time's rate; 0: none.",
+         [c](Scenario& s) -> double& { return c(s).stick_creep_velocity; });
   }
 
   // The keys of one pulley set, under variator.primary or variator.secondary.

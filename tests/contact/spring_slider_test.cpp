@@ -102,5 +102,45 @@ TEST(SpringSlider, RelaxingStickForgetsItsHistoryAsAMaxwellElement) {
   EXPECT_EQ(kept.x(), 0.3e-6);
 }
 
+// With a creep velocity v_c the stuck spring's Maxwell time follows the load, limit / (k v_c): a
+// contact held still forgets its stretch in that time, and a steady slip v below v_c carries
+// limit v / v_c at any normal force, so the contact reaches its sliding limit at v_c (the linear
+// creep of a fixed tau reaches it only at limit / (k tau), which grows with the load).
+TEST(SpringSlider, CreepVelocityScalesTheMaxwellTimeWithTheLoad) {
+  const double k = 3e7, dt = 1e-6, vc = 1e-3;
+  for (double fn : {30.0, 100.0, 300.0}) {
+    const double limit = 0.1 * fn;  // the static value of the Stribeck law at rest
+    const double tau = limit / (k * vc);
+    EXPECT_DOUBLE_EQ(stick_creep_rate(k, limit, 0.0, vc), 1.0 / tau);
+    Vec3 xi(0.9 * limit / k, 0, 0);
+    TangentialResult r;
+    const int n = int(2 * tau / dt);
+    for (int i = 0; i < n; ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3::Zero(), dt, xi, 0.0, vc);
+    EXPECT_FALSE(r.sliding);
+    EXPECT_NEAR(-r.force.x() / (0.9 * limit), std::pow(1.0 + dt / tau, -n), 1e-9) << fn;
+    EXPECT_NEAR(-r.force.x() / (0.9 * limit), std::exp(-2.0), 2e-3) << fn;
+    // Steady slip at a quarter and at half of v_c, from either side: limit v / v_c (the Stribeck
+    // curve is flat to 2e-6 at these speeds).
+    for (double v : {0.25 * vc, 0.5 * vc}) {
+      for (double start : {-0.9, 0.9}) {
+        Vec3 x(start * limit / k, 0, 0);
+        for (int i = 0; i < int(30 * tau / dt); ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3(v, 0, 0), dt, x, 0.0, vc);
+        EXPECT_FALSE(r.sliding);
+        EXPECT_NEAR(-r.force.x() / limit, v / vc, 1e-5) << fn << " " << v << " " << start;
+      }
+    }
+    // At twice v_c it slides at the limit.
+    Vec3 x = Vec3::Zero();
+    for (int i = 0; i < int(30 * tau / dt); ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3(2 * vc, 0, 0), dt, x, 0.0, vc);
+    EXPECT_TRUE(r.sliding);
+    EXPECT_NEAR(-r.force.x(), fn * stribeck_curve(stribeck(), 2 * vc), 1e-9 * fn);
+  }
+  // A fixed relaxation time and a creep velocity add their rates (two creep paths in parallel).
+  EXPECT_DOUBLE_EQ(stick_creep_rate(k, 10.0, 1e-3, vc), 1e3 + k * vc / 10.0);
+  EXPECT_EQ(stick_creep_rate(k, 10.0, 0.0, 0.0), 0.0);
+  // An unloaded contact has no limit and nothing to creep against.
+  EXPECT_EQ(stick_creep_rate(k, 0.0, 0.0, vc), 0.0);
+}
+
 }  // namespace
 }  // namespace pushbelt

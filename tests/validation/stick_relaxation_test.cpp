@@ -81,5 +81,27 @@ TEST(StickRelaxation, RadialFrictionInARigidGrooveRelaxesWhateverTheEntry) {
   EXPECT_GT(std::fabs(in.radial_friction), 0.1 * F);
 }
 
+// The creep that follows the load (contact.block_pulley.stick_creep_velocity v_c): each point's
+// Maxwell time is its sliding limit over kt v_c, so the groove forgets with
+// T = (mu_s N kt / (kt v_c) + c) cos^2(beta) / (kn sin^2(beta)) at the points' settled load N,
+// and the radial friction relaxes to zero from either entry as with a fixed time.
+TEST(StickRelaxation, CreepVelocityRelaxesTheGrooveWhateverTheEntry) {
+  const double F = 40.0, vc = 1e-3, duration = 0.03;
+  const Model creeping = test::reference_model({{"contact.block_pulley.stick_creep_velocity", std::to_string(vc)}});
+  const PulleyModel& pm = creeping.pulley[secondary];
+  const ContactModel& c = creeping.block_pulley;
+  // The settled load per flank point, from the wedge alone.
+  const double n_point = F / pm.sin_beta / double(creeping.block.flank_points.size());
+  const double tau = c.law.mu_static * n_point / (c.tangential_stiffness * vc);
+  const double T = (c.tangential_stiffness * tau + c.tangential_damping) * pm.cos_beta * pm.cos_beta /
+                   (c.stiffness * pm.sin_beta * pm.sin_beta);
+  ASSERT_GT(duration, 8 * T);
+  for (double start : {5e-6, -8e-6}) {
+    const Settled s = press_into_groove(creeping, start, F, duration);
+    EXPECT_LT(std::fabs(s.radial_friction), 0.02 * F) << "entry " << start;
+    EXPECT_NEAR(s.normal * pm.sin_beta, F, 0.02 * F) << "entry " << start;
+  }
+}
+
 }  // namespace
 }  // namespace pushbelt
