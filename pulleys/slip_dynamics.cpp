@@ -3,6 +3,8 @@
 
 #include "pulleys/slip_dynamics.hpp"
 
+#include "pulleys/slip_control.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -107,22 +109,21 @@ Eigen::Vector3cd eigenvalues(const Eigen::Matrix3d& A) { return Eigen::EigenSolv
 
 namespace {
 
-// (1/(rg Js) + (1 - nu) rg / Je) 2 Rs / (cos(beta) wp): how fast a torque change moves the slip.
-double slip_mobility(const SlipDynamicsParams& p, const StationaryPoint& s) {
+// How fast a torque change moves the slip at the point (pulleys/slip_control.hpp).
+double mobility_at(const SlipDynamicsParams& p, const StationaryPoint& s) {
   const double wp = s.x0[0], nu = s.x0[1], rg = s.x0[2];
   const double Rs = belt_path_for_ratio(p.dims, rg).Rs;
-  const double inertia = 1.0 / (rg * p.secondary_inertia) + (1.0 - nu) * rg / p.primary_inertia;
-  return 2.0 * Rs * inertia / (std::cos(p.dims.wedge_angle) * wp);
+  return slip_mobility(Rs, rg, nu, wp, 1.0 / p.primary_inertia, 1.0 / p.secondary_inertia, std::cos(p.dims.wedge_angle));
 }
 
 }  // namespace
 
 double quasi_static_slip_eigenvalue(const SlipDynamicsParams& p, const StationaryPoint& s) {
-  return -slip_mobility(p, s) * s.F0 * s.M_nu;
+  return -mobility_at(p, s) * s.F0 * s.M_nu;
 }
 
 double controlled_slip_eigenvalue(const SlipDynamicsParams& p, const StationaryPoint& s, double K) {
-  return -slip_mobility(p, s) * (s.F0 * s.M_nu + s.mu0 * K);
+  return -mobility_at(p, s) * (s.F0 * s.M_nu + s.mu0 * K);
 }
 
 double minimum_stabilising_gain(const StationaryPoint& s) {
