@@ -191,6 +191,21 @@ operation:
   load_damping: 2.0             # N m s/rad: a dynamometer's damping of the belt's slip oscillation
   load_damping_time: 0.05       # s: around a mean speed tracked this slowly
 
+control:                        # clamping of the secondary sheave, docs/control.md
+  clamping: fixed               # fixed | safety-factor | slip
+  sample_time: 1.0e-3           # s
+  actuator_bandwidth: 20        # Hz, the fast actuation of thesis fig 5.8
+  minimum_clamping_force: 3720  # N: 3 bar on the 124 cm^2 secondary cylinder (thesis 6.3)
+  maximum_clamping_force: 50000 # N
+  safety_factor: 1.3            # production clamping, thesis 5.2
+  slip:
+    setpoint: 0.02
+    step: 0                     # setpoint step for a step response (0: none)
+    step_time: 0.2              # s
+    closed_loop_bandwidth: 4    # Hz
+    damping_ratio: 0.8
+    filter_time: 2.0e-3         # s
+
 simulation:
   end_time: 0.1                 # s
   time_step: auto               # critical-step estimate times time_step_safety

@@ -9,8 +9,9 @@ namespace pushbelt {
 // was written (gcc's libstdc++ on x86-64, where the project builds). A changed size means a member
 // was added or removed: put it in the list below, then update the size here.
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(Data) == 2760, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
+static_assert(sizeof(Data) == 2832, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
 static_assert(sizeof(PulleyState) == 11 * 8, "PulleyState changed: update io(StateArchive&, PulleyState&)");
+static_assert(sizeof(ClampingControlState) == 9 * 8, "ClampingControlState changed: update io(StateArchive&, ClampingControlState&)");
 static_assert(sizeof(ContactPoint) == 144, "ContactPoint changed: update io(StateArchive&, ContactPoint&)");
 static_assert(sizeof(Energy) == 12 * 8, "Energy changed: update io(StateArchive&, Energy&)");
 static_assert(sizeof(Accumulators) == 11 * 24, "Accumulators changed: update io(StateArchive&, Accumulators&)");
@@ -24,6 +25,10 @@ void io(StateArchive& a, RingState& s) { io_all(a, s.pos, s.vel); }
 void io(StateArchive& a, PulleyState& s) {
   io_all(a, s.angle, s.omega, s.c, s.c_rate, s.drive_torque, s.speed_error_integral, s.mean_speed, s.clamping_force_applied,
          s.belt_torque, s.axial_force_moveable, s.axial_force_fixed);
+}
+
+void io(StateArchive& a, ClampingControlState& s) {
+  io_all(a, s.engaged, s.next_sample, s.slip, s.psi, s.command, s.force, s.integral, s.kp, s.ki);
 }
 
 // Contact history and results.
@@ -66,6 +71,7 @@ void io(StateArchive& a, Data& d) {
   io(a, d.blocks);
   io(a, d.rings);
   io(a, d.pulley);
+  io(a, d.control);
   io(a, d.flank);
   io(a, d.face);
   io(a, d.nose);

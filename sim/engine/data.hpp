@@ -43,6 +43,18 @@ struct PulleyState {
   double axial_force_fixed = 0;        // blocks pushing the fixed sheave outward [N]
 };
 
+// The clamping controller's state (sim/engine/clamping_control.cpp), checkpointed with the rest.
+struct ClampingControlState {
+  double engaged = 0;        // 1 once the controller has taken over the secondary force
+  double next_sample = 0;    // time of its next sample [s]
+  double slip = 0;           // measured slip, filtered [-]
+  double psi = 0;            // measured Fp / Fs, filtered [-]
+  double command = 0;        // the force it asks the actuator for [N]
+  double force = 0;          // the actuator's force on the secondary sheave [N]
+  double integral = 0;       // the PI's integral part [N]
+  double kp = 0, ki = 0;     // the gains of the last sample (scheduled)
+};
+
 // Where a point found its partner on a ring layer: segment (node index in the layer) and the
 // spline parameter, carried from step to step so the search walks instead of searching.
 struct SplineHint {
@@ -178,6 +190,7 @@ struct Data {
   BlockState blocks;
   RingState rings;
   std::array<PulleyState, 2> pulley;
+  ClampingControlState control;
 
   // Contact history (one entry per contact point, fixed layout).
   std::vector<ContactPoint> flank;       // block b, point j: b * flank_points + j

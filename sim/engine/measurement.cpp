@@ -17,6 +17,12 @@ double clamping_force(const Model& m, const Data& d, int p) {
   return m.pulley[p].moveable_side() * d.pulley[p].axial_force_moveable;
 }
 
+double relative_change(double now, double before, double floor) {
+  return std::fabs(now - before) / std::max(std::fabs(before), floor);
+}
+
+}  // namespace
+
 // Geometric ratio as a pulley-position sensor reads it: the primary running radius from the
 // sheave position (the groove as wide as the block's pitch width), the rest from the belt length.
 BeltPath measured_path(const Model& m, const Data& d) {
@@ -27,12 +33,6 @@ BeltPath measured_path(const Model& m, const Data& d) {
     return m.path;  // outside the geometry's range: report the held ratio
   }
 }
-
-double relative_change(double now, double before, double floor) {
-  return std::fabs(now - before) / std::max(std::fabs(before), floor);
-}
-
-}  // namespace
 
 Sample measure(const Model& m, const Data& d) {
   Sample s;

@@ -39,9 +39,16 @@ struct Sample {
   double energy_balance_error = 0;  // (input - output - dissipated - change of stored) / input
 };
 
+// Geometric ratio as a pulley-position sensor reads it: the primary running radius from the
+// sheave position, the rest from the belt length (the held ratio's path outside the geometry).
+BeltPath measured_path(const Model& m, const Data& d);
+
 // The instantaneous measurement of the state. It evaluates elastic energies from the last force
 // evaluation (the records in d).
 Sample measure(const Model& m, const Data& d);
+
+// The slip the clamping controller reads (filtered) once it has engaged, the sample's before.
+inline double control_slip(const Data& d, const Sample& s) { return d.control.engaged != 0 ? d.control.slip : s.slip; }
 
 // Fills the derived quantities of a sample (ratio_speed, slip, traction, psi, efficiency) from
 // its base ones, so averages derive them from averaged torques, forces, speeds and powers.

@@ -167,6 +167,33 @@ struct Options {
   bool on(Part p) const { return (disabled & unsigned(p)) == 0; }
 };
 
+// Clamping-force control of the secondary sheave (control.* keys, docs/control.md): the force
+// the scenario sets, the safety-factor strategy of production CVTs (thesis 5.2), or the
+// gain-scheduled PI on the slip (thesis ch. 7). It engages when the load ramp ends.
+enum class ClampingMode { fixed, safety_factor, slip };
+struct ClampingControlModel {
+  ClampingMode mode = ClampingMode::fixed;
+  double start_time = 0;              // [s]
+  double sample_time = 0;             // the controller's sampling period [s]
+  double actuator_bandwidth = 0;      // first-order lag [rad/s]
+  double min_force = 0, max_force = 0;  // actuator range [N]
+  double demanded_torque = 0;         // the input torque the transmission control knows [N m]
+  double mu_max = 0;                  // safety strategy: the traction curve's peak (eq 5.3)
+  double safety_factor = 0;           // S_f of eq 5.2
+  double closed_loop_bandwidth = 0;   // wc [rad/s]
+  double damping_ratio = 0;           // zeta of the placed pair
+  double filter_time = 0;             // first-order filter of the measured slip [s]
+  // Slip control: the setpoint nu_set with the reduced traction curve there, before and after the
+  // setpoint step at step_time (the step response of docs/control.md): mu0, and the slope M_nu the
+  // gains are designed for, the worse of the curve's slope there and of its falling branch.
+  struct SlipTarget {
+    double slip = 0, mu = 0, design_slope = 0;
+  };
+  SlipTarget before_step, after_step;
+  double step_time = 0;  // [s]
+  const SlipTarget& target(double t) const { return t >= step_time ? after_step : before_step; }
+};
+
 struct Model {
   std::string source;       // where the scenario came from (file or "reference"), for outputs
   VariatorDims dims;
@@ -174,6 +201,7 @@ struct Model {
   BlockModel block;
   RingModel ring;
   std::array<PulleyModel, 2> pulley;
+  ClampingControlModel control;
   // block_saddle: block_ring with its per-saddle stiffness split over the saddle's points.
   ContactModel block_pulley, block_block, block_ring, block_saddle, ring_ring, nose;
   // Lateral guidance of the packs (docs/element_model.md): each layer's inner edge on the neck's

@@ -66,7 +66,7 @@ void update_pulleys(const Model& m, Data& d) {
 
     if (pm.sheave_control == SheaveControl::force) {
       // The actuator pushes the moveable sheave towards the belt (against its side).
-      ps.clamping_force_applied = pm.clamping_force;
+      ps.clamping_force_applied = pi == secondary ? secondary_clamping_force(m, d) : pm.clamping_force;
       d.energy.input_work += ps.clamping_force_applied * (-pm.moveable_side() * ps.c_rate) * dt;
       d.energy.dissipated_sheave_damping += pm.sheave_damping * ps.c_rate * ps.c_rate * dt;
     } else {

@@ -48,6 +48,10 @@ void stage_integrate(const Model& m, Data& d);
 // Ramp of load torque from assembly to the operating point: smooth, 0 at t = 0, 1 after the ramp.
 double load_ramp(const Model& m, double t);
 
+// The actuator force on a force-controlled secondary sheave this step: the scenario's, or the
+// clamping controller's (sim/engine/clamping_control.cpp). Serial, from the pulley stage.
+double secondary_clamping_force(const Model& m, Data& d);
+
 // The calling thread's blocks, ring nodes and ring layers in the step's loops.
 inline IndexRange my_blocks(const Model& m, const Data& d) { return my_range(d.partition, d.partition.block_cut, m.block.count); }
 inline IndexRange my_nodes(const Model& m, const Data& d) { return my_range(d.partition, d.partition.node_cut, m.ring.node_count()); }

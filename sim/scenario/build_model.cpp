@@ -442,6 +442,7 @@ Model build_model(const Scenario& s) {
   m.opt.ratio = s.operation.ratio;
   m.opt.disabled = disabled_parts(s.simulation.disable, s.source);
   build_sheave_deflection(s, m);
+  build_clamping_control(s, m);
   choose_time_step(s, m);
   return m;
 }

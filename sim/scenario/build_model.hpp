@@ -17,6 +17,10 @@ void build_sheave_deflection(const Scenario& s, Model& m);
 // lacks a column, a row of the wrong width, or a cell that is not a finite number.
 SheaveTable read_sheave_table(const std::string& path, const std::string& key, std::size_t max_bytes = std::size_t(16) << 20);
 
+// Sets up the clamping controller (control.* keys). Throws InputError for a controller the
+// operating mode cannot carry or a closed loop faster than its actuator.
+void build_clamping_control(const Scenario& s, Model& m);
+
 // Builds the Model. Throws InputError for what cannot be simulated (naming the scenario key): a
 // time step above the critical estimate, a belt that cannot be assembled.
 Model build_model(const Scenario& s);

@@ -127,6 +127,22 @@ struct Scenario {
     double load_damping_time = 0;         // time constant of that mean speed [s]
   } operation;
 
+  // Clamping-force control of the secondary sheave (docs/control.md).
+  struct Control {
+    std::string clamping;                 // fixed|safety-factor|slip
+    double sample_time = 0;               // [s]
+    double actuator_bandwidth = 0;        // [Hz] (first-order lag)
+    double minimum_clamping_force = 0;    // [N]
+    double maximum_clamping_force = 0;    // [N]
+    double safety_factor = 0;             // S_f (eq 5.2) [-]
+    double slip_setpoint = 0;             // [-]
+    double slip_step = 0;                 // setpoint step [-]
+    double slip_step_time = 0;            // [s]
+    double slip_closed_loop_bandwidth = 0;  // [Hz]
+    double slip_damping_ratio = 0;        // [-]
+    double slip_filter_time = 0;          // [s]
+  } control;
+
   struct Simulation {
     double end_time = 0;                 // [s]
     std::optional<double> time_step;     // nullopt: automatic (critical-step estimate) [s]

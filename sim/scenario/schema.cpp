@@ -430,6 +430,35 @@ Table build_table() {
   t.real("operation.load_damping_time", "s", positive(), "Time constant of the mean speed the load damping works around (it does not bias the mean).",
          [](Scenario& s) -> double& { return s.operation.load_damping_time; });
 
+  t.section("control", "Clamping-force control of the force-controlled secondary sheave (docs/control.md); it takes over when the load ramp ends.");
+  t.text("control.clamping", "fixed|safety-factor|slip",
+         "fixed: operation.secondary_clamping_force throughout; safety-factor: Fs from the demanded torque (thesis eqs 5.2-5.3); "
+         "slip: gain-scheduled PI on the measured slip (thesis ch. 7).",
+         [](Scenario& s) -> std::string& { return s.control.clamping; });
+  t.real("control.sample_time", "s", positive(), "Sampling period of the controller (the actuator follows every step).",
+         [](Scenario& s) -> double& { return s.control.sample_time; });
+  t.real("control.actuator_bandwidth", "Hz", positive(), "Bandwidth of the clamping actuator, a first-order lag (thesis fig 5.8: 7-20 Hz).",
+         [](Scenario& s) -> double& { return s.control.actuator_bandwidth; });
+  t.real("control.minimum_clamping_force", "N", positive(), "Least secondary force the actuator gives (the hydraulics' minimum line pressure).",
+         [](Scenario& s) -> double& { return s.control.minimum_clamping_force; });
+  t.real("control.maximum_clamping_force", "N", positive(), "Largest secondary force the actuator gives; above minimum_clamping_force.",
+         [](Scenario& s) -> double& { return s.control.maximum_clamping_force; });
+  t.real("control.safety_factor", "-", at_least(1), "S_f of eq 5.2: torque capacity over the demanded input torque (operation.primary_torque).",
+         [](Scenario& s) -> double& { return s.control.safety_factor; });
+  t.real("control.slip.setpoint", "-", open_interval(0, 0.2), "Slip the PI holds, nu = 1 - rs/rg (thesis: about 1.5 % in OD to 3 % in LOW).",
+         [](Scenario& s) -> double& { return s.control.slip_setpoint; });
+  t.real("control.slip.step", "-", open_interval(-0.2, 0.2), "Step of the setpoint at step_time, for the closed loop's step response (0: none).",
+         [](Scenario& s) -> double& { return s.control.slip_step; });
+  t.real("control.slip.step_time", "s", non_negative(), "When the setpoint steps by control.slip.step.",
+         [](Scenario& s) -> double& { return s.control.slip_step_time; });
+  t.real("control.slip.closed_loop_bandwidth", "Hz", positive(),
+         "Natural frequency of the closed loop's placed pole pair; 2 damping_ratio times it must stay within 3/4 of the actuator bandwidth.",
+         [](Scenario& s) -> double& { return s.control.slip_closed_loop_bandwidth; });
+  t.real("control.slip.damping_ratio", "-", open_interval(0, 2), "Damping of the placed pole pair.",
+         [](Scenario& s) -> double& { return s.control.slip_damping_ratio; });
+  t.real("control.slip.filter_time", "s", non_negative(), "Time constant of the first-order filter on the measured slip and Psi (0: unfiltered).",
+         [](Scenario& s) -> double& { return s.control.slip_filter_time; });
+
   t.section("simulation", "Time integration of the element-level simulator.");
   t.real("simulation.end_time", "s", positive(), "Simulated time of a run.",
          [](Scenario& s) -> double& { return s.simulation.end_time; });

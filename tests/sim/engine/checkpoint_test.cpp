@@ -53,6 +53,19 @@ TEST(Checkpoint, RestoredDeformableSheavesStepOnToTheSameBits) {
                                                                   {"variator.secondary.sheave.model", "plate"}}));
 }
 
+TEST(Checkpoint, RestoredSlipControllerStepsOnToTheSameBits) {
+  // Sampling every few dozen steps, so that the controller's state moves within the test.
+  const Model m = test::reference_model({{"operation.primary_torque", "120"},
+                                         {"simulation.ramp_time", "0"},
+                                         {"control.clamping", "slip"},
+                                         {"variator.secondary.shaft_inertia", "0.35"},
+                                         {"control.sample_time", "2e-5"}});
+  expect_restored_run_continues_bit_for_bit(m);
+  Data d = scenes::loaded_belt(m, 200);
+  EXPECT_EQ(d.control.engaged, 1.0);
+  EXPECT_NE(d.control.command, 20000.0);
+}
+
 TEST(Checkpoint, DoublesKeepEveryBit) {
   // Values a decimal text would round or lose: subnormal, signed zero, infinity, the largest.
   std::vector<double> v = {5e-324, -0.0, std::numeric_limits<double>::infinity(), 1.7976931348623157e308, 0.1 + 0.2};

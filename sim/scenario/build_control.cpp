@@ -1,0 +1,115 @@
+// The clamping controller of the Model (control.* keys): the choices checked against the operating
+// mode they need, the traction at the setpoint from the reduced traction curve, and the check that
+// the actuator is fast enough for the closed loop asked of it.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "belt/belt_path.hpp"
+#include "pulleys/slip_control.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/scenario/build_model.hpp"
+#include "sim/scenario/reduced_scenario.hpp"
+
+namespace pushbelt {
+namespace {
+
+std::string number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+ClampingMode clamping_mode(const std::string& name) {
+  if (name == "safety-factor") return ClampingMode::safety_factor;
+  if (name == "slip") return ClampingMode::slip;
+  return ClampingMode::fixed;  // the schema admits only the three names
+}
+
+}  // namespace
+
+void build_clamping_control(const Scenario& s, Model& m) {
+  const Scenario::Control& c = s.control;
+  ClampingControlModel& k = m.control;
+  k.mode = clamping_mode(c.clamping);
+  const double two_pi = 2.0 * std::numbers::pi;
+  k.start_time = s.simulation.ramp_time;
+  k.sample_time = c.sample_time;
+  k.actuator_bandwidth = two_pi * c.actuator_bandwidth;
+  k.min_force = c.minimum_clamping_force;
+  k.max_force = c.maximum_clamping_force;
+  k.demanded_torque = s.operation.primary_torque;
+  k.safety_factor = c.safety_factor;
+  k.closed_loop_bandwidth = two_pi * c.slip_closed_loop_bandwidth;
+  k.damping_ratio = c.slip_damping_ratio;
+  k.filter_time = c.slip_filter_time;
+  const TractionCurve curve = traction_curve(s);
+  k.mu_max = curve.peak_mu();
+  // Whichever side of the traction peak the belt puts the setpoint (the element level's curve is
+  // not the reduced one), the gains must hold it: they are designed for the worse slope, as thesis
+  // 7.2 takes the worst-case values over its operating points.
+  const double falling = curve.slope(1.0);
+  const auto target = [&](double nu) {
+    return ClampingControlModel::SlipTarget{nu, curve.mu(nu), std::min(curve.slope(nu), falling)};
+  };
+  k.before_step = target(c.slip_setpoint);
+  k.after_step = target(c.slip_setpoint + c.slip_step);
+  k.step_time = c.slip_step == 0 ? std::numeric_limits<double>::infinity() : c.slip_step_time;
+  if (k.mode == ClampingMode::fixed) return;
+
+  // A controller acts through a force-controlled secondary sheave; the slip loop also needs a slip
+  // that is free to move (a torque load) on a shaft turning forwards.
+  const std::string why = "control.clamping '" + c.clamping + "' ";
+  if (s.operation.secondary_sheave != "force")
+    throw InputError(s.source, 0, "operation.secondary_sheave", why + "acts on the secondary force", "force");
+  if (!(c.maximum_clamping_force > c.minimum_clamping_force))
+    throw InputError(s.source, 0, "control.maximum_clamping_force", number(c.maximum_clamping_force) + " N is not above the minimum",
+                     "value > control.minimum_clamping_force = " + number(c.minimum_clamping_force) + " N");
+  if (k.mode != ClampingMode::slip) return;
+  if (s.operation.secondary_load != "torque")
+    throw InputError(s.source, 0, "operation.secondary_load", why + "needs the slip free to move", "torque");
+  if (!(s.operation.primary_speed > 0))
+    throw InputError(s.source, 0, "operation.primary_speed", why + "schedules its gains on a forward-turning primary", "value > 0 rad/s");
+  if (!(k.before_step.mu > 0))
+    throw InputError(s.source, 0, "control.slip.setpoint", "the traction curve (reduced.traction) carries no torque at " + number(c.slip_setpoint),
+                     "a slip where mu_eff > 0");
+  const double after = k.after_step.slip;
+  if (!(after > 0 && after < 0.2 && k.after_step.mu > 0))
+    throw InputError(s.source, 0, "control.slip.step", "the setpoint after the step, " + number(after) + ", is not a slip the loop can hold",
+                     "0 < setpoint + step < 0.2 where mu_eff > 0");
+  // With a stable plant the placed real pole is wa - a - 2 zeta wc > wa - 2 zeta wc: keep it
+  // above a quarter of the actuator's bandwidth (pulleys/slip_control.hpp).
+  const double need = 2.0 * c.slip_damping_ratio * c.slip_closed_loop_bandwidth;
+  if (need > 0.75 * c.actuator_bandwidth)
+    throw InputError(s.source, 0, "control.slip.closed_loop_bandwidth",
+                     number(c.slip_closed_loop_bandwidth) + " Hz is too fast for an actuator of " + number(c.actuator_bandwidth) + " Hz",
+                     "2 damping_ratio closed_loop_bandwidth <= 0.75 actuator_bandwidth, so value <= " +
+                         number(0.75 * c.actuator_bandwidth / (2.0 * c.slip_damping_ratio)) + " Hz");
+  // On the falling branch the open loop runs away at a = m F0 |M_nu|; the actuator must be fast
+  // enough to place the loop there at the scenario's operating point (pulleys/slip_control.hpp).
+  const BeltPath path = belt_path_for_ratio(s.variator_dims(), s.operation.ratio);
+  const double cos_beta = std::cos(s.variator.wedge_angle);
+  const double inv_Je = s.operation.primary_drive == "speed" ? 0.0 : 1.0 / s.variator.primary.shaft_inertia;
+  for (const ClampingControlModel::SlipTarget& t : {k.before_step, k.after_step}) {
+    const double F0 = std::clamp(std::fabs(k.demanded_torque) * cos_beta / (2.0 * t.mu * path.Rp), k.min_force, k.max_force);
+    const double mobility = slip_mobility(path.Rs, path.ratio, t.slip, s.operation.primary_speed, inv_Je,
+                                          1.0 / s.variator.secondary.shaft_inertia, cos_beta);
+    const double a = slip_plant(mobility, F0, t.mu, t.design_slope, 1.0).a;
+    const double need = (a + k.closed_loop_bandwidth * 2.0 * k.damping_ratio) / 0.75;
+    if (k.actuator_bandwidth < need)
+      throw InputError(s.source, 0, "control.actuator_bandwidth",
+                       number(c.actuator_bandwidth) + " Hz cannot hold slip " + number(t.slip) + " on the falling branch of the traction curve at " +
+                           number(k.demanded_torque) + " N m: the open loop runs away at " + number(a) + " 1/s with the secondary inertia " +
+                           number(s.variator.secondary.shaft_inertia) + " kg m^2",
+                       "value >= " + number(need / two_pi) + " Hz, or a heavier secondary (variator.secondary.shaft_inertia)");
+  }
+  // The PI is discretised at the sample time: ten samples per period of the loop at least.
+  if (c.sample_time * c.slip_closed_loop_bandwidth > 0.1)
+    throw InputError(s.source, 0, "control.sample_time", number(c.sample_time) + " s is too long for a loop of " +
+                                                             number(c.slip_closed_loop_bandwidth) + " Hz",
+                     "value <= 0.1 / closed_loop_bandwidth = " + number(0.1 / c.slip_closed_loop_bandwidth) + " s");
+}
+
+}  // namespace pushbelt
