@@ -1,7 +1,14 @@
+// GCC 12 reports a false maybe-uninitialized inside Eigen's AVX-512 kernels for 3x3 matrices.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include "pulleys/slip_control.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace pushbelt {
@@ -48,6 +55,55 @@ PiGains place_slip_poles(const SlipPlant& plant, double wc, double zeta, double 
     }
   }
   return k;
+}
+
+StepResponse setpoint_step_response(const SlipPlant& plant, const PiGains& g, double wa) {
+  // x = [dnu, F, I] for a unit step of the setpoint r: the error is dnu - 1.
+  const auto rate = [&](const std::array<double, 3>& x) -> std::array<double, 3> {
+    const double e = x[0] - 1.0;
+    return {plant.a * x[0] + plant.b * x[1], wa * (g.kp * e + x[2] - x[1]), g.ki * e};
+  };
+  // The time scales from the closed loop's poles: a step well inside the fastest, a run over
+  // many time constants of the slowest.
+  Eigen::Matrix3d M;
+  M << plant.a, plant.b, 0.0, wa * g.kp, -wa, wa, g.ki, 0.0, 0.0;
+  const Eigen::Vector3cd poles = Eigen::EigenSolver<Eigen::Matrix3d>(M, false).eigenvalues();
+  double fastest = 0, slowest = std::numeric_limits<double>::infinity();
+  for (const auto& p : poles) {
+    fastest = std::max(fastest, std::abs(p));
+    slowest = std::min(slowest, -p.real());
+  }
+  StepResponse r;
+  if (!(slowest > 0)) {  // an unstable or undamped loop has no step response to report
+    r.rise_time = r.settling_time = std::numeric_limits<double>::infinity();
+    return r;
+  }
+  const double dt = 0.002 / fastest, duration = 15.0 / slowest;
+  std::array<double, 3> x{0, 0, 0};
+  double t = 0, t10 = -1, t90 = -1, peak = 0, previous = 0;
+  const long steps = std::min(long(duration / dt), 50'000'000L);
+  for (long k = 0; k < steps; ++k) {
+    const auto k1 = rate(x);
+    std::array<double, 3> y;
+    for (int i = 0; i < 3; ++i) y[i] = x[i] + 0.5 * dt * k1[i];
+    const auto k2 = rate(y);
+    for (int i = 0; i < 3; ++i) y[i] = x[i] + 0.5 * dt * k2[i];
+    const auto k3 = rate(y);
+    for (int i = 0; i < 3; ++i) y[i] = x[i] + dt * k3[i];
+    const auto k4 = rate(y);
+    for (int i = 0; i < 3; ++i) x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    t += dt;
+    // Crossings interpolated within the step.
+    const auto crossing = [&](double level) { return t - dt * (x[0] - level) / (x[0] - previous); };
+    if (t10 < 0 && x[0] >= 0.1) t10 = crossing(0.1);
+    if (t90 < 0 && x[0] >= 0.9) t90 = crossing(0.9);
+    previous = x[0];
+    peak = std::max(peak, x[0]);
+    if (std::fabs(x[0] - 1.0) > 0.02) r.settling_time = t;
+  }
+  r.rise_time = t10 >= 0 && t90 >= 0 ? t90 - t10 : std::numeric_limits<double>::infinity();
+  r.overshoot = std::max(0.0, peak - 1.0);
+  return r;
 }
 
 double safety_factor_secondary_force(double safety_factor, double torque, double Rp, double cos_beta, double mu_max,

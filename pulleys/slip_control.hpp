@@ -48,6 +48,15 @@ struct PiGains {
 // zeta, wa.
 PiGains place_slip_poles(const SlipPlant& plant, double wc, double zeta, double wa);
 
+// The linear closed loop's slip response to a setpoint step (plant, actuator and a continuous PI;
+// the prediction the element level's step response is held against): rise time from 10 % to
+// 90 % of the step, overshoot beyond it as a fraction of the step, and the time after which the
+// slip stays within 2 % of it. Integrated with RK4 at a step well inside the fastest pole.
+struct StepResponse {
+  double rise_time = 0, overshoot = 0, settling_time = 0;  // [s], [-], [s]
+};
+StepResponse setpoint_step_response(const SlipPlant& plant, const PiGains& g, double wa);
+
 // Safety clamping on the smaller force (thesis 5.2-5.3): F_min = Sf |T| cos(beta) / (2 mu_max Rp),
 // and the secondary force that puts it on min(Fp, Fs) = min(Psi, 1) Fs.
 double safety_factor_secondary_force(double safety_factor, double torque, double Rp, double cos_beta, double mu_max,

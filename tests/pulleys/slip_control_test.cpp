@@ -112,6 +112,49 @@ TEST(SlipControl, DeepMicroSlipNeedsNoProportionalPart) {
   EXPECT_THROW(place_slip_poles({1.0, +1e-3}, wc, 0.8, wa), std::invalid_argument);
 }
 
+// The step response by partial fractions: nu/r = g wa (Kp s + Ki) / P(s) with the cubic P of the
+// loop, so y(t) = 1 + sum_i g wa (Kp p_i + Ki) exp(p_i t) / (p_i P'(p_i)).
+StepResponse analytic_step_response(const SlipPlant& pl, const PiGains& g, double wa) {
+  const double G = -pl.b, c2 = wa - pl.a, c1 = wa * (G * g.kp - pl.a);
+  const Eigen::Vector3cd p = closed_loop_poles(pl, g, wa);
+  const auto y = [&](double t) {
+    std::complex<double> v = 1.0;
+    for (int i = 0; i < 3; ++i) {
+      const std::complex<double> dP = 3.0 * p[i] * p[i] + 2.0 * c2 * p[i] + c1;
+      v += G * wa * (g.kp * p[i] + g.ki) * std::exp(p[i] * t) / (p[i] * dP);
+    }
+    return v.real();
+  };
+  StepResponse r;
+  double t10 = -1, t90 = -1, peak = 0;
+  for (double t = 0; t < 2.0; t += 1e-6) {
+    const double v = y(t);
+    if (t10 < 0 && v >= 0.1) t10 = t;
+    if (t90 < 0 && v >= 0.9) t90 = t;
+    peak = std::max(peak, v);
+    if (std::fabs(v - 1.0) > 0.02) r.settling_time = t;
+  }
+  r.rise_time = t90 - t10;
+  r.overshoot = std::max(0.0, peak - 1.0);
+  return r;
+}
+
+TEST(SlipControl, StepResponseIsTheLoopsPartialFractions) {
+  const double wa = 2 * M_PI * 20, wc = 2 * M_PI * 4;
+  // The placed pair (a PI zero in the loop) and the integral-only loop of a fast plant.
+  for (const SlipPlant pl : {SlipPlant{15.0, -2e-3}, SlipPlant{-20.0, -2e-3}, SlipPlant{-1000.0, -4e-3}}) {
+    const PiGains g = place_slip_poles(pl, wc, 0.8, wa);
+    const StepResponse got = setpoint_step_response(pl, g, wa);
+    const StepResponse want = analytic_step_response(pl, g, wa);
+    EXPECT_NEAR(got.rise_time, want.rise_time, 2e-3 * want.rise_time + 2e-6) << pl.a;
+    EXPECT_NEAR(got.overshoot, want.overshoot, 2e-3) << pl.a;
+    EXPECT_NEAR(got.settling_time, want.settling_time, 5e-3 * want.settling_time + 2e-6) << pl.a;
+  }
+  // The integral-only loop is dominated by its pole at -wc: nearly first order, rise ln(9) / wc.
+  const PiGains g = place_slip_poles({-1000.0, -4e-3}, wc, 0.8, wa);
+  EXPECT_NEAR(setpoint_step_response({-1000.0, -4e-3}, g, wa).rise_time, std::log(9.0) / wc, 0.15 * std::log(9.0) / wc);
+}
+
 TEST(SlipControl, SafetyClampingIsEquation5_3OnTheSmallerForce) {
   const double cos_beta = std::cos(11.0 * M_PI / 180), Rp = 0.06, mu = 0.09;
   // F_min = 1.3 x 80 cos(beta) / (2 x 0.09 x 0.06) = 9,456 N; the sign of the torque does not matter.
