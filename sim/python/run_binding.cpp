@@ -62,6 +62,8 @@ const std::map<std::string, Column>& column_values() {
         {ts::energy_balance_error, [](const Sample& s, const Data&) { return s.energy_balance_error; }},
         {ts::Rp_sheave, [](const Sample& s, const Data&) { return s.Rp_sheave; }},
         {ts::Rs_sheave, [](const Sample& s, const Data&) { return s.Rs_sheave; }},
+        {ts::clamping_force_s, [](const Sample&, const Data& d) { return d.pulley[secondary].clamping_force_applied; }},
+        {ts::control_slip, [](const Sample& s, const Data& d) { return control_slip(d, s); }},
     };
     const std::string p = ts::dissipated_prefix;
     v[p + "block_pulley"] = [](const Sample&, const Data& d) { return d.energy.dissipated_block_pulley; };

@@ -24,7 +24,7 @@ std::string series_unit(const std::string& c) {
       {t::efficiency, "1"},    {t::band_tension, "N"},  {t::compression_lower, "N"}, {t::compression_upper, "N"},
       {t::drive_torque_p, "N m"}, {t::drive_torque_s, "N m"}, {t::input_work, "J"}, {t::output_work, "J"},
       {t::dissipated, "J"},    {t::stored, "J"},        {t::energy_balance_error, "1"}, {t::Rp_sheave, "m"},
-      {t::Rs_sheave, "m"}};
+      {t::Rs_sheave, "m"},     {t::clamping_force_s, "N"}, {t::control_slip, "1"}};
   if (const auto it = units.find(c); it != units.end()) return it->second;
   if (c.rfind(t::dissipated_prefix, 0) == 0) return "J";
   return "1";

@@ -32,6 +32,8 @@ std::vector<double> timeseries_values(const Sample& s, const Data& d) {
           s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
           d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error, s.Rp_sheave,
           s.Rs_sheave,
+          // What the clamping actuator applies, and the slip its controller sees (docs/control.md).
+          d.pulley[secondary].clamping_force_applied, control_slip(d, s),
           // The dissipation by contact type, so the loss split of any stretch of the run can be formed.
           e.dissipated_block_pulley, e.dissipated_block_block, e.dissipated_block_ring, e.dissipated_ring_ring,
           e.dissipated_ring_damping, e.dissipated_sheave_damping, e.dissipated_sheave_deflection};

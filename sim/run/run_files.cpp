@@ -21,7 +21,7 @@ const std::vector<std::string>& timeseries_columns() {
                                   omega_s,    ratio_geometric, ratio_speed, slip,     traction,    psi,
                                   efficiency, band_tension, compression_lower, compression_upper, drive_torque_p,
                                   drive_torque_s, input_work, output_work, dissipated, stored, energy_balance_error,
-                                  Rp_sheave,  Rs_sheave};
+                                  Rp_sheave,  Rs_sheave, clamping_force_s, control_slip};
     for (const std::string& t : dissipation_types()) v.push_back(dissipated_prefix + t);
     return v;
   }();

@@ -41,7 +41,8 @@ inline constexpr const char *time = "time", *Tp = "Tp", *Ts = "Ts", *Fp = "Fp", 
                             *compression_upper = "compression_upper", *drive_torque_p = "drive_torque_p",
                             *drive_torque_s = "drive_torque_s", *input_work = "input_work", *output_work = "output_work",
                             *dissipated = "dissipated", *stored = "stored", *energy_balance_error = "energy_balance_error",
-                            *Rp_sheave = "Rp_sheave", *Rs_sheave = "Rs_sheave";
+                            *Rp_sheave = "Rp_sheave", *Rs_sheave = "Rs_sheave",
+                            *clamping_force_s = "clamping_force_s", *control_slip = "control_slip";
 // The dissipation of one contact type: "dissipated_" + type (block_pulley, block_block, ...).
 inline constexpr const char* dissipated_prefix = "dissipated_";
 }  // namespace ts
