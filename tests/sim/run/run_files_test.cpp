@@ -23,7 +23,7 @@ TEST(RunFiles, HeadersAreTheDocumentedFormats) {
   EXPECT_EQ(rf::header_line(rf::timeseries_columns()),
             "time,Tp,Ts,Fp,Fs,omega_p,omega_s,ratio_geometric,ratio_speed,slip,traction,psi,efficiency,band_tension,"
             "compression_lower,compression_upper,drive_torque_p,drive_torque_s,input_work,output_work,dissipated,stored,"
-            "energy_balance_error,Rp_sheave,Rs_sheave,dissipated_block_pulley,dissipated_block_block,dissipated_block_ring,"
+            "energy_balance_error,Rp_sheave,Rs_sheave,clamping_force_s,control_slip,dissipated_block_pulley,dissipated_block_block,dissipated_block_ring,"
             "dissipated_ring_ring,dissipated_ring_damping,dissipated_sheave_damping,dissipated_sheave_deflection\n");
   EXPECT_EQ(rf::header_line(rf::blocks_columns()),
             "index,x,y,z,segment,s,wrap_angle,radial_position,compression,gap,flank_normal_force,friction_tangential,"
