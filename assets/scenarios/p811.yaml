@@ -190,6 +190,10 @@ operation:
   primary_clamping_force: 20000 # N, used when primary_sheave is force
   load_damping: 2.0             # N m s/rad: a dynamometer's damping of the belt's slip oscillation
   load_damping_time: 0.05       # s: around a mean speed tracked this slowly
+  torque_shock:                 # on the secondary load, thesis fig 5.5 (factor 1: none)
+    factor: 1.0
+    start_time: 0.2             # s
+    duration: 0.02              # s
 
 control:                        # clamping of the secondary sheave, docs/control.md
   clamping: fixed               # fixed | safety-factor | slip

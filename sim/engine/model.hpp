@@ -119,6 +119,7 @@ struct PulleyModel {
   double kp = 0, ki = 0;               // speed PI gains
   double load_damping = 0;             // torque control: damping around the mean speed [N m s/rad]
   double load_damping_time = 0;        // [s]
+  double shock_factor = 1, shock_start = 0, shock_duration = 0;  // torque shock on the load (secondary)
 
   // Deformable sheaves (variator.<pulley>.sheave.*, sim/scenario/build_sheaves.cpp): the response of each
   // face, [0] the +z face and [1] the -z face; rigid cones when not deformable.

@@ -14,6 +14,12 @@ double load_ramp(const Model& m, double t) {
   return 0.5 * (1.0 - std::cos(std::numbers::pi * t / m.opt.ramp_time));
 }
 
+double torque_shock(const PulleyModel& pm, double t) {
+  const double u = (t - pm.shock_start) / pm.shock_duration;
+  if (pm.shock_factor == 1.0 || u <= 0.0 || u >= 1.0) return 1.0;
+  return 1.0 + (pm.shock_factor - 1.0) * 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * u));
+}
+
 namespace {
 
 // PI speed control of a shaft with anti-windup: the integral stops while the torque saturates in
@@ -54,7 +60,8 @@ void update_pulleys(const Model& m, Data& d) {
     } else {
       // The primary drives (+), the secondary load brakes (-); a dynamometer also damps the
       // shaft's speed deviations from their slow mean, without biasing the mean torque.
-      ps.drive_torque = (pi == primary ? 1.0 : -1.0) * ramp * pm.torque_target - pm.load_damping * (ps.omega - ps.mean_speed);
+      ps.drive_torque = (pi == primary ? 1.0 : -1.0) * ramp * torque_shock(pm, d.time) * pm.torque_target -
+                        pm.load_damping * (ps.omega - ps.mean_speed);
       ps.mean_speed += dt / pm.load_damping_time * (ps.omega - ps.mean_speed);
     }
     const double shaft_power = ps.drive_torque * ps.omega;

@@ -48,6 +48,10 @@ void stage_integrate(const Model& m, Data& d);
 // Ramp of load torque from assembly to the operating point: smooth, 0 at t = 0, 1 after the ramp.
 double load_ramp(const Model& m, double t);
 
+// The torque shock on a torque-controlled shaft (operation.torque_shock.*, built on the secondary):
+// the factor on its torque at time t, a raised cosine from 1 up to shock_factor and back.
+double torque_shock(const PulleyModel& pm, double t);
+
 // The actuator force on a force-controlled secondary sheave this step: the scenario's, or the
 // clamping controller's (sim/engine/clamping_control.cpp). Serial, from the pulley stage.
 double secondary_clamping_force(const Model& m, Data& d);

@@ -195,6 +195,9 @@ PulleyModel make_pulley(const Scenario& s, const BeltPath& path, const BeltPath&
     p.shaft_control = op.secondary_load == "speed" ? ShaftControl::speed : ShaftControl::torque;
     p.speed_target = (1.0 - op.slip) * op.ratio * op.primary_speed;
     p.torque_target = op.primary_torque / op.ratio;  // Ts = Tp / rg for a loss-free variator
+    p.shock_factor = op.shock_factor;
+    p.shock_start = op.shock_start;
+    p.shock_duration = op.shock_duration;
   }
   p.torque_limit = op.primary_torque_limit * (which == primary ? 1.0 : 1.0 / op.ratio);
   // PI on J d(omega)/dt: critically damped closed loop at the bandwidth.

@@ -125,6 +125,11 @@ struct Scenario {
     double primary_clamping_force = 0;    // Fp when the primary sheave is force-controlled [N]
     double load_damping = 0;              // of a torque-controlled shaft around its mean speed [N m s/rad]
     double load_damping_time = 0;         // time constant of that mean speed [s]
+    // A torque shock on the secondary load (thesis fig 5.5, a road-surface transition): the load
+    // torque times a raised-cosine pulse up to shock_factor, from shock_start over shock_duration.
+    double shock_factor = 1;              // [-], 1: none
+    double shock_start = 0;               // [s]
+    double shock_duration = 0;            // [s]
   } operation;
 
   // Clamping-force control of the secondary sheave (docs/control.md).

@@ -429,6 +429,13 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.operation.load_damping; });
   t.real("operation.load_damping_time", "s", positive(), "Time constant of the mean speed the load damping works around (it does not bias the mean).",
          [](Scenario& s) -> double& { return s.operation.load_damping_time; });
+  t.real("operation.torque_shock.factor", "-", at_least(1),
+         "Peak of a torque shock on a torque-controlled secondary load, in units of the load torque (1: no shock); thesis fig 5.5.",
+         [](Scenario& s) -> double& { return s.operation.shock_factor; });
+  t.real("operation.torque_shock.start_time", "s", non_negative(), "When the shock's raised-cosine pulse starts.",
+         [](Scenario& s) -> double& { return s.operation.shock_start; });
+  t.real("operation.torque_shock.duration", "s", positive(), "Length of the pulse (its peak at half of it; thesis fig 5.5: about 20 ms).",
+         [](Scenario& s) -> double& { return s.operation.shock_duration; });
 
   t.section("control", "Clamping-force control of the force-controlled secondary sheave (docs/control.md); it takes over when the load ramp ends.");
   t.text("control.clamping", "fixed|safety-factor|slip",
