@@ -22,6 +22,13 @@ SlipPlant slip_plant(double mobility, double F0, double mu0, double M_nu, double
   return {-mobility * F0 * M_nu, -mobility * mu0 * force_share};
 }
 
+SlipPlant scheduled_plant(const SlipSchedulePoint& p, double nu, double mu, double M_nu, double F_min, double F_max) {
+  if (!(mu > 0) || !(p.Rp > 0)) throw std::invalid_argument("slip schedule: mu and Rp must be > 0");
+  const double F0 = std::clamp(std::fabs(p.torque) * p.cos_beta / (2.0 * mu * p.Rp), F_min, F_max);
+  const double m = slip_mobility(p.Rs, p.rg, nu, std::max(std::fabs(p.wp), 1.0), p.inv_Je, p.inv_Js, p.cos_beta);
+  return slip_plant(m, F0, mu, M_nu, std::min(p.psi, 1.0));
+}
+
 PiGains place_slip_poles(const SlipPlant& plant, double wc, double zeta, double wa) {
   if (!(plant.b < 0)) throw std::invalid_argument("slip PI: the plant must lose slip with more force (b < 0)");
   if (!(wc > 0) || !(zeta > 0) || !(wa > 0)) throw std::invalid_argument("slip PI: wc, zeta and wa must be > 0");

@@ -33,6 +33,19 @@ struct SlipPlant {
 // force_share: dF0/dF, the part of a secondary force change that reaches min(Fp, Fs).
 SlipPlant slip_plant(double mobility, double F0, double mu0, double M_nu, double force_share);
 
+// What the gain schedule needs of the operating point (measured on the element level).
+struct SlipSchedulePoint {
+  double Rp = 0, Rs = 0, rg = 0;  // running radii [m] and geometric ratio
+  double wp = 0;                  // primary speed [rad/s]
+  double cos_beta = 0;
+  double inv_Je = 0, inv_Js = 0;  // inverse shaft inertias [1/(kg m^2)]; inv_Je = 0: speed-held primary
+  double torque = 0;              // demanded input torque [N m]
+  double psi = 1;                 // Fp / Fs
+};
+// The plant at setpoint nu with traction mu and slope M_nu there, at the force that carries the
+// demanded torque, F0 = |T| cos(beta) / (2 mu Rp) within [F_min, F_max] (the torque schedule).
+SlipPlant scheduled_plant(const SlipSchedulePoint& p, double nu, double mu, double M_nu, double F_min, double F_max);
+
 struct PiGains {
   double kp = 0;         // [N per unit slip]
   double ki = 0;         // [N per unit slip per s]

@@ -205,6 +205,7 @@ Command add_reduced_command(CLI::App& parent) {
   subs.push_back({t, [tr] { return run_traction(*tr); }});
 
   add_reduced_dynamics_commands(app, subs);
+  add_reduced_control_commands(app, subs);
   return {app, [subs] {
             std::string names;
             for (const Command& c : subs) {

@@ -83,4 +83,7 @@ struct TauRange {
 // added to the `reduced` group.
 void add_reduced_dynamics_commands(CLI::App* reduced, std::vector<Command>& subcommands);
 
+// The slip controller's design and predicted step response (cmd_reduced_control.cpp).
+void add_reduced_control_commands(CLI::App* reduced, std::vector<Command>& subcommands);
+
 }  // namespace pushbelt

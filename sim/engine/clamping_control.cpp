@@ -39,12 +39,17 @@ PiGains scheduled_gains(const Model& m, const ClampingControlModel::SlipTarget& 
   const ClampingControlModel& c = m.control;
   const PulleyModel& pp = m.pulley[primary];
   const PulleyModel& ps = m.pulley[secondary];
-  const double cos_beta = ps.cos_beta;
-  const double F0 = std::clamp(std::fabs(c.demanded_torque) * cos_beta / (2.0 * set.mu * r.path.Rp), c.min_force, c.max_force);
-  const double inv_Je = pp.shaft_control == ShaftControl::speed ? 0.0 : 1.0 / pp.shaft_inertia;
-  const double wp = std::max(std::fabs(r.wp), 1.0);
-  const double mobility = slip_mobility(r.path.Rs, r.path.ratio, set.slip, wp, inv_Je, 1.0 / ps.shaft_inertia, cos_beta);
-  const SlipPlant plant = slip_plant(mobility, F0, set.mu, set.design_slope, std::min(psi, 1.0));
+  SlipSchedulePoint at;
+  at.Rp = r.path.Rp;
+  at.Rs = r.path.Rs;
+  at.rg = r.path.ratio;
+  at.wp = r.wp;
+  at.cos_beta = ps.cos_beta;
+  at.inv_Je = pp.shaft_control == ShaftControl::speed ? 0.0 : 1.0 / pp.shaft_inertia;
+  at.inv_Js = 1.0 / ps.shaft_inertia;
+  at.torque = c.demanded_torque;
+  at.psi = psi;
+  const SlipPlant plant = scheduled_plant(at, set.slip, set.mu, set.design_slope, c.min_force, c.max_force);
   return place_slip_poles(plant, c.closed_loop_bandwidth, c.damping_ratio, c.actuator_bandwidth);
 }
 

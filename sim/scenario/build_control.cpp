@@ -30,6 +30,20 @@ ClampingMode clamping_mode(const std::string& name) {
 
 }  // namespace
 
+SlipSchedulePoint slip_schedule_point(const Scenario& s) {
+  const BeltPath path = belt_path_for_ratio(s.variator_dims(), s.operation.ratio);
+  SlipSchedulePoint p;
+  p.Rp = path.Rp;
+  p.Rs = path.Rs;
+  p.rg = path.ratio;
+  p.wp = s.operation.primary_speed;
+  p.cos_beta = std::cos(s.variator.wedge_angle);
+  p.inv_Je = s.operation.primary_drive == "speed" ? 0.0 : 1.0 / s.variator.primary.shaft_inertia;
+  p.inv_Js = 1.0 / s.variator.secondary.shaft_inertia;
+  p.torque = s.operation.primary_torque;
+  return p;
+}
+
 void build_clamping_control(const Scenario& s, Model& m) {
   const Scenario::Control& c = s.control;
   ClampingControlModel& k = m.control;
@@ -89,14 +103,9 @@ void build_clamping_control(const Scenario& s, Model& m) {
                          number(0.75 * c.actuator_bandwidth / (2.0 * c.slip_damping_ratio)) + " Hz");
   // On the falling branch the open loop runs away at a = m F0 |M_nu|; the actuator must be fast
   // enough to place the loop there at the scenario's operating point (pulleys/slip_control.hpp).
-  const BeltPath path = belt_path_for_ratio(s.variator_dims(), s.operation.ratio);
-  const double cos_beta = std::cos(s.variator.wedge_angle);
-  const double inv_Je = s.operation.primary_drive == "speed" ? 0.0 : 1.0 / s.variator.primary.shaft_inertia;
+  const SlipSchedulePoint at = slip_schedule_point(s);
   for (const ClampingControlModel::SlipTarget& t : {k.before_step, k.after_step}) {
-    const double F0 = std::clamp(std::fabs(k.demanded_torque) * cos_beta / (2.0 * t.mu * path.Rp), k.min_force, k.max_force);
-    const double mobility = slip_mobility(path.Rs, path.ratio, t.slip, s.operation.primary_speed, inv_Je,
-                                          1.0 / s.variator.secondary.shaft_inertia, cos_beta);
-    const double a = slip_plant(mobility, F0, t.mu, t.design_slope, 1.0).a;
+    const double a = scheduled_plant(at, t.slip, t.mu, t.design_slope, k.min_force, k.max_force).a;
     const double need = (a + k.closed_loop_bandwidth * 2.0 * k.damping_ratio) / 0.75;
     if (k.actuator_bandwidth < need)
       throw InputError(s.source, 0, "control.actuator_bandwidth",

@@ -2,6 +2,7 @@
 // block and ring models, pulleys, contact laws, deformable sheaves, the time step.
 #pragma once
 
+#include "pulleys/slip_control.hpp"
 #include "sim/engine/model.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -20,6 +21,10 @@ SheaveTable read_sheave_table(const std::string& path, const std::string& key, s
 // Sets up the clamping controller (control.* keys). Throws InputError for a controller the
 // operating mode cannot carry or a closed loop faster than its actuator.
 void build_clamping_control(const Scenario& s, Model& m);
+
+// The scenario's operating point as the slip controller's gain schedule sees it (the held ratio's
+// radii, Psi 1, the element level's shaft inertias; a speed-held primary does not answer torque).
+SlipSchedulePoint slip_schedule_point(const Scenario& s);
 
 // Builds the Model. Throws InputError for what cannot be simulated (naming the scenario key): a
 // time step above the critical estimate, a belt that cannot be assembled.

@@ -109,6 +109,25 @@ TEST(ReducedCli, SlipDynamicsEigenvalueFollowsTheTractionSlope) {
   }
 }
 
+TEST(ReducedCli, SlipControlDesignsForTheFallingBranch) {
+  // The slip-control scenario (beltbox secondary inertia) at 2 % (rising curve, slope 1.6) and
+  // 3 % (falling, -0.5): the gains are designed for the falling branch at both, so there the two
+  // plants agree and the real pole is where the placement puts it, p3 = wa - a - 2 zeta wc.
+  const Csv c = run_csv("reduced slip-control " + std::string(PUSHBELT_SOURCE_DIR) + "/assets/scenarios/p811_slip_control.yaml --setpoint 0.02,0.03");
+  ASSERT_EQ(c.rows.size(), 2u);
+  EXPECT_EQ(c.num(0, "M_nu_curve"), 1.6);
+  EXPECT_EQ(c.num(0, "M_nu_design"), -0.5);
+  EXPECT_LT(c.num(0, "a_curve"), 0.0);  // stable open loop on the rising branch
+  EXPECT_GT(c.num(0, "a_design"), 0.0);
+  EXPECT_EQ(c.num(1, "a_curve"), c.num(1, "a_design"));
+  const double wa = 2 * M_PI * 20, wc = 2 * M_PI * 4;
+  EXPECT_NEAR(c.num(1, "real_pole"), wa - c.num(1, "a_design") - 2 * 0.8 * wc, 1e-6 * wa);
+  EXPECT_GT(c.num(1, "kp"), 0.0);
+  // A stable plant under gains for an unstable one answers a setpoint step more slowly.
+  EXPECT_GT(c.num(0, "rise_time"), c.num(1, "rise_time"));
+  expect_refused("reduced slip-control --setpoint 0.19", "--setpoint");
+}
+
 TEST(ReducedCli, OutFileAndPlot) {
   const std::string dir = std::filesystem::temp_directory_path() / "pushbelt_reduced_cli_test";
   std::filesystem::create_directories(dir);
