@@ -161,7 +161,7 @@ test::ProcessResult run_with_file_limit(const std::vector<std::string>& args, rl
 TEST(Run, AFullDiskFailsTheRunNamingTheFile) {
   const std::string dir = fresh("full_disk");
   const std::vector<std::string> args = {"run", "--quiet", "--out", dir, "--set", "simulation.end_time=0.0003"};
-  // 48 kB per file (the limit is on each file's size): scenario.yaml (about 10 kB) and the rows
+  // 48 kB per file (the limit is on each file's size): scenario.yaml (about 12 kB) and the rows
   // fit, blocks.csv (about 78 kB) does not.
   const auto end = run_with_file_limit(args, 48000);
   EXPECT_EQ(end.status, exit_write_failed) << end.err;
@@ -170,9 +170,10 @@ TEST(Run, AFullDiskFailsTheRunNamingTheFile) {
   const CsvColumns ts = CsvColumns::read(dir + "/" + rf::timeseries, CsvShortRow::is_error);
   EXPECT_EQ(ts.rows(), 3u);
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().filename().string()[0], '.') << "temporary file left";
-  // 11 kB per file: scenario.yaml fits, the time series of 40 rows does not: an append fails.
+  // 13.5 kB per file: scenario.yaml (about 11.7 kB) fits, the time series of 40 rows (about
+  // 15.5 kB) does not: an append fails.
   fs::remove_all(dir);
-  const auto rows = run_with_file_limit({"run", "--quiet", "--out", dir, "--set", "simulation.end_time=0.004"}, 11000);
+  const auto rows = run_with_file_limit({"run", "--quiet", "--out", dir, "--set", "simulation.end_time=0.004"}, 13500);
   EXPECT_EQ(rows.status, exit_write_failed) << rows.err;
   EXPECT_NE(rows.err.find(rf::timeseries), std::string::npos) << rows.err;
   EXPECT_FALSE(fs::exists(dir + "/" + rf::summary));
