@@ -25,25 +25,17 @@ int run_slip_control(const SlipControlArgs& a) {
   check_ratios(s, ratios);
   const std::vector<double> setpoints =
       a.setpoints.empty() ? std::vector<double>{s.control.slip_setpoint} : parse_number_list("--setpoint", a.setpoints);
-  const TractionCurve curve = traction_curve(s);
-  const Scenario::Control& c = s.control;
-  const double two_pi = 2.0 * M_PI;
-  const double wa = two_pi * c.actuator_bandwidth, wc = two_pi * c.slip_closed_loop_bandwidth;
   CsvTable table({"ratio", "setpoint", "mu0", "M_nu_curve", "M_nu_design", "a_curve", "a_design", "b", "kp", "ki", "real_pole",
                   "damping", "rise_time", "overshoot", "settling_time"});
   for (double rg : ratios) {
     s.operation.ratio = rg;
-    const SlipSchedulePoint at = slip_schedule_point(s);
     for (double nu : setpoints) {
-      if (!(nu > 0 && nu < 0.2 && curve.mu(nu) > 0)) bad_option("--setpoint", std::to_string(nu) + " carries no torque on the traction curve", "0 < value < 0.2 where mu_eff > 0");
-      const double mu = curve.mu(nu), slope = curve.slope(nu), design = std::min(slope, curve.slope(1.0));
-      const double F_min = c.minimum_clamping_force, F_max = c.maximum_clamping_force;
-      const SlipPlant designed = scheduled_plant(at, nu, mu, design, F_min, F_max);
-      const SlipPlant on_curve = scheduled_plant(at, nu, mu, slope, F_min, F_max);
-      const PiGains g = place_slip_poles(designed, wc, c.slip_damping_ratio, wa);
-      const StepResponse r = setpoint_step_response(on_curve, g, wa);
-      table.add({rg, nu, mu, slope, design, on_curve.a, designed.a, designed.b, g.kp, g.ki, g.real_pole, g.damping, r.rise_time, r.overshoot,
-                 r.settling_time});
+      if (!(nu > 0 && nu < 0.2 && traction_curve(s).mu(nu) > 0))
+        bad_option("--setpoint", std::to_string(nu) + " carries no torque on the traction curve", "0 < value < 0.2 where mu_eff > 0");
+      const SlipControlDesign d = slip_control_design(s, nu);
+      const StepResponse& r = d.response;
+      table.add({rg, nu, d.mu, d.slope, d.design_slope, d.on_curve.a, d.designed.a, d.designed.b, d.gains.kp, d.gains.ki,
+                 d.gains.real_pole, d.gains.damping, r.rise_time, r.overshoot, r.settling_time});
     }
   }
   a.output.write(table, {"setpoint", "rise_time", {"ratio"}, "slip-control step response (reduced model)"});

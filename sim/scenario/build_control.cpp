@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "belt/belt_path.hpp"
 #include "pulleys/slip_control.hpp"
@@ -42,6 +43,25 @@ SlipSchedulePoint slip_schedule_point(const Scenario& s) {
   p.inv_Js = 1.0 / s.variator.secondary.shaft_inertia;
   p.torque = s.operation.primary_torque;
   return p;
+}
+
+SlipControlDesign slip_control_design(const Scenario& s, double nu) {
+  const TractionCurve curve = traction_curve(s);
+  const Scenario::Control& c = s.control;
+  SlipControlDesign d;
+  d.setpoint = nu;
+  d.mu = curve.mu(nu);
+  if (!(nu > 0 && d.mu > 0)) throw std::invalid_argument("slip " + number(nu) + " carries no torque on the traction curve");
+  d.slope = curve.slope(nu);
+  d.design_slope = std::min(d.slope, curve.slope(1.0));
+  const SlipSchedulePoint at = slip_schedule_point(s);
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double wa = two_pi * c.actuator_bandwidth, wc = two_pi * c.slip_closed_loop_bandwidth;
+  d.designed = scheduled_plant(at, nu, d.mu, d.design_slope, c.minimum_clamping_force, c.maximum_clamping_force);
+  d.on_curve = scheduled_plant(at, nu, d.mu, d.slope, c.minimum_clamping_force, c.maximum_clamping_force);
+  d.gains = place_slip_poles(d.designed, wc, c.slip_damping_ratio, wa);
+  d.response = setpoint_step_response(d.on_curve, d.gains, wa);
+  return d;
 }
 
 void build_clamping_control(const Scenario& s, Model& m) {

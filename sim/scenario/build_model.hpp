@@ -26,6 +26,20 @@ void build_clamping_control(const Scenario& s, Model& m);
 // radii, Psi 1, the element level's shaft inertias; a speed-held primary does not answer torque).
 SlipSchedulePoint slip_schedule_point(const Scenario& s);
 
+// The slip controller's design at the scenario's point for setpoint nu, as the reduced model sees
+// it: the plant of the reduced traction curve there and the plant the gains are designed for (the
+// worse of the curve's slope and its falling branch), the gains, and the setpoint step response
+// the linear loop predicts on the curve's plant. What `pushbelt reduced slip-control` prints and an
+// element-level step response is held against. Throws std::invalid_argument where the curve
+// carries no traction at nu.
+struct SlipControlDesign {
+  double setpoint = 0, mu = 0, slope = 0, design_slope = 0;
+  SlipPlant on_curve, designed;
+  PiGains gains;
+  StepResponse response;
+};
+SlipControlDesign slip_control_design(const Scenario& s, double nu);
+
 // Builds the Model. Throws InputError for what cannot be simulated (naming the scenario key): a
 // time step above the critical estimate, a belt that cannot be assembled.
 Model build_model(const Scenario& s);
