@@ -210,6 +210,9 @@ control:                        # clamping of the secondary sheave, docs/control
     damping_ratio: 0.8
     filter_time: 2.0e-3         # s
 
+wear:                           # criteria for element loads (docs/control.md): examples, not material laws
+  fv_boundary_power: 1600       # W: F-v boundary F_N v = P, shaped like thesis fig 5.4's sketch
+
 simulation:
   end_time: 0.1                 # s
   time_step: auto               # critical-step estimate times time_step_safety

@@ -148,6 +148,11 @@ struct Scenario {
     double slip_filter_time = 0;          // [s]
   } control;
 
+  // Wear criteria the experiments judge element loads against (examples, not material laws).
+  struct Wear {
+    double fv_boundary_power = 0;  // F-v boundary F_N v = P of thesis fig 5.4 [W]
+  } wear;
+
   struct Simulation {
     double end_time = 0;                 // [s]
     std::optional<double> time_step;     // nullopt: automatic (critical-step estimate) [s]

@@ -466,6 +466,12 @@ Table build_table() {
   t.real("control.slip.filter_time", "s", non_negative(), "Time constant of the first-order filter on the measured slip and Psi (0: unfiltered).",
          [](Scenario& s) -> double& { return s.control.slip_filter_time; });
 
+  t.section("wear", "Wear criteria the slip-control experiment judges the element loads against (docs/control.md): placeholders, not material laws.");
+  t.real("wear.fv_boundary_power", "W", positive(),
+         "Boundary of adhesive wear in the F-v diagram of thesis fig 5.4, the hyperbola F_N v = P of the power one element absorbs in its "
+         "sheave contacts: an example shaped like the thesis's sketch (800 N at 2 m/s), not a material law (it must be measured, "
+         "van Drogen and van der Laan).",
+         [](Scenario& s) -> double& { return s.wear.fv_boundary_power; });
   t.section("simulation", "Time integration of the element-level simulator.");
   t.real("simulation.end_time", "s", positive(), "Simulated time of a run.",
          [](Scenario& s) -> double& { return s.simulation.end_time; });
