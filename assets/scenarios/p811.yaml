@@ -202,6 +202,7 @@ control:                        # clamping of the secondary sheave, docs/control
   minimum_clamping_force: 3720  # N: 3 bar on the 124 cm^2 secondary cylinder (thesis 6.3)
   maximum_clamping_force: 50000 # N
   safety_factor: 1.3            # production clamping, thesis 5.2
+  safety_torque: 0              # N m, eq 5.1's absolute margin, added to the factor's capacity
   slip:
     setpoint: 0.02
     step: 0                     # setpoint step for a step response (0: none)

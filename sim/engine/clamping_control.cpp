@@ -63,7 +63,9 @@ void sample_controller(const Model& m, Data& d) {
   s.psi = keep * s.psi + (1.0 - keep) * r.psi;
   double command = s.command;
   if (c.mode == ClampingMode::safety_factor) {
-    command = safety_factor_secondary_force(c.safety_factor, c.demanded_torque, r.path.Rp, m.pulley[secondary].cos_beta, c.mu_max, s.psi);
+    // Eqs 5.1 and 5.2 together: the capacity S_f |T| + T_sf on the smaller force (5.3).
+    const double capacity = c.safety_factor * std::fabs(c.demanded_torque) + c.safety_torque;
+    command = safety_factor_secondary_force(1.0, capacity, r.path.Rp, m.pulley[secondary].cos_beta, c.mu_max, s.psi);
   } else if (c.mode == ClampingMode::slip) {
     const ClampingControlModel::SlipTarget& set = c.target(d.time);
     const PiGains g = scheduled_gains(m, set, r, s.psi);

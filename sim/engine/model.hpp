@@ -181,6 +181,7 @@ struct ClampingControlModel {
   double demanded_torque = 0;         // the input torque the transmission control knows [N m]
   double mu_max = 0;                  // safety strategy: the traction curve's peak (eq 5.3)
   double safety_factor = 0;           // S_f of eq 5.2
+  double safety_torque = 0;           // T_sf of eq 5.1, added: capacity S_f |T| + T_sf [N m]
   double closed_loop_bandwidth = 0;   // wc [rad/s]
   double damping_ratio = 0;           // zeta of the placed pair
   double filter_time = 0;             // first-order filter of the measured slip [s]

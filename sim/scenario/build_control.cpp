@@ -45,7 +45,7 @@ SlipSchedulePoint slip_schedule_point(const Scenario& s) {
   return p;
 }
 
-SlipControlDesign slip_control_design(const Scenario& s, double nu) {
+SlipControlDesign slip_control_design(const Scenario& s, double nu, const std::optional<TractionAt>& plant) {
   const TractionCurve curve = traction_curve(s);
   const Scenario::Control& c = s.control;
   SlipControlDesign d;
@@ -58,7 +58,8 @@ SlipControlDesign slip_control_design(const Scenario& s, double nu) {
   const double two_pi = 2.0 * std::numbers::pi;
   const double wa = two_pi * c.actuator_bandwidth, wc = two_pi * c.slip_closed_loop_bandwidth;
   d.designed = scheduled_plant(at, nu, d.mu, d.design_slope, c.minimum_clamping_force, c.maximum_clamping_force);
-  d.on_curve = scheduled_plant(at, nu, d.mu, d.slope, c.minimum_clamping_force, c.maximum_clamping_force);
+  const TractionAt predicted_on = plant.value_or(TractionAt{d.mu, d.slope});
+  d.on_curve = scheduled_plant(at, nu, predicted_on.mu, predicted_on.slope, c.minimum_clamping_force, c.maximum_clamping_force);
   d.gains = place_slip_poles(d.designed, wc, c.slip_damping_ratio, wa);
   d.response = setpoint_step_response(d.on_curve, d.gains, wa);
   return d;
@@ -76,6 +77,7 @@ void build_clamping_control(const Scenario& s, Model& m) {
   k.max_force = c.maximum_clamping_force;
   k.demanded_torque = s.operation.primary_torque;
   k.safety_factor = c.safety_factor;
+  k.safety_torque = c.safety_torque;
   k.closed_loop_bandwidth = two_pi * c.slip_closed_loop_bandwidth;
   k.damping_ratio = c.slip_damping_ratio;
   k.filter_time = c.slip_filter_time;

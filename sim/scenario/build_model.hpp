@@ -2,6 +2,8 @@
 // block and ring models, pulleys, contact laws, deformable sheaves, the time step.
 #pragma once
 
+#include <optional>
+
 #include "pulleys/slip_control.hpp"
 #include "sim/engine/model.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -30,15 +32,20 @@ SlipSchedulePoint slip_schedule_point(const Scenario& s);
 // it: the plant of the reduced traction curve there and the plant the gains are designed for (the
 // worse of the curve's slope and its falling branch), the gains, and the setpoint step response
 // the linear loop predicts on the curve's plant. What `pushbelt reduced slip-control` prints and an
-// element-level step response is held against. Throws std::invalid_argument where the curve
-// carries no traction at nu.
+// element-level step response is held against. With `plant`, the plant the response is predicted
+// on takes that traction and slope instead of the curve's (the element level's own, measured),
+// the gains staying the design's. Throws std::invalid_argument where the curve carries no traction
+// at nu.
+struct TractionAt {
+  double mu = 0, slope = 0;  // mu_eff and d(mu_eff)/d(nu) at a slip
+};
 struct SlipControlDesign {
   double setpoint = 0, mu = 0, slope = 0, design_slope = 0;
   SlipPlant on_curve, designed;
   PiGains gains;
   StepResponse response;
 };
-SlipControlDesign slip_control_design(const Scenario& s, double nu);
+SlipControlDesign slip_control_design(const Scenario& s, double nu, const std::optional<TractionAt>& plant = std::nullopt);
 
 // Builds the Model. Throws InputError for what cannot be simulated (naming the scenario key): a
 // time step above the critical estimate, a belt that cannot be assembled.

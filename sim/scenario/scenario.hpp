@@ -140,6 +140,7 @@ struct Scenario {
     double minimum_clamping_force = 0;    // [N]
     double maximum_clamping_force = 0;    // [N]
     double safety_factor = 0;             // S_f (eq 5.2) [-]
+    double safety_torque = 0;             // T_sf (eq 5.1) [N m]
     double slip_setpoint = 0;             // [-]
     double slip_step = 0;                 // setpoint step [-]
     double slip_step_time = 0;            // [s]

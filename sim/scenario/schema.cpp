@@ -452,6 +452,10 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.control.maximum_clamping_force; });
   t.real("control.safety_factor", "-", at_least(1), "S_f of eq 5.2: torque capacity over the demanded input torque (operation.primary_torque).",
          [](Scenario& s) -> double& { return s.control.safety_factor; });
+  t.real("control.safety_torque", "N m", non_negative(),
+         "T_sf of eq 5.1, added to the safety factor's capacity: safety-factor clamps for S_f |T_in| + T_sf (S_f 1 and T_sf 30-50 N m: "
+         "the absolute margin of production strategies, which overclamp most at low torque).",
+         [](Scenario& s) -> double& { return s.control.safety_torque; });
   t.real("control.slip.setpoint", "-", open_interval(0, 0.2), "Slip the PI holds, nu = 1 - rs/rg (thesis: about 1.5 % in OD to 3 % in LOW).",
          [](Scenario& s) -> double& { return s.control.slip_setpoint; });
   t.real("control.slip.step", "-", open_interval(-0.2, 0.2), "Step of the setpoint at step_time, for the closed loop's step response (0: none).",

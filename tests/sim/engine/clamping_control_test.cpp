@@ -66,6 +66,28 @@ TEST(ClampingControl, SafetyFactorFollowsEquation5_3ThroughTheActuatorLag) {
   EXPECT_GT(d.pulley[secondary].clamping_force_applied, F_min);
 }
 
+TEST(ClampingControl, SafetyTorqueAddsAnAbsoluteMarginToTheCapacity) {
+  // Eq 5.1 (S_f 1, T_sf 30 N m): the command carries Tp + 30 N m, at any Psi the belt shows.
+  const Model m = reference_model({{"simulation.ramp_time", "0.0002"},
+                                   {"operation.primary_torque", "20"},
+                                   {"control.clamping", "safety-factor"},
+                                   {"control.safety_factor", "1"},
+                                   {"control.safety_torque", "30"},
+                                   {"control.sample_time", "2e-5"},
+                                   {"control.actuator_bandwidth", "400"},
+                                   {"control.slip.filter_time", "0"}});
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  run_to(m, d, 0.0002 + m.opt.dt);
+  ASSERT_EQ(d.control.engaged, 1.0);
+  const BeltPath path = belt_path_for_ratio(m.dims, 1.0);
+  const double F_min = (20.0 + 30.0) * std::cos(m.dims.wedge_angle) / (2.0 * 0.074 * path.Rp);
+  for (int k = 0; k < 100; ++k) {
+    step(m, d);
+    ASSERT_NEAR(d.control.command, std::max(F_min / std::min(d.control.psi, 1.0), m.control.min_force), 1e-6 * F_min) << "step " << k;
+  }
+}
+
 TEST(ClampingControl, SlipAboveTheSetpointAsksForMoreForce) {
   // Right after assembly the slip is whatever the belt's settling makes it; with the setpoint far
   // below it (negative error: less force) and far above it (more force) the command moves apart.
