@@ -1,0 +1,142 @@
+// The slip-control experiment's plan and its measurements, against series with known answers: a
+// first-order and an underdamped second-order step response (10-90 % rise time tau ln 9, overshoot
+// exp(-pi zeta / sqrt(1 - zeta^2))), a Gaussian slip peak and its analytic return into the band,
+// the energy books of a constant-power series and eq 4.5's pump by hand.
+#include "sim/run/slip_control_experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "sim/core/input_error.hpp"
+
+namespace pushbelt {
+namespace {
+
+std::vector<double> times(double t0, double t1, double dt) {
+  std::vector<double> t;
+  for (long k = 0; t0 + k * dt <= t1 + 1e-12; ++k) t.push_back(t0 + k * dt);
+  return t;
+}
+
+TEST(SlipControlExperiment, FullPlanIsEveryRatioTorqueAndStrategyWithTheEventsAtMed) {
+  // Three strategies: eq 5.3 with S_f 1.3, eq 5.1's 30 N m margin, and slip control.
+  const SlipControlPlan plan = full_slip_control_plan();
+  const std::vector<SlipControlCase> cases = slip_control_cases(plan);
+  EXPECT_EQ(cases.size(), 3u * 4u * 3u + 1u);
+  std::set<std::string> ids;
+  int shocks = 0, steps = 0;
+  for (const SlipControlCase& c : cases) {
+    ids.insert(c.id);
+    shocks += c.shock;
+    steps += c.step;
+    if (c.shock) {
+      EXPECT_EQ(c.ratio.name, "med");
+      EXPECT_EQ(c.torque, plan.shock_torque);
+    }
+    if (c.step) {
+      EXPECT_EQ(c.strategy, strategy_slip);
+    }
+    EXPECT_DOUBLE_EQ(c.end_time, c.shock ? plan.shock_end : c.step ? plan.step_end : plan.hold_end);
+    // The thesis's setpoints: 3 % in LOW, 1.5 % in OD.
+    if (c.ratio.name == "low") {
+      EXPECT_DOUBLE_EQ(c.ratio.setpoint, 0.03);
+    }
+    if (c.ratio.name == "od") {
+      EXPECT_DOUBLE_EQ(c.ratio.setpoint, 0.015);
+    }
+  }
+  EXPECT_EQ(ids.size(), cases.size());
+  EXPECT_EQ(shocks, 2);  // safety factor and slip control
+  EXPECT_EQ(steps, 1);
+  // The CK2's minimum: 0.66 MPa on 124 cm^2.
+  EXPECT_NEAR(plan.minimum_clamping_force, 8184, 1e-9);
+  EXPECT_EQ(slip_control_cases(quick_slip_control_plan()).size(), 3u);  // two shocks and the step
+}
+
+TEST(SlipControlExperiment, StepRiseTimeAndOvershootOfKnownResponses) {
+  const double t_step = 0.3, step = 0.005, base = 0.02, tau = 0.02;
+  const std::vector<double> t = times(0.2, 0.6, 1e-4);
+  std::vector<double> first(t.size()), second(t.size());
+  const double zeta = 0.5, wn = 60, wd = wn * std::sqrt(1 - zeta * zeta);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double s = std::max(0.0, t[i] - t_step);
+    first[i] = base + step * (1 - std::exp(-s / tau));
+    second[i] = base + step * (1 - std::exp(-zeta * wn * s) * (std::cos(wd * s) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * s)));
+  }
+  const StepMeasurement a = measure_step(t, first, t_step, step);
+  EXPECT_NEAR(a.rise_time, tau * std::log(9.0), 2e-5);
+  EXPECT_NEAR(a.overshoot, 0.0, 1e-12);
+  EXPECT_NEAR(a.before, base, 1e-15);
+  EXPECT_NEAR(a.after, base + step, 1e-7);
+  const StepMeasurement b = measure_step(t, second, t_step, step);
+  EXPECT_NEAR(b.overshoot, std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)), 2e-4);
+  // A downward step is measured the same way.
+  std::vector<double> down(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) down[i] = 2 * base - first[i];
+  EXPECT_NEAR(measure_step(t, down, t_step, -step).rise_time, tau * std::log(9.0), 2e-5);
+}
+
+TEST(SlipControlExperiment, ShockPeakAndTheReturnIntoTheBand) {
+  const std::vector<double> t = times(0.3, 0.55, 1e-4);
+  std::vector<double> slip(t.size());
+  const double centre = 0.42, width = 0.005;
+  for (std::size_t i = 0; i < t.size(); ++i) slip[i] = 0.02 + 0.03 * std::exp(-std::pow((t[i] - centre) / width, 2));
+  const ShockMeasurement m = measure_shock(t, slip, 0.4, 0.42, 0.02, 0.003);
+  EXPECT_NEAR(m.peak, 0.05, 1e-12);
+  EXPECT_NEAR(m.peak_time, centre, 1e-9);
+  EXPECT_NEAR(m.before, 0.02, 1e-9);  // the Gaussian's tail before the pulse: 3e-9 at its start
+  ASSERT_TRUE(m.recovery_time.has_value());
+  // 0.03 exp(-x^2) = 0.003 at x = sqrt(ln 10), after the pulse's end at the peak.
+  EXPECT_NEAR(*m.recovery_time, width * std::sqrt(std::log(10.0)), 1.5e-4);
+  // A slip that stays away from the target has not recovered.
+  for (double& s : slip) s += 0.01;
+  EXPECT_FALSE(measure_shock(t, slip, 0.4, 0.42, 0.02, 0.003).recovery_time.has_value());
+}
+
+TEST(SlipControlExperiment, SmoothingKeepsARampAndRemovesAnAlternation) {
+  std::vector<double> ramp, alternating;
+  for (int i = 0; i < 100; ++i) {
+    ramp.push_back(0.5 * i);
+    alternating.push_back(i % 2 ? 1.0 : -1.0);
+  }
+  const std::vector<double> r = smoothed(ramp, 20), a = smoothed(alternating, 20);
+  for (int i = 10; i < 90; ++i) {
+    EXPECT_NEAR(r[i], ramp[i], 1e-12);
+    EXPECT_LE(std::fabs(a[i]), 1.0 / 21 + 1e-12);  // 21 samples: one left over
+  }
+}
+
+TEST(SlipControlExperiment, HoldMeansEnergyBooksAndThePump) {
+  Scenario s = load_scenario(std::nullopt);
+  s.control.minimum_clamping_force = 8000;
+  const double Pin = 24000, eta = 0.97, Fp = 12000, Fs = 10000;
+  std::ostringstream csv;
+  csv << "time,slip,input_work,output_work,clamping_force_s,Tp,Ts,Fp,Fs\n";
+  csv.precision(17);
+  for (double t : times(0.2, 0.45, 1e-4)) {
+    // A ripple of 5 ms period: every 10 ms window holds two whole periods.
+    const double slip = 0.02 + 0.001 * std::sin(2 * M_PI * t / 0.005);
+    const double force = t < 0.3 ? 8000 : 10000;  // at the minimum for the first 50 ms of the window
+    csv << t << "," << slip << "," << Pin * t << "," << eta * Pin * t << "," << force << ",80,78," << Fp << "," << Fs << "\n";
+  }
+  const CsvColumns ts = CsvColumns::parse(csv.str(), "timeseries.csv");
+  const HoldMeasurement h = measure_hold(ts, s, 0.25, 0.4);
+  EXPECT_NEAR(h.slip, 0.02, 2e-5);
+  EXPECT_NEAR(h.slip_low, 0.02, 1.5e-4);
+  EXPECT_NEAR(h.slip_high, 0.02, 1.5e-4);
+  EXPECT_NEAR(h.efficiency, eta, 1e-12);
+  EXPECT_NEAR(h.at_minimum_force, 0.05 / 0.15, 0.01);
+  // Eq 4.5 by hand: the line pressure is the larger cylinder pressure.
+  const double p_line = std::max(Fp / s.variator.primary.cylinder_area, Fs / s.variator.secondary.cylinder_area);
+  const double Ph = s.reduced.pump.speed_ratio * s.operation.primary_speed * (s.reduced.pump.displacement * p_line + s.reduced.pump.friction_torque);
+  EXPECT_NEAR(h.pump_power, Ph, 1e-9 * Ph);
+  EXPECT_NEAR(h.efficiency_with_pump, eta * Pin / (Pin + Ph), 1e-12);
+  // A series that does not reach the window is refused, naming the file.
+  EXPECT_THROW(measure_hold(ts, s, 0.5, 0.6), InputError);
+}
+
+}  // namespace
+}  // namespace pushbelt
