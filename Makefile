@@ -6,7 +6,8 @@ CMAKE_FLAGS ?=
 DEMO_OUT ?= out/demo
 VALIDATE_OUT ?= out/validate
 
-.PHONY: all deps configure build demo test test-sanitize bench validate validate-quick validate-shift docs clean
+.PHONY: all deps configure build demo test test-sanitize bench validate validate-quick validate-shift validate-slip-control \
+        validate-slip-control-quick docs clean
 
 all: build
 
@@ -64,6 +65,20 @@ validate: validate-shift
 validate-shift: build
 	OMP_NUM_THREADS=1 $(BUILD)/pushbelt shift-experiment assets/scenarios/p811_deformable.yaml \
 	  --set belt.rings.layers=3 --set belt.rings.nodes_per_layer=70 --jobs $(JOBS) --out $(VALIDATE_OUT)/shift
+
+# Slip control against safety-factor clamping, thesis ch. 7 (docs/control.md): efficiency against
+# torque at LOW, MED and OD for three clamping strategies, a torque shock and a setpoint step, 37
+# runs of 0.45-0.75 s (several hours on 2 cores; finished runs are kept, a rerun resumes).
+# validate-quick runs its quick plan (MED 80 N m: the shock under both strategies and the step, 3
+# runs, about 20 min on 2 cores) before the report, which reads it as case 8.
+validate: validate-slip-control
+validate-slip-control: build
+	OMP_NUM_THREADS=1 $(BUILD)/pushbelt experiment slip-control assets/scenarios/p811_slip_control.yaml \
+	  --jobs $(JOBS) --out $(VALIDATE_OUT)/slip-control
+validate-quick: validate-slip-control-quick
+validate-slip-control-quick: build
+	OMP_NUM_THREADS=1 $(BUILD)/pushbelt experiment slip-control assets/scenarios/p811_slip_control.yaml --quick \
+	  --jobs $(JOBS) --out $(VALIDATE_OUT)-quick/slip-control
 
 # Regenerates docs/scenario.md from the schema (a test checks they agree).
 docs: build

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Draws the figures of a `pushbelt validate` report from the case's CSV tables.
 
-Usage: validation_plots.py KIND CASE_DIR     (KIND: psi, distribution, traction, play, efficiency, wear)
+Usage: validation_plots.py KIND CASE_DIR     (KIND: psi, distribution, traction, play, efficiency, wear,
+       slip_control: the directory of `pushbelt experiment slip-control`)
 
 Reads CASE_DIR/*.csv as `pushbelt validate` writes them (wear: the run's results.h5 that
 CASE_DIR/source.txt names, with h5py) and writes CASE_DIR/KIND.png. Run with
@@ -197,7 +198,87 @@ def plot_wear(plt, d):
     return fig
 
 
-PLOTS = {"wear": plot_wear, "psi": plot_psi, "distribution": plot_distribution, "traction": plot_traction, "play": plot_play, "efficiency": plot_efficiency}
+def plot_slip_control(plt, d):
+    """`pushbelt experiment slip-control`: efficiency against torque (thesis fig 7.7), the torque shock's
+    slip and its F-v passes against the wear boundary (figs 5.4, 5.5), and the setpoint step."""
+    eff = read(os.path.join(d, "efficiency.csv"))
+    series = read(os.path.join(d, "shock_series.csv"))
+    passes = read(os.path.join(d, "fv_passes.csv"))
+    step = read(os.path.join(d, "step.csv"))
+    with open(os.path.join(d, "summary.json")) as f:
+        import json
+        summary = json.load(f)
+    fig, axes = plt.subplots(2, 2, figsize=(13, 9))
+    ax = axes[0][0]
+    styles = {"safety-factor": ("o-", "safety factor %g" % summary["safety_factor"]), "safety-torque": ("^:", "safety torque"),
+              "slip": ("s--", "slip control")}
+    for b in summary.get("baselines", []):
+        if b["name"] == "safety-torque":
+            styles["safety-torque"] = ("^:", "safety torque %g N m" % b["safety_torque"])
+    for i, r in enumerate(RATIOS):
+        for strategy, (style, label) in styles.items():
+            pts = sorted((p for p in eff if p["ratio_name"] == r and p["strategy"] == strategy), key=lambda p: float(p["torque"]))
+            if pts:
+                extra = " (%.1f %%)" % (100 * float(pts[0]["setpoint"])) if strategy == "slip" else ""
+                ax.plot([float(p["torque"]) for p in pts], [float(p["efficiency"]) for p in pts], style, color="C%d" % i,
+                        label="%s, %s%s" % (RATIO_LABEL[r], label, extra))
+    ax.set_xlabel("primary torque [N m]")
+    ax.set_ylabel("variator efficiency (element level)")
+    ax.set_title("efficiency against torque, %g rad/s (thesis fig 7.7)" % summary["primary_speed"])
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="x-small")
+    ax = axes[0][1]
+    for strategy, (style, label) in styles.items():
+        pts = [p for p in series if p["strategy"] == strategy]
+        if not pts:
+            continue
+        ax.plot([float(p["time"]) for p in pts], [100 * float(p["slip"]) for p in pts], style[1:], label=label)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("slip [%]")
+    ax.set_title("torque shock on the secondary (thesis fig 5.5)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+    tx = ax.twinx()
+    pts = [p for p in series if p["strategy"] == "slip"]
+    tx.plot([float(p["time"]) for p in pts], [float(p["Ts"]) for p in pts], color="0.6", lw=0.8)
+    tx.set_ylabel("secondary torque, slip-control run [N m]", color="0.4")
+    ax = axes[1][0]
+    top = 1.0
+    for j, strategy in enumerate(styles):
+        pts = [p for p in passes if p["strategy"] == strategy]
+        if not pts:
+            continue
+        v = [float(p["slip_at_peak_force"]) for p in pts] + [float(p["peak_slip_speed"]) for p in pts]
+        f = [float(p["peak_normal_force"]) for p in pts] + [float(p["force_at_peak_slip"]) for p in pts]
+        ax.scatter(v, f, s=5, color="C%d" % j, label=styles[strategy][1] + ": passes during the shock")
+        top = max([top] + v)
+    boundary = [s for s in summary.get("shock", [])]
+    if boundary:
+        power = boundary[0]["boundary_power"]
+        vs = [0.05 + k * (1.2 * top) / 200 for k in range(201)]
+        ax.plot(vs, [power / v for v in vs], "k-", label="boundary F v = %g W (an example, not a material law)" % power)
+        ax.set_ylim(0, max([float(p["peak_normal_force"]) for p in passes] + [100.0]) * 1.3)
+    ax.set_xlabel("absolute slip speed of the element [m/s]")
+    ax.set_ylabel("element normal force, both flanks [N]")
+    ax.set_title("F-v diagram of the shock's block passes (thesis fig 5.4)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="x-small")
+    ax = axes[1][1]
+    if step:
+        ax.plot([float(p["time"]) for p in step], [float(p["normalised"]) for p in step], label="element level")
+        st = summary["step"]
+        ax.axhline(1.0, color="k", lw=0.8)
+        ax.set_title("setpoint step %+.1f %%: rise %.0f ms (linear loop %.0f ms), overshoot %.0f %% (%.0f %%)"
+                     % (100 * st["step"], 1e3 * st["rise_time"], 1e3 * st["predicted_rise_time"], 100 * st["overshoot"],
+                        100 * st["predicted_overshoot"]), fontsize="small")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("slip change over the step")
+    ax.grid(True, alpha=0.3)
+    return fig
+
+
+PLOTS = {"wear": plot_wear, "psi": plot_psi, "distribution": plot_distribution, "traction": plot_traction, "play": plot_play, "efficiency": plot_efficiency,
+         "slip_control": plot_slip_control}
 
 
 def main():

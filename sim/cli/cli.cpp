@@ -58,6 +58,7 @@ int cli_main(int argc, char** argv) {
   commands.push_back(add_run_command(app));
   commands.push_back(add_reduced_command(app));
   commands.push_back(add_shift_experiment_command(app));
+  commands.push_back(add_experiment_command(app));
   commands.push_back(add_validate_command(app));
   commands.push_back(add_render_command(app));
   commands.push_back(add_mesh_command(app));

@@ -50,5 +50,6 @@ Command add_validate_command(CLI::App& parent);
 Command add_render_command(CLI::App& parent);
 Command add_mesh_command(CLI::App& parent);
 Command add_sweep_command(CLI::App& parent);
+Command add_experiment_command(CLI::App& parent);
 
 }  // namespace pushbelt

@@ -145,6 +145,7 @@ int validate_command(const ValidateOptions& o) {
   if (plan.has(ValidationCase::play)) sections.push_back(validate_play(c));
   if (plan.has(ValidationCase::efficiency)) sections.push_back(validate_efficiency(c));
   if (plan.has(ValidationCase::shifting)) sections.push_back(validate_shifting(c));
+  if (plan.has(ValidationCase::slip_control)) sections.push_back(validate_slip_control(c));
 
   ReportFacts facts;
   facts.scenario_source = base.source;
@@ -183,7 +184,7 @@ Command add_validate_command(CLI::App& parent) {
   app->add_flag("--list", o->list, "Print the plan's runs and exit");
   app->add_flag("--report-only", o->report_only,
                 "Write the report from the runs finished so far; the others are listed as not run (a partial report of a long plan)");
-  app->add_option("--cases", o->cases, "Comma-separated cases: psi, distribution, traction, play, efficiency, shifting (default: all)");
+  app->add_option("--cases", o->cases, "Comma-separated cases: psi, distribution, traction, play, efficiency, shifting, slip-control (default: all)");
   return {app, [o] { return validate_command(*o); }};
 }
 

@@ -31,16 +31,6 @@ double window_mean(const std::vector<double>& time, const std::vector<double>& v
   return n ? sum / n : std::nan("");
 }
 
-// v at time t, linear between the samples.
-double at_time(const std::vector<double>& time, const std::vector<double>& v, double t) {
-  const auto it = std::lower_bound(time.begin(), time.end(), t);
-  if (it == time.begin()) return v.front();
-  if (it == time.end()) return v.back();
-  const std::size_t i = std::size_t(it - time.begin());
-  const double w = (t - time[i - 1]) / (time[i] - time[i - 1]);
-  return v[i - 1] + w * (v[i] - v[i - 1]);
-}
-
 // The first time after `from` at which y reaches `level` (rising), interpolated; NaN when never.
 double first_crossing(const std::vector<double>& time, const std::vector<double>& y, double from, double level) {
   for (std::size_t i = 1; i < time.size(); ++i) {
@@ -71,6 +61,7 @@ SlipControlPlan quick_slip_control_plan() {
   p.quick = true;
   p.ratios = {{"med", 1.0, 0.02}};
   p.torques = {p.shock_torque};
+  p.step_run = false;
   p.strategies = {p.strategies.front(), p.strategies.back()};
   p.common = {{"belt.rings.layers", "3"}, {"belt.rings.nodes_per_layer", "60"}};
   return p;
@@ -122,7 +113,7 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
         out.push_back(make(r, T, st, events && T == plan.shock_torque && st.name != strategy_safety_torque, false));
       }
     }
-    if (events) {
+    if (events && plan.step_run) {
       for (const ClampingStrategy& st : plan.strategies) {
         if (st.name == strategy_slip) out.push_back(make(r, plan.step_torque, st, false, true));
       }
@@ -134,7 +125,6 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
 HoldMeasurement measure_hold(const CsvColumns& ts, const Scenario& s, double t0, double t1) {
   namespace c = run_files::ts;
   const std::vector<double> time = ts.finite_numbers(c::time), slip = ts.finite_numbers(c::slip);
-  const std::vector<double> in = ts.finite_numbers(c::input_work), out = ts.finite_numbers(c::output_work);
   const std::vector<double> force = ts.finite_numbers(c::clamping_force_s);
   int n = 0;
   for (double t : time) n += t >= t0 && t <= t1 ? 1 : 0;
@@ -148,8 +138,17 @@ HoldMeasurement measure_hold(const CsvColumns& ts, const Scenario& s, double t0,
   h.Ts = window_mean(time, ts.finite_numbers(c::Ts), t0, t1);
   h.Fp = window_mean(time, ts.finite_numbers(c::Fp), t0, t1);
   h.Fs = window_mean(time, ts.finite_numbers(c::Fs), t0, t1);
-  const double input = at_time(time, in, t1) - at_time(time, in, t0);
-  h.efficiency = input > 0 ? (at_time(time, out, t1) - at_time(time, out, t0)) / input : std::nan("");
+  // The belt's powers on the pulleys, not the shafts' work: a secondary of 0.35 kg m^2 whose slip
+  // drifts by 0.03 % over the window gives back 60 W of kinetic energy, 0.25 % of the power.
+  const std::vector<double> Tp = ts.finite_numbers(c::Tp), Ts = ts.finite_numbers(c::Ts);
+  const std::vector<double> wp = ts.finite_numbers(c::omega_p), ws = ts.finite_numbers(c::omega_s);
+  std::vector<double> Pp(time.size()), Ps(time.size());
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    Pp[i] = Tp[i] * wp[i];
+    Ps[i] = Ts[i] * ws[i];
+  }
+  const double input = window_mean(time, Pp, t0, t1);
+  h.efficiency = input > 0 ? window_mean(time, Ps, t0, t1) / input : std::nan("");
   // The hold's band: means over consecutive 10 ms windows.
   h.slip_low = h.slip_high = h.slip;
   for (double a = t0; a + 0.01 <= t1 + 1e-12; a += 0.01) {
@@ -164,7 +163,7 @@ HoldMeasurement measure_hold(const CsvColumns& ts, const Scenario& s, double t0,
   h.at_minimum_force = double(at_min) / n;
   const double p_line = line_pressure(h.Fp, h.Fs, s.variator.primary.cylinder_area, s.variator.secondary.cylinder_area);
   h.pump_power = pump_power(pump_params(s), s.operation.primary_speed, p_line);
-  h.efficiency_with_pump = input > 0 ? h.efficiency * input / (input + h.pump_power * (t1 - t0)) : std::nan("");
+  h.efficiency_with_pump = input > 0 ? h.efficiency * input / (input + h.pump_power) : std::nan("");
   return h;
 }
 

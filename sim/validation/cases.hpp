@@ -79,6 +79,9 @@ ReportSection validate_efficiency(ValidationContext& c);
 ReportSection validate_wear(ValidationContext& c);
 // Case 6 reads the shift experiment in DIR/shift (make validate-shift); without one, a section that says so.
 ReportSection validate_shifting(ValidationContext& c);
+// Case 8 reads the slip-control experiment in DIR/slip-control (make validate-slip-control, and its
+// quick plan in make validate-quick); without one, a section that says so.
+ReportSection validate_slip_control(ValidationContext& c);
 
 // Shared by the case files: mass of the belt per unit length (blocks and rings) [kg/m], for the
 // centrifugal tension m' v^2 the thesis's models leave out.

@@ -123,7 +123,8 @@ OperatingPoint speed_point(const NamedRatio& r, double speed, double slip, doubl
 
 const std::vector<ValidationCase>& all_validation_cases() {
   static const std::vector<ValidationCase> all = {ValidationCase::psi,  ValidationCase::distribution, ValidationCase::traction,
-                                                  ValidationCase::play, ValidationCase::efficiency,   ValidationCase::shifting};
+                                                  ValidationCase::play, ValidationCase::efficiency,   ValidationCase::shifting,
+                                                  ValidationCase::slip_control};
   return all;
 }
 
@@ -135,6 +136,7 @@ std::string validation_case_name(ValidationCase c) {
     case ValidationCase::play: return "play";
     case ValidationCase::efficiency: return "efficiency";
     case ValidationCase::shifting: return "shifting";
+    case ValidationCase::slip_control: return "slip-control";
   }
   return "?";
 }

@@ -20,7 +20,7 @@
 namespace pushbelt {
 
 // The cases, in the order of the report.
-enum class ValidationCase { psi, distribution, traction, play, efficiency, shifting };
+enum class ValidationCase { psi, distribution, traction, play, efficiency, shifting, slip_control };
 const std::vector<ValidationCase>& all_validation_cases();
 std::string validation_case_name(ValidationCase c);
 // "psi,traction" -> cases; InputError naming --cases for an unknown name.

@@ -223,6 +223,49 @@ TEST(CmdValidate, ShiftingCaseReadsTheShiftExperimentAndChecksTheThesisTrends) {
   fs::remove_all(dir);
 }
 
+// Case 7 from a slip-control experiment's summary: a hold within +-0.3 % with less force than the
+// safety factor, a recovered shock and a step rising within 30 % of the linear loop pass; a step
+// twice as slow as the linear loop fails the validation (exit 4); a point where the actuator sat
+// at its minimum force has no setpoint to hold and is not checked.
+void write_slip_control_summary(const fs::path& dir, double rise_time) {
+  fs::create_directories(dir / "slip-control");
+  std::ofstream(dir / "slip-control" / "summary.json")
+      << "{\"quick\": true, \"primary_speed\": 300, \"safety_factor\": 1.3, \"minimum_clamping_force\": 8184, \"hold_start\": 0.25, "
+      << "\"hold_end\": 0.4, \"efficiency\": [{\"ratio\": \"med\", \"torque\": 80, \"setpoint\": 0.02, \"strategies\": {"
+      << "\"safety-factor\": {\"slip\": 0.006, \"slip_low\": 0.005, \"slip_high\": 0.007, \"efficiency\": 0.99, \"efficiency_with_pump\": 0.96, "
+      << "\"Fs\": 12700, \"Fp\": 13000, \"at_minimum_force\": 0}, \"slip\": {\"slip\": 0.0201, \"slip_low\": 0.0185, \"slip_high\": 0.0215, "
+      << "\"efficiency\": 0.975, \"efficiency_with_pump\": 0.95, \"Fs\": 9100, \"Fp\": 9500, \"at_minimum_force\": 0}}}, "
+      << "{\"ratio\": \"med\", \"torque\": 20, \"setpoint\": 0.02, \"strategies\": {\"safety-factor\": {\"slip\": 0.002, \"slip_low\": 0.002, "
+      << "\"slip_high\": 0.002, \"efficiency\": 0.96, \"efficiency_with_pump\": 0.9, \"Fs\": 8184, \"Fp\": 9000, \"at_minimum_force\": 1}, "
+      << "\"slip\": {\"slip\": 0.002, \"slip_low\": 0.002, \"slip_high\": 0.002, \"efficiency\": 0.96, \"efficiency_with_pump\": 0.9, "
+      << "\"Fs\": 8184, \"Fp\": 9000, \"at_minimum_force\": 1}}}], "
+      << "\"shock\": [{\"strategy\": \"slip\", \"slip_before\": 0.02, \"peak_slip\": 0.06, \"peak_time\": 0.41, \"final_slip\": 0.0202, "
+      << "\"recovered\": true, \"recovery_time\": 0.05, \"passes\": 900, \"passes_beyond_boundary\": 3, \"peak_boundary_use\": 1.2, "
+      << "\"boundary_power\": 1600}], \"step\": {\"case\": \"med_T120_slip\", \"setpoint\": 0.02, \"step\": 0.005, \"slip_before\": 0.02, "
+      << "\"slip_after\": 0.025, \"rise_time\": " << rise_time << ", \"overshoot\": 0.1, \"predicted_rise_time\": 0.05, "
+      << "\"predicted_overshoot\": 0.0, \"predicted_settling_time\": 0.1, \"plant_a\": 5, \"kp\": 5e5, \"ki\": 5e6}}\n";
+}
+
+TEST(CmdValidate, SlipControlCaseChecksTheHoldTheShockAndTheStep) {
+  const fs::path dir = fs::temp_directory_path() / "pushbelt_validate_slip_control";
+  fs::remove_all(dir);
+  auto r = run_pushbelt("validate --cases slip-control --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::stringstream report;
+  report << std::ifstream(dir / "report.md").rdbuf();
+  EXPECT_NE(report.str().find("Slip control (thesis ch. 7): not run"), std::string::npos);
+
+  write_slip_control_summary(dir, 0.055);
+  r = run_pushbelt("validate --cases slip-control --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("4 of 4 checks pass"), std::string::npos) << r.out;
+
+  write_slip_control_summary(dir, 0.1);
+  r = run_pushbelt("validate --cases slip-control --out " + dir.string());
+  EXPECT_EQ(r.status, 4) << r.out << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(ValidationPsi, AnUnreadableWrapIsLeftOutAndTheRunSaysWhy) {
   // A finished run whose wrap.csv names a segment the path does not have: the point is compared
   // without its distributions, and its status note names the file, the column and the allowed values.

@@ -1,7 +1,7 @@
 // The slip-control experiment's plan and its measurements, against series with known answers: a
 // first-order and an underdamped second-order step response (10-90 % rise time tau ln 9, overshoot
 // exp(-pi zeta / sqrt(1 - zeta^2))), a Gaussian slip peak and its analytic return into the band,
-// the energy books of a constant-power series and eq 4.5's pump by hand.
+// eq 4.1 on constant belt powers and eq 4.5's pump by hand.
 #include "sim/run/slip_control_experiment.hpp"
 
 #include <gtest/gtest.h>
@@ -53,7 +53,7 @@ TEST(SlipControlExperiment, FullPlanIsEveryRatioTorqueAndStrategyWithTheEventsAt
   EXPECT_EQ(steps, 1);
   // The CK2's minimum: 0.66 MPa on 124 cm^2.
   EXPECT_NEAR(plan.minimum_clamping_force, 8184, 1e-9);
-  EXPECT_EQ(slip_control_cases(quick_slip_control_plan()).size(), 3u);  // two shocks and the step
+  EXPECT_EQ(slip_control_cases(quick_slip_control_plan()).size(), 2u);  // the two shocks
 }
 
 TEST(SlipControlExperiment, StepRiseTimeAndOvershootOfKnownResponses) {
@@ -109,18 +109,19 @@ TEST(SlipControlExperiment, SmoothingKeepsARampAndRemovesAnAlternation) {
   }
 }
 
-TEST(SlipControlExperiment, HoldMeansEnergyBooksAndThePump) {
+TEST(SlipControlExperiment, HoldMeansBeltPowersAndThePump) {
   Scenario s = load_scenario(std::nullopt);
   s.control.minimum_clamping_force = 8000;
-  const double Pin = 24000, eta = 0.97, Fp = 12000, Fs = 10000;
+  const double Tp = 80, wp = 300, Ts = 78, ws = 294, Fp = 12000, Fs = 10000;
+  const double Pin = Tp * wp, eta = Ts * ws / Pin;
   std::ostringstream csv;
-  csv << "time,slip,input_work,output_work,clamping_force_s,Tp,Ts,Fp,Fs\n";
+  csv << "time,slip,clamping_force_s,Tp,Ts,omega_p,omega_s,Fp,Fs\n";
   csv.precision(17);
   for (double t : times(0.2, 0.45, 1e-4)) {
     // A ripple of 5 ms period: every 10 ms window holds two whole periods.
     const double slip = 0.02 + 0.001 * std::sin(2 * M_PI * t / 0.005);
     const double force = t < 0.3 ? 8000 : 10000;  // at the minimum for the first 50 ms of the window
-    csv << t << "," << slip << "," << Pin * t << "," << eta * Pin * t << "," << force << ",80,78," << Fp << "," << Fs << "\n";
+    csv << t << "," << slip << "," << force << "," << Tp << "," << Ts << "," << wp << "," << ws << "," << Fp << "," << Fs << "\n";
   }
   const CsvColumns ts = CsvColumns::parse(csv.str(), "timeseries.csv");
   const HoldMeasurement h = measure_hold(ts, s, 0.25, 0.4);
