@@ -114,7 +114,8 @@ void efficiency_outputs(const fs::path& dir, const SlipControlPlan& plan, const 
 // The shock: peak slip, recovery and the F-v passes, per strategy.
 void shock_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::map<std::string, CaseData>& data, JsonWriter& j) {
   CsvTable table({"strategy", "torque", "factor", "slip_before", "peak_slip", "peak_time", "final_slip", "recovered", "recovery_time",
-                  "passes", "passes_beyond_boundary", "peak_boundary_use", "boundary_power"});
+                  "passes", "passes_beyond_boundary", "peak_boundary_use", "passes_before", "passes_beyond_boundary_before",
+                  "peak_boundary_use_before", "boundary_power"});
   CsvTable series({"strategy", "time", "slip", "Ts", "clamping_force_s"});
   CsvTable passes({"strategy", "block", "pulley", "entry_time", "exit_time", "peak_normal_force", "slip_at_peak_force", "peak_slip_speed",
                    "force_at_peak_slip", "boundary_use"});
@@ -134,23 +135,36 @@ void shock_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::
     int beyond = 0, count = 0;
     double use = 0;
     const std::string h5 = (fs::path(d.dir) / run_files::results).string();
-    for (const FvPass& p : fv_passes(h5, t0, plan.shock_end, P)) {
+    for (const FvPass& p : fv_passes(h5, t0, t1 + plan.fv_after_shock, P)) {
       passes.add({d.c->strategy, double(p.block), double(p.pulley), p.entry_time, p.exit_time, p.peak_force, p.slip_at_peak_force, p.peak_slip,
                   p.force_at_peak_slip, p.boundary_use});
       beyond += p.boundary_use > 1 ? 1 : 0;
       ++count;
       use = std::max(use, p.boundary_use);
     }
+    // The same window's length before the shock: the passes that cross the boundary anyway (the
+    // blocks wedging into and leaving the grooves at small forces and high slip speeds).
+    const double window = t1 + plan.fv_after_shock - t0;
+    int beyond_before = 0, count_before = 0;
+    double use_before = 0;
+    for (const FvPass& p : fv_passes(h5, t0 - window, t0, P)) {
+      beyond_before += p.boundary_use > 1 ? 1 : 0;
+      ++count_before;
+      use_before = std::max(use_before, p.boundary_use);
+    }
     table.add({d.c->strategy, d.c->torque, plan.shock_factor, m.before, m.peak, m.peak_time, m.final_slip,
-               m.recovery_time ? 1.0 : 0.0, m.recovery_time.value_or(-1.0), double(count), double(beyond), use, P});
+               m.recovery_time ? 1.0 : 0.0, m.recovery_time.value_or(-1.0), double(count), double(beyond), use, double(count_before),
+               double(beyond_before), use_before, P});
     j.begin_object().field("strategy", d.c->strategy).field("slip_before", m.before).field("peak_slip", m.peak).field("peak_time", m.peak_time);
     j.field("final_slip", m.final_slip).field("recovered", bool(m.recovery_time));
     if (m.recovery_time) j.field("recovery_time", *m.recovery_time);
     j.field("passes", count).field("passes_beyond_boundary", beyond).field("peak_boundary_use", use).field("boundary_power", P);
+    j.field("passes_before", count_before).field("passes_beyond_boundary_before", beyond_before).field("peak_boundary_use_before", use_before);
     j.end_object();
-    std::printf("  shock x%.1f at %.0f N m, %s: slip %.3f %% -> peak %.3f %% at %.3f s, end %.3f %% (%s); %d passes, %d beyond F v = %.0f W (peak %.2f)\n",
+    std::printf("  shock x%.1f at %.0f N m, %s: slip %.3f %% -> peak %.3f %% at %.3f s, end %.3f %% (%s); %d passes, %d beyond F v = %.0f W "
+                "(peak %.2f; before the shock %d of %d, peak %.2f)\n",
                 plan.shock_factor, d.c->torque, d.c->strategy.c_str(), 100 * m.before, 100 * m.peak, m.peak_time, 100 * m.final_slip,
-                m.recovery_time ? "recovered" : "not recovered", count, beyond, P, use);
+                m.recovery_time ? "recovered" : "not recovered", count, beyond, P, use, beyond_before, count_before, use_before);
   }
   j.end_array();
   write_table(dir / "shock.csv", table);
@@ -243,6 +257,7 @@ int experiment_command(const ExperimentOptions& o) {
       }
       j.end_array();
       j.field("minimum_clamping_force", plan.minimum_clamping_force).field("hold_start", plan.hold_start).field("hold_end", plan.hold_end);
+      j.field("shock_torque", plan.shock_torque).field("shock_factor", plan.shock_factor).field("shock_duration", plan.shock_duration);
       efficiency_outputs(dir, plan, data, j);
       shock_outputs(dir, plan, data, j);
       step_outputs(dir, plan, data, j);
