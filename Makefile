@@ -69,8 +69,8 @@ validate-shift: build
 # Slip control against safety-factor clamping, thesis ch. 7 (docs/control.md): efficiency against
 # torque at LOW, MED and OD for three clamping strategies, a torque shock and a setpoint step, 37
 # runs of 0.45-0.75 s (several hours on 2 cores; finished runs are kept, a rerun resumes).
-# validate-quick runs its quick plan (MED 80 N m: the shock under both strategies and the step, 3
-# runs, about 20 min on 2 cores) before the report, which reads it as case 8.
+# validate-quick runs its quick plan (MED 80 N m: the hold and the shock under both strategies, 2
+# runs, about 12 min on 2 cores) before the report, which reads it as case 8.
 validate: validate-slip-control
 validate-slip-control: build
 	OMP_NUM_THREADS=1 $(BUILD)/pushbelt experiment slip-control assets/scenarios/p811_slip_control.yaml \

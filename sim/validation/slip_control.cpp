@@ -44,7 +44,7 @@ ReportSection validate_slip_control(ValidationContext& c) {
   } catch (const YAML::Exception& e) {
     return not_run(summary + " cannot be read (" + std::string(e.what()) + ").");
   }
-  if (!root["efficiency"] || !root["shock"] || !root["step"]) {
+  if (!root["efficiency"] || !root["shock"]) {
     return not_run(summary + " is incomplete (a run is missing or failed; a rerun resumes the experiment).");
   }
   const double min_force = root["minimum_clamping_force"].as<double>();
@@ -53,8 +53,8 @@ ReportSection validate_slip_control(ValidationContext& c) {
                    "eq 5.3 with safety factor " + format_value(root["safety_factor"].as<double>()) + " or by the gain-scheduled PI on "
                    "the slip, both above the CK2's minimum clamping force of " + format_value(min_force) + " N (0.66 MPa on the "
                    "secondary cylinder, thesis 7.3). Means over " + format_value(root["hold_start"].as<double>()) + "-" +
-                   format_value(root["hold_end"].as<double>()) + " s; the efficiency is the energy books' output over input work "
-                   "of that window; 'with pump' counts the reduced pump's power (eq 4.5) at the measured cylinder pressures as "
+                   format_value(root["hold_end"].as<double>()) + " s; the efficiency is the mean belt power on the secondary over that on the primary "
+                   "(eq 4.1); 'with pump' counts the reduced pump's power (eq 4.5) at the measured cylinder pressures as "
                    "input, the actuation the element level does not model.\n\n";
 
   // 1. Efficiency against torque, and the hold at each slip-controlled point.
@@ -96,17 +96,21 @@ ReportSection validate_slip_control(ValidationContext& c) {
   }
 
   // 2. The torque shock.
-  md += "\n**Torque shock** (thesis fig 5.5): the secondary load torque rises to " + std::string("several times") +
-        " its nominal value in a raised-cosine pulse after the steady window.\n\n"
-        "| strategy | slip before | peak slip | slip at the end | recovered | block passes | beyond the F-v boundary | largest F v / P |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  const auto field = [&](const char* k) { return root[k] ? format_value(root[k].as<double>()) : std::string("?"); };
+  md += "\n**Torque shock** (thesis fig 5.5) at " + field("shock_torque") + " N m: the secondary load torque rises to " + field("shock_factor") +
+        " times its nominal value and back in a raised-cosine pulse of " + field("shock_duration") + " s after the steady window. The "
+        "F-v diagram takes every block pass from the pulse's start to 50 ms after its end, and the same window's length before the "
+        "shock for comparison: passes beyond the boundary there are the blocks wedging into and leaving the grooves.\n\n"
+        "| strategy | slip before | peak slip | slip at the end | recovered | block passes | beyond the F-v boundary | largest F v / P | "
+        "the same window before the shock: beyond / largest |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : root["shock"]) {
     const std::string strategy = s["strategy"].as<std::string>();
     const bool recovered = s["recovered"].as<bool>();
     md += table_row({strategy, pct(s["slip_before"].as<double>()), pct(s["peak_slip"].as<double>()), pct(s["final_slip"].as<double>()),
                      recovered ? "after " + format_value(1e3 * s["recovery_time"].as<double>()) + " ms" : "no",
                      std::to_string(s["passes"].as<int>()), std::to_string(s["passes_beyond_boundary"].as<int>()),
-                     format_value(s["peak_boundary_use"].as<double>())});
+                     format_value(s["peak_boundary_use"].as<double>()),
+                     std::to_string(s["passes_beyond_boundary_before"].as<int>()) + " / " + format_value(s["peak_boundary_use_before"].as<double>())});
     const std::string key = "control.shock." + strategy;
     c.metrics.add({key + ".peak_slip", s["peak_slip"].as<double>(), "-", std::nullopt, std::nullopt, "reported"});
     c.metrics.add({key + ".passes_beyond_fv_boundary", s["passes_beyond_boundary"].as<double>(), "-", std::nullopt, std::nullopt,
@@ -117,18 +121,26 @@ ReportSection validate_slip_control(ValidationContext& c) {
     }
   }
 
-  // 3. The setpoint step against the linear loop.
-  const YAML::Node st = root["step"];
-  const double rise = st["rise_time"].as<double>(), predicted = st["predicted_rise_time"].as<double>();
-  md += "\n**Setpoint step** of " + pct(st["step"].as<double>()) + " from " + pct(st["setpoint"].as<double>()) + " (case `" +
-        st["case"].as<std::string>() + "`): the element level rises (10-90 %) in " + format_value(1e3 * rise) + " ms with " +
-        pct(st["overshoot"].as<double>()) + " overshoot; the linearised slip dynamics with the same gains predict " +
-        format_value(1e3 * predicted) + " ms and " + pct(st["predicted_overshoot"].as<double>()) + " (plant a = " +
-        format_value(st["plant_a"].as<double>()) + " 1/s on the reduced traction curve).\n\n";
-  c.metrics.add({"control.step.rise_time_over_linear", rise / predicted, "-", 0.7, 1.3,
-                 "rise time of the setpoint step within 30 % of the linearised slip dynamics' at the same point (issue 19)"});
-  c.metrics.add({"control.step.overshoot", st["overshoot"].as<double>(), "-", std::nullopt, std::nullopt,
-                 "reported beside the linear loop's " + format_value(st["predicted_overshoot"].as<double>())});
+  // 3. The setpoint step against the linear loop (the full plan's).
+  if (const YAML::Node st = root["step"]) {
+    const double rise = st["rise_time"].as<double>(), predicted = st["predicted_rise_time"].as<double>();
+    md += "\n**Setpoint step** of " + pct(st["step"].as<double>()) + " from " + pct(st["setpoint"].as<double>()) + " (case `" +
+          st["case"].as<std::string>() + "`): the element level rises (10-90 %) in " + format_value(1e3 * rise) + " ms with " +
+          pct(st["overshoot"].as<double>()) + " overshoot; the linearised slip dynamics with the same gains predict " +
+          format_value(1e3 * predicted) + " ms and " + pct(st["predicted_overshoot"].as<double>()) + " on the reduced traction curve (slope " +
+          format_value(st["curve_slope"].as<double>()) + ", plant a = " + format_value(st["plant_a"].as<double>()) + " 1/s), and " +
+          format_value(1e3 * st["element_plant_rise_time"].as<double>()) + " ms and " + pct(st["element_plant_overshoot"].as<double>()) +
+          " on the element level's own traction slope between the two steady states (" + format_value(st["element_slope"].as<double>()) +
+          ", a = " + format_value(st["element_plant_a"].as<double>()) + " 1/s).\n\n";
+    c.metrics.add({"control.step.rise_time_over_linear", rise / predicted, "-", 0.7, 1.3,
+                   "rise time of the setpoint step within 30 % of the linearised slip dynamics' at the same point (issue 19)"});
+    c.metrics.add({"control.step.rise_time_over_linear_on_element_slope", rise / st["element_plant_rise_time"].as<double>(), "-", std::nullopt,
+                   std::nullopt, "the same with the element level's traction slope in the plant (reported: what the traction curve explains)"});
+    c.metrics.add({"control.step.overshoot", st["overshoot"].as<double>(), "-", std::nullopt, std::nullopt,
+                   "reported beside the linear loop's " + format_value(st["predicted_overshoot"].as<double>())});
+  } else {
+    md += "\nNo setpoint step in this plan (the full plan's, `make validate-slip-control`).\n\n";
+  }
   md += "![slip control](slip-control/slip_control.png)\n\n" + c.metrics.markdown_table("control.");
 
   ReportSection s;

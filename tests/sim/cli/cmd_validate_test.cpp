@@ -241,9 +241,11 @@ void write_slip_control_summary(const fs::path& dir, double rise_time) {
       << "\"Fs\": 8184, \"Fp\": 9000, \"at_minimum_force\": 1}}}], "
       << "\"shock\": [{\"strategy\": \"slip\", \"slip_before\": 0.02, \"peak_slip\": 0.06, \"peak_time\": 0.41, \"final_slip\": 0.0202, "
       << "\"recovered\": true, \"recovery_time\": 0.05, \"passes\": 900, \"passes_beyond_boundary\": 3, \"peak_boundary_use\": 1.2, "
-      << "\"boundary_power\": 1600}], \"step\": {\"case\": \"med_T120_slip\", \"setpoint\": 0.02, \"step\": 0.005, \"slip_before\": 0.02, "
+      << "\"boundary_power\": 1600, \"passes_before\": 880, \"passes_beyond_boundary_before\": 2, \"peak_boundary_use_before\": 1.1}], \"step\": {\"case\": \"med_T120_slip\", \"setpoint\": 0.02, \"step\": 0.005, \"slip_before\": 0.02, "
       << "\"slip_after\": 0.025, \"rise_time\": " << rise_time << ", \"overshoot\": 0.1, \"predicted_rise_time\": 0.05, "
-      << "\"predicted_overshoot\": 0.0, \"predicted_settling_time\": 0.1, \"plant_a\": 5, \"kp\": 5e5, \"ki\": 5e6}}\n";
+      << "\"predicted_overshoot\": 0.0, \"predicted_settling_time\": 0.1, \"plant_a\": 5, \"kp\": 5e5, \"ki\": 5e6, "
+      << "\"curve_slope\": 1.6, \"design_slope\": -0.5, \"element_traction\": 0.072, \"element_slope\": -0.4, \"element_plant_a\": 5, "
+      << "\"element_plant_rise_time\": 0.05, \"element_plant_overshoot\": 0.3}}\n";
 }
 
 TEST(CmdValidate, SlipControlCaseChecksTheHoldTheShockAndTheStep) {
