@@ -21,6 +21,7 @@
 #include "sim/core/tools.hpp"
 #include "sim/run/case_runner.hpp"
 #include "sim/run/run_files.hpp"
+#include "sim/run/run_summary.hpp"
 #include "sim/run/slip_control_experiment.hpp"
 #include "sim/scenario/build_model.hpp"
 
@@ -243,8 +244,22 @@ int experiment_command(const ExperimentOptions& o) {
         std::vector<Override> sets = rc.user_sets;
         sets.insert(sets.end(), c.sets.begin(), c.sets.end());
         d.scenario = load_scenario(rc.scenario_file, sets);
+        // A case that did not finish, or diverged, is left out of the tables (the runner has said why).
         const fs::path ts = fs::path(d.dir) / run_files::timeseries;
-        if (fs::exists(fs::path(d.dir) / run_files::summary) && fs::exists(ts)) d.ts = CsvColumns::read(ts.string());
+        const std::optional<RunSummary> summary = read_run_summary((fs::path(d.dir) / run_files::summary).string());
+        if (summary && summary->status != "diverged" && fs::exists(ts)) {
+          try {
+            d.ts = CsvColumns::read(ts.string());
+            measure_hold(*d.ts, d.scenario, plan.hold_start, plan.hold_end);  // reaches the window
+          } catch (const InputError& e) {
+            std::fprintf(stderr, "pushbelt experiment slip-control: case %s left out: %s\n", c.id.c_str(), e.what());
+            d.ts.reset();
+            status = std::max(status, exit_case_failed);
+          }
+        } else {
+          std::fprintf(stderr, "pushbelt experiment slip-control: case %s left out: %s\n", c.id.c_str(),
+                       summary ? "it diverged" : "it has no finished run");
+        }
         data.emplace(c.id, std::move(d));
       }
       std::printf("pushbelt experiment slip-control: %zu cases in %s\n", cases.size(), o.out.c_str());
@@ -268,9 +283,13 @@ int experiment_command(const ExperimentOptions& o) {
       if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "pushbelt experiment slip-control: the plot failed (%s)\n", cmd.c_str());
       std::printf("  written: %s/{efficiency.csv,efficiency_gain.csv,shock.csv,shock_series.csv,fv_passes.csv,step.csv,summary.json,slip_control.png}\n",
                   o.out.c_str());
-    } catch (const std::exception& e) {
+    } catch (const WriteError& e) {
       std::cerr << "pushbelt: error: " << e.what() << "\n";
       status = std::max(status, exit_write_failed);
+    } catch (const std::exception& e) {
+      // Caught here, not thrown: the other ranks wait for rank 0's status.
+      std::cerr << "pushbelt: failed: " << e.what() << "\n";
+      status = std::max(status, exit_case_failed);
     }
   }
   return mpi.worst(status);
@@ -286,7 +305,7 @@ Command add_experiment_command(CLI::App& parent) {
       "slip-control", "Slip control against safety-factor clamping: efficiency against torque, a torque shock, a setpoint step (thesis ch. 7)");
   o->scenario.add_to(app);
   app->add_option("--out", o->out, "Output directory: runs/<case>, the tables, summary.json and slip_control.png (resumed when present)")->required();
-  app->add_flag("--quick", o->quick, "MED only at the two event torques, 3 ring layers of 60 nodes (the CI version)");
+  app->add_flag("--quick", o->quick, "MED at 80 N m only: the hold and the shock under both strategies, 3 ring layers of 60 nodes (the CI version)");
   app->add_option("--jobs", o->jobs, "Runs at a time on this machine (per MPI rank), one thread each (default: one per core; 1 per rank under mpirun)");
   // One experiment so far; `experiment` alone is a parse error naming the subcommand it needs.
   return {group, [o] { return experiment_command(*o); }};

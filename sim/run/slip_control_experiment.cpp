@@ -19,6 +19,13 @@ std::string exact(double v) {
   return buf;
 }
 
+// A time for a message.
+std::string short_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 // Mean of v over the samples with t0 <= time <= t1.
 double window_mean(const std::vector<double>& time, const std::vector<double>& v, double t0, double t1) {
   double sum = 0;
@@ -129,8 +136,9 @@ HoldMeasurement measure_hold(const CsvColumns& ts, const Scenario& s, double t0,
   int n = 0;
   for (double t : time) n += t >= t0 && t <= t1 ? 1 : 0;
   if (n < 20) {
-    throw InputError(ts.what(), 0, c::time, "has " + std::to_string(n) + " samples in the hold window " + exact(t0) + "-" + exact(t1) + " s",
-                     "at least 20 (a run that reached " + exact(t1) + " s)");
+    throw InputError(ts.what(), 0, c::time,
+                     "has " + std::to_string(n) + " samples in the hold window " + short_number(t0) + "-" + short_number(t1) + " s",
+                     "at least 20 (a run that reached " + short_number(t1) + " s)");
   }
   HoldMeasurement h;
   h.slip = window_mean(time, slip, t0, t1);
