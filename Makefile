@@ -32,14 +32,20 @@ test: build
 
 # The fast tests (every folder but the physics cases of tests/validation) built with AddressSanitizer
 # and UndefinedBehaviorSanitizer in their own build directory; any report fails the run. CI runs it.
+# SANITIZE_SKIP leaves out the tests whose cost is only the length of a physics run (10-28 times
+# slower under the sanitizers: 690 s and 635 s of CI's 5400 s): each of their code paths is run by
+# a shorter test here (the capstan's ring by RingLayer.NoFrictionNoTensionChange, the shock's pulse by
+# TorqueShock.RaisedCosinePulseHasItsPeakAndImpulse and the slip-control tests, the free block by
+# Integrator.SpinAboutAPrincipalAxisStaysPut), and the full tests run without sanitizers in `make test`.
 SANITIZE_BUILD ?= build-sanitize
+SANITIZE_SKIP ?= ^(RingLayer\.CapstanRatioAtTheSlidingLimitIsExpMuAlpha|TorqueShock\.ShockBeyondTheCapacityMakesTheBeltSlip|Integrator\.FreeBlockKeepsEnergyAndAngularMomentumOver1e5Steps|Integrator\.WithoutTheGyroscopicTermAFreeBlockKeepsItsBodySpin)$$
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPUSHBELT_BENCH=OFF -DPUSHBELT_NATIVE=OFF -DPUSHBELT_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS) --timeout 900 -LE '^validation$$'
+	  ctest --output-on-failure -j $(JOBS) --timeout 900 -LE '^validation$$' -E '$(SANITIZE_SKIP)'
 
 bench: build
 	@mkdir -p $(BUILD)/bench-results
