@@ -1,3 +1,4 @@
+#include "sim/core/number_text.hpp"
 #include "sim/run/shift_experiment.hpp"
 
 #include <cmath>
@@ -15,12 +16,6 @@
 namespace pushbelt {
 namespace {
 
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // Steps the model for `duration`, handing every sample (at simulation.sample_interval) to `take`;
 // a diverging run throws with its diagnosis.
 void advance(const Model& m, Data& d, double duration, const std::string& what, const std::function<void(const Sample&)>& take) {
@@ -30,7 +25,7 @@ void advance(const Model& m, Data& d, double duration, const std::string& what, 
     step(m, d);
     if (k % 100 == 0 || k % every == 0) {
       if (const std::string why = check_health(m, d); !why.empty()) {
-        throw std::runtime_error(what + ": diverged at t = " + exact(d.time) + " s: " + why);
+        throw std::runtime_error(what + ": diverged at t = " + short_number(d.time) + " s: " + why);
       }
     }
     if (k % every == 0) take(measure(m, d));
@@ -103,10 +98,10 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
     if (hooks.log) hooks.log(line);
   };
   std::vector<Override> held_sets = overrides;
-  for (const Override& o : std::vector<Override>{{"operation.ratio", exact(c.ratio)},
-                                                 {"operation.secondary_clamping_force", exact(c.Fs)},
-                                                 {"operation.primary_speed", exact(c.wp)},
-                                                 {"operation.primary_torque", exact(plan.primary_torque)},
+  for (const Override& o : std::vector<Override>{{"operation.ratio", exact_number(c.ratio)},
+                                                 {"operation.secondary_clamping_force", exact_number(c.Fs)},
+                                                 {"operation.primary_speed", exact_number(c.wp)},
+                                                 {"operation.primary_torque", exact_number(plan.primary_torque)},
                                                  {"operation.primary_drive", "speed"},
                                                  {"operation.secondary_load", "torque"},
                                                  {"operation.primary_sheave", "position"},
@@ -138,7 +133,7 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
   out.held.slip /= n;
   out.held.Tp /= n;
   out.held.psi = out.held.Fp / out.held.Fs;
-  log(c.name() + ": held ratio, Psi = " + exact(out.held.psi) + ", slip " + exact(out.held.slip));
+  log(c.name() + ": held ratio, Psi = " + short_number(out.held.psi) + ", slip " + short_number(out.held.slip));
 
   // Each shift from the run-in state, the primary now force-controlled.
   const double duration = plan.shift_travel / belt_speed;
@@ -151,7 +146,7 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
     r.force_ratio = r.Fp_applied / c.Fs;
     std::vector<Override> sets = held_sets;
     sets.push_back({"operation.primary_sheave", "force"});
-    sets.push_back({"operation.primary_clamping_force", exact(r.Fp_applied)});
+    sets.push_back({"operation.primary_clamping_force", exact_number(r.Fp_applied)});
     const Model m = build_model(load_scenario(scenario_file, sets));
     if (m.opt.dt != held_model.opt.dt) throw std::logic_error("shift experiment: the time step changed with the sheave control");
     Data ds = d;
@@ -159,7 +154,7 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
     std::vector<double> t, rg;
     double slip = 0;
     r.rg_start = measure(m, ds).ratio_geometric;
-    advance(m, ds, duration, c.name() + " shift " + exact(offset), [&](const Sample& s) {
+    advance(m, ds, duration, c.name() + " shift " + short_number(offset), [&](const Sample& s) {
       r.rg_end = s.ratio_geometric;
       if (s.time - t0 < plan.fit_from * duration) return;
       t.push_back(s.time - t0);
@@ -170,7 +165,7 @@ ShiftConditionResult run_shift_condition(const std::optional<std::string>& scena
     r.rate = line.slope;
     r.rate_error = line.slope_error;
     r.slip = slip / double(t.size());
-    log(c.name() + ": ln(Fp/Fs) - ln Psi = " + exact(offset) + ", d(rg)/dt = " + exact(r.rate) + " 1/s");
+    log(c.name() + ": ln(Fp/Fs) - ln Psi = " + short_number(offset) + ", d(rg)/dt = " + short_number(r.rate) + " 1/s");
     if (hooks.on_shift) hooks.on_shift(r);
     out.shifts.push_back(r);
   }

@@ -5,23 +5,17 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "belt/belt_path.hpp"
 #include "pulleys/slip_control.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/number_text.hpp"
 #include "sim/scenario/build_model.hpp"
 #include "sim/scenario/reduced_scenario.hpp"
 
 namespace pushbelt {
 namespace {
-
-std::string number(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 ClampingMode clamping_mode(const std::string& name) {
   if (name == "safety-factor") return ClampingMode::safety_factor;
@@ -51,7 +45,7 @@ SlipControlDesign slip_control_design(const Scenario& s, double nu, const std::o
   SlipControlDesign d;
   d.setpoint = nu;
   d.mu = curve.mu(nu);
-  if (!(nu > 0 && d.mu > 0)) throw std::invalid_argument("slip " + number(nu) + " carries no torque on the traction curve");
+  if (!(nu > 0 && d.mu > 0)) throw std::invalid_argument("slip " + short_number(nu) + " carries no torque on the traction curve");
   d.slope = curve.slope(nu);
   d.design_slope = std::min(d.slope, curve.slope(1.0));
   const SlipSchedulePoint at = slip_schedule_point(s);
@@ -101,28 +95,28 @@ void build_clamping_control(const Scenario& s, Model& m) {
   if (s.operation.secondary_sheave != "force")
     throw InputError(s.source, 0, "operation.secondary_sheave", why + "acts on the secondary force", "force");
   if (!(c.maximum_clamping_force > c.minimum_clamping_force))
-    throw InputError(s.source, 0, "control.maximum_clamping_force", number(c.maximum_clamping_force) + " N is not above the minimum",
-                     "value > control.minimum_clamping_force = " + number(c.minimum_clamping_force) + " N");
+    throw InputError(s.source, 0, "control.maximum_clamping_force", short_number(c.maximum_clamping_force) + " N is not above the minimum",
+                     "value > control.minimum_clamping_force = " + short_number(c.minimum_clamping_force) + " N");
   if (k.mode != ClampingMode::slip) return;
   if (s.operation.secondary_load != "torque")
     throw InputError(s.source, 0, "operation.secondary_load", why + "needs the slip free to move", "torque");
   if (!(s.operation.primary_speed > 0))
     throw InputError(s.source, 0, "operation.primary_speed", why + "schedules its gains on a forward-turning primary", "value > 0 rad/s");
   if (!(k.before_step.mu > 0))
-    throw InputError(s.source, 0, "control.slip.setpoint", "the traction curve (reduced.traction) carries no torque at " + number(c.slip_setpoint),
+    throw InputError(s.source, 0, "control.slip.setpoint", "the traction curve (reduced.traction) carries no torque at " + short_number(c.slip_setpoint),
                      "a slip where mu_eff > 0");
   const double after = k.after_step.slip;
   if (!(after > 0 && after < 0.2 && k.after_step.mu > 0))
-    throw InputError(s.source, 0, "control.slip.step", "the setpoint after the step, " + number(after) + ", is not a slip the loop can hold",
+    throw InputError(s.source, 0, "control.slip.step", "the setpoint after the step, " + short_number(after) + ", is not a slip the loop can hold",
                      "0 < setpoint + step < 0.2 where mu_eff > 0");
   // With a stable plant the placed real pole is wa - a - 2 zeta wc > wa - 2 zeta wc: keep it
   // above a quarter of the actuator's bandwidth (pulleys/slip_control.hpp).
   const double need = 2.0 * c.slip_damping_ratio * c.slip_closed_loop_bandwidth;
   if (need > 0.75 * c.actuator_bandwidth)
     throw InputError(s.source, 0, "control.slip.closed_loop_bandwidth",
-                     number(c.slip_closed_loop_bandwidth) + " Hz is too fast for an actuator of " + number(c.actuator_bandwidth) + " Hz",
+                     short_number(c.slip_closed_loop_bandwidth) + " Hz is too fast for an actuator of " + short_number(c.actuator_bandwidth) + " Hz",
                      "2 damping_ratio closed_loop_bandwidth <= 0.75 actuator_bandwidth, so value <= " +
-                         number(0.75 * c.actuator_bandwidth / (2.0 * c.slip_damping_ratio)) + " Hz");
+                         short_number(0.75 * c.actuator_bandwidth / (2.0 * c.slip_damping_ratio)) + " Hz");
   // On the falling branch the open loop runs away at a = m F0 |M_nu|; the actuator must be fast
   // enough to place the loop there at the scenario's operating point (pulleys/slip_control.hpp).
   const SlipSchedulePoint at = slip_schedule_point(s);
@@ -131,16 +125,16 @@ void build_clamping_control(const Scenario& s, Model& m) {
     const double need = (a + k.closed_loop_bandwidth * 2.0 * k.damping_ratio) / 0.75;
     if (k.actuator_bandwidth < need)
       throw InputError(s.source, 0, "control.actuator_bandwidth",
-                       number(c.actuator_bandwidth) + " Hz cannot hold slip " + number(t.slip) + " on the falling branch of the traction curve at " +
-                           number(k.demanded_torque) + " N m: the open loop runs away at " + number(a) + " 1/s with the secondary inertia " +
-                           number(s.variator.secondary.shaft_inertia) + " kg m^2",
-                       "value >= " + number(need / two_pi) + " Hz, or a heavier secondary (variator.secondary.shaft_inertia)");
+                       short_number(c.actuator_bandwidth) + " Hz cannot hold slip " + short_number(t.slip) + " on the falling branch of the traction curve at " +
+                           short_number(k.demanded_torque) + " N m: the open loop runs away at " + short_number(a) + " 1/s with the secondary inertia " +
+                           short_number(s.variator.secondary.shaft_inertia) + " kg m^2",
+                       "value >= " + short_number(need / two_pi) + " Hz, or a heavier secondary (variator.secondary.shaft_inertia)");
   }
   // The PI is discretised at the sample time: ten samples per period of the loop at least.
   if (c.sample_time * c.slip_closed_loop_bandwidth > 0.1)
-    throw InputError(s.source, 0, "control.sample_time", number(c.sample_time) + " s is too long for a loop of " +
-                                                             number(c.slip_closed_loop_bandwidth) + " Hz",
-                     "value <= 0.1 / closed_loop_bandwidth = " + number(0.1 / c.slip_closed_loop_bandwidth) + " s");
+    throw InputError(s.source, 0, "control.sample_time", short_number(c.sample_time) + " s is too long for a loop of " +
+                                                             short_number(c.slip_closed_loop_bandwidth) + " Hz",
+                     "value <= 0.1 / closed_loop_bandwidth = " + short_number(0.1 / c.slip_closed_loop_bandwidth) + " s");
 }
 
 }  // namespace pushbelt

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "sim/core/input_error.hpp"
+#include "sim/core/number_text.hpp"
 
 namespace pushbelt {
 namespace {
@@ -14,13 +14,6 @@ namespace {
 constexpr const char* scenario_origin = "scenario";
 constexpr int psi_map_ratios = 13;
 constexpr int psi_map_taus = 21;
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 [[noreturn]] void refuse(const std::string& key, const std::string& problem, const std::string& allowed) {
   throw InputError(scenario_origin, 0, key, problem, allowed);
@@ -76,15 +69,15 @@ ContinuousBeltParams continuous_belt_params(const Scenario& s, const ReducedOver
   const std::string mu_origin = o.mu ? "mu (command line)" : "reduced.continuous.mu";
   const bool stribeck = p.law.model == FrictionModel::stribeck || p.law.model == FrictionModel::continuous_stribeck;
   if (stribeck && s.friction.block_pulley.mu_static < p.law.mu) {
-    refuse("friction.block_pulley.mu_static", "the Stribeck law needs it at least the continuous model's mu (" + mu_origin + " = " + number(p.law.mu) + ")",
-           "value >= " + number(p.law.mu));
+    refuse("friction.block_pulley.mu_static", "the Stribeck law needs it at least the continuous model's mu (" + mu_origin + " = " + short_number(p.law.mu) + ")",
+           "value >= " + short_number(p.law.mu));
   }
   const double mu_max = stribeck ? std::max(p.law.mu, s.friction.block_pulley.mu_static) : p.law.mu;
   const double beta = p.dims.wedge_angle;
   if (p.law.model != FrictionModel::viscous && mu_max * std::fabs(std::sin(p.slip_angle)) >= std::tan(beta)) {
     refuse(o.slip_angle ? "gamma (command line)" : "reduced.continuous.gamma_deg",
            "mu sin(gamma) reaches tan(beta): the belt would lock in the groove",
-           "|gamma| < " + number(std::asin(std::min(1.0, std::tan(beta) / mu_max)) * 180.0 / std::numbers::pi) + " deg for mu = " + number(mu_max));
+           "|gamma| < " + short_number(std::asin(std::min(1.0, std::tan(beta) / mu_max)) * 180.0 / std::numbers::pi) + " deg for mu = " + short_number(mu_max));
   }
   if (!(p.primary_speed > 0)) refuse("operation.primary_speed", "the continuous belt model needs a running belt", "value > 0 rad/s");
   return p;
@@ -101,12 +94,12 @@ PushbeltParams pushbelt_params(const Scenario& s, double rg, const ReducedOverri
   const double beta = p.dims.wedge_angle;
   if (p.mu_pulley * std::fabs(std::sin(p.slip_angle)) >= std::tan(beta)) {
     refuse(o.slip_angle ? "gamma (command line)" : "reduced.pushbelt.gamma_*_deg", "mu2 sin(gamma) reaches tan(beta): the blocks would lock in the groove",
-           "|gamma| < " + number(std::asin(std::min(1.0, std::tan(beta) / p.mu_pulley)) * 180.0 / std::numbers::pi) + " deg");
+           "|gamma| < " + short_number(std::asin(std::min(1.0, std::tan(beta) / p.mu_pulley)) * 180.0 / std::numbers::pi) + " deg");
   }
   const double rate = p.mu_pulley * std::cos(p.slip_angle) / (std::sin(beta) + p.mu_pulley * std::fabs(std::sin(p.slip_angle)) * std::cos(beta));
   if (p.mu_ring >= rate) {
     refuse(o.mu1 ? "mu1 (command line)" : "friction.block_ring.mu", "band friction as strong as the sheave friction: no inactive arc can hold the blocks",
-           "value < " + number(rate));
+           "value < " + short_number(rate));
   }
   return p;
 }
@@ -164,7 +157,7 @@ ShiftParams shift_params(const Scenario& s) {
 TractionCurve traction_curve(const Scenario& s) {
   const auto& t = s.reduced.traction;
   if (!(t.peak_slip > t.knee_slip)) {
-    refuse("reduced.traction.peak_slip", number(t.peak_slip) + " is not above reduced.traction.knee_slip", "value > " + number(t.knee_slip));
+    refuse("reduced.traction.peak_slip", short_number(t.peak_slip) + " is not above reduced.traction.knee_slip", "value > " + short_number(t.knee_slip));
   }
   return TractionCurve({t.knee_slip, t.peak_slip}, {t.micro_slope, t.transition_slope, t.macro_slope});
 }

@@ -18,6 +18,7 @@
 #include "sim/core/csv.hpp"
 #include "sim/core/excerpt.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/number_text.hpp"
 #include "sim/engine/model.hpp"
 #include "sim/scenario/schema.hpp"
 
@@ -261,13 +262,6 @@ void assign(const KeySpec& key, const Entry& e, Scenario& s) {
       key.field);
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 // The centre distances at which this belt has a path within the running-radius limits: a scan
 // over the possible ones (from the pulleys touching to the belt stretched straight), each end of
 // the feasible stretch refined by bisection. Empty when none is found.
@@ -306,7 +300,7 @@ std::string center_distance_range(const Scenario& s) {
   };
   const double a_lo = edge(lo + (hi - lo) * first / n, lo + (hi - lo) * (first - 1) / n);
   const double a_hi = edge(lo + (hi - lo) * last / n, lo + (hi - lo) * (last + 1) / n);
-  return number(a_lo) + " m <= value <= " + number(a_hi) + " m for belt.length " + number(s.belt.length) + " m";
+  return short_number(a_lo) + " m <= value <= " + short_number(a_hi) + " m for belt.length " + short_number(s.belt.length) + " m";
 }
 
 // Checks between keys: each error names the key whose value is the one to change, at the place
@@ -323,16 +317,16 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   const auto& v = s.variator;
   if (v.primary.min_running_radius >= v.primary.max_running_radius) {
     fail("variator.primary.max_running_radius", "must exceed variator.primary.min_running_radius",
-         "value > " + number(v.primary.min_running_radius) + " m");
+         "value > " + short_number(v.primary.min_running_radius) + " m");
   }
   if (v.secondary.min_running_radius >= v.secondary.max_running_radius) {
     fail("variator.secondary.max_running_radius", "must exceed variator.secondary.min_running_radius",
-         "value > " + number(v.secondary.min_running_radius) + " m");
+         "value > " + short_number(v.secondary.min_running_radius) + " m");
   }
   if (v.primary.max_running_radius + v.secondary.min_running_radius >= v.center_distance ||
       v.secondary.max_running_radius + v.primary.min_running_radius >= v.center_distance) {
     fail("variator.center_distance", "the pulleys overlap: a largest radius plus the other pulley's smallest reaches the centre distance",
-         "value > " + number(std::max(v.primary.max_running_radius + v.secondary.min_running_radius,
+         "value > " + short_number(std::max(v.primary.max_running_radius + v.secondary.min_running_radius,
                                       v.secondary.max_running_radius + v.primary.min_running_radius)) + " m");
   }
 
@@ -362,17 +356,17 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   // belt with another centre distance) is the one named.
   if ((s.belt.length < lengths.min || s.belt.length > lengths.max) && entries.at("belt.length").file == reference_name &&
       entries.at("variator.center_distance").file != reference_name) {
-    fail("variator.center_distance", std::string("the belt (belt.length ") + number(s.belt.length) + " m) is too " +
+    fail("variator.center_distance", std::string("the belt (belt.length ") + short_number(s.belt.length) + " m) is too " +
                                          (s.belt.length < lengths.min ? "short" : "long") + " for this centre distance",
          cd_range());
   }
   if (s.belt.length < lengths.min) {
     fail("belt.length", "belt too short for the centre distance and the smallest running radii",
-         number(lengths.min) + " m <= value <= " + number(lengths.max) + " m");
+         short_number(lengths.min) + " m <= value <= " + short_number(lengths.max) + " m");
   }
   if (s.belt.length > lengths.max) {
     fail("belt.length", "belt too long for the centre distance and the largest running radii",
-         number(lengths.min) + " m <= value <= " + number(lengths.max) + " m");
+         short_number(lengths.min) + " m <= value <= " + short_number(lengths.max) + " m");
   }
   try {
     ratios = ratio_limits(dims);
@@ -383,12 +377,12 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     fail("variator.center_distance", "no finite ratio range for this centre distance", cd_range());
   }
   if (s.operation.ratio < ratios.min || s.operation.ratio > ratios.max) {
-    fail("operation.ratio", number(s.operation.ratio) + " is outside the reachable range of this variator",
-         number(ratios.min) + " <= value <= " + number(ratios.max));
+    fail("operation.ratio", short_number(s.operation.ratio) + " is outside the reachable range of this variator",
+         short_number(ratios.min) + " <= value <= " + short_number(ratios.max));
   }
   if (v.aligned_ratio < ratios.min || v.aligned_ratio > ratios.max) {
-    fail("variator.aligned_ratio", number(v.aligned_ratio) + " is outside the reachable range of this variator",
-         number(ratios.min) + " <= value <= " + number(ratios.max));
+    fail("variator.aligned_ratio", short_number(v.aligned_ratio) + " is outside the reachable range of this variator",
+         short_number(ratios.min) + " <= value <= " + short_number(ratios.max));
   }
   if (s.belt.play >= s.belt.length) fail("belt.play", "play must be less than the belt length", "0 <= value < belt.length");
   if (const std::string problem = block_geometry_problem(s.belt.block); !problem.empty()) {
@@ -402,26 +396,26 @@ void check_consistency(const Scenario& s, const Entries& entries) {
   }
   const double pack = s.belt.rings.layers * s.belt.rings.thickness;
   if (pack >= s.belt.block.slot_height) {
-    fail("belt.rings.layers", "the ring pack (" + number(pack * 1e3) + " mm) does not fit the slot height (" +
-                                  number(s.belt.block.slot_height * 1e3) + " mm)",
+    fail("belt.rings.layers", "the ring pack (" + short_number(pack * 1e3) + " mm) does not fit the slot height (" +
+                                  short_number(s.belt.block.slot_height * 1e3) + " mm)",
          "layers * thickness < belt.block.slot_height");
   }
   if (s.belt.rings.width > s.belt.block.saddle_width()) {
-    fail("belt.rings.width", "a ring pack is wider than the saddle (" + number(s.belt.block.saddle_width() * 1e3) + " mm)",
-         "value <= " + number(s.belt.block.saddle_width()) + " m");
+    fail("belt.rings.width", "a ring pack is wider than the saddle (" + short_number(s.belt.block.saddle_width() * 1e3) + " mm)",
+         "value <= " + short_number(s.belt.block.saddle_width()) + " m");
   }
   // A crown tighter than the saddle is wide is no longer a slightly convex saddle.
   if (s.belt.block.saddle_crown_radius > 0 && s.belt.block.saddle_crown_radius < s.belt.block.saddle_width()) {
-    fail("belt.block.saddle_crown_radius_mm", "a crown tighter than the saddle is wide (" + number(s.belt.block.saddle_width() * 1e3) + " mm)",
-         "0 (flat) or value >= " + number(s.belt.block.saddle_width() * 1e3) + " mm");
+    fail("belt.block.saddle_crown_radius_mm", "a crown tighter than the saddle is wide (" + short_number(s.belt.block.saddle_width() * 1e3) + " mm)",
+         "0 (flat) or value >= " + short_number(s.belt.block.saddle_width() * 1e3) + " mm");
   }
   if (s.belt.block.thickness >= s.belt.length / 10) {
-    fail("belt.block.thickness", "a belt needs at least ten blocks", "0 < value < " + number(s.belt.length / 10) + " m");
+    fail("belt.block.thickness", "a belt needs at least ten blocks", "0 < value < " + short_number(s.belt.length / 10) + " m");
   }
   auto check_friction = [&](const std::string& pair, const FrictionParams& f) {
     if (f.mu_static < f.mu) {
-      fail(pair + ".mu_static", "static friction below sliding friction (" + pair + ".mu = " + number(f.mu) + ")",
-           "value >= " + number(f.mu));
+      fail(pair + ".mu_static", "static friction below sliding friction (" + pair + ".mu = " + short_number(f.mu) + ")",
+           "value >= " + short_number(f.mu));
     }
   };
   check_friction("friction.block_pulley", s.friction.block_pulley);
@@ -432,11 +426,11 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     const double flank_top = set.max_running_radius + s.belt.block.saddle_height;
     if (set.sheave_outer_radius <= flank_top) {
       fail(p + ".sheave_outer_radius", "the block flanks run off the sheaves at the largest running radius",
-           "value > " + number(flank_top) + " m");
+           "value > " + short_number(flank_top) + " m");
     }
     const double bottom = set.min_running_radius + s.belt.block.bottom_y();
     if (set.shaft_radius >= bottom) {
-      fail(p + ".shaft_radius", "the block bottoms hit the shaft at the smallest running radius", "value < " + number(bottom) + " m");
+      fail(p + ".shaft_radius", "the block bottoms hit the shaft at the smallest running radius", "value < " + short_number(bottom) + " m");
     }
   };
   check_pulley("variator.primary", v.primary);
@@ -446,7 +440,7 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     if (sh.model == "none") return;
     if (sh.hub_radius < set.shaft_radius || sh.hub_radius >= set.sheave_outer_radius) {
       fail(p + ".sheave.hub_radius", "the hub must lie between the shaft and the rim of the sheave",
-           number(set.shaft_radius) + " m <= value < " + number(set.sheave_outer_radius) + " m");
+           short_number(set.shaft_radius) + " m <= value < " + short_number(set.sheave_outer_radius) + " m");
     }
     if (sh.model == "table" && sh.table.empty()) fail(p + ".sheave.table", "model 'table' needs an influence table file", "a CSV file path");
     if (sh.response == "modal" && sh.model != "plate") {
@@ -465,29 +459,29 @@ void check_consistency(const Scenario& s, const Entries& entries) {
                                 std::pair{"contact.nose", &s.contact.nose}, std::pair{"contact.ring_pillar", &s.contact.ring_pillar}}) {
     if (c->stiffness > max_contact_stiffness) {
       fail(std::string(pair) + ".stiffness", "far out of scale: the critical step would collapse (the reference's are about 1e8 N/m)",
-           "0 < value <= " + number(max_contact_stiffness) + " N/m");
+           "0 < value <= " + short_number(max_contact_stiffness) + " N/m");
     }
     if (c->tangential_stiffness > max_tangential_to_normal * c->stiffness) {
       fail(std::string(pair) + ".tangential_stiffness",
-           "more than " + number(max_tangential_to_normal) + " times the normal stiffness (" + std::string(pair) + ".stiffness = " +
-               number(c->stiffness) + " N/m)",
-           "0 < value <= " + number(max_tangential_to_normal * c->stiffness) + " N/m");
+           "more than " + short_number(max_tangential_to_normal) + " times the normal stiffness (" + std::string(pair) + ".stiffness = " +
+               short_number(c->stiffness) + " N/m)",
+           "0 < value <= " + short_number(max_tangential_to_normal * c->stiffness) + " N/m");
     }
   }
   // A head wider than the block at the pitch line would stand out of the groove into the sheaves.
   if (s.belt.block.head_width > s.belt.block.width) {
-    fail("belt.block.head_width", "the head is wider than the block (belt.block.width = " + number(s.belt.block.width) + " m)",
-         "belt.block.neck_width < value <= " + number(s.belt.block.width) + " m");
+    fail("belt.block.head_width", "the head is wider than the block (belt.block.width = " + short_number(s.belt.block.width) + " m)",
+         "belt.block.neck_width < value <= " + short_number(s.belt.block.width) + " m");
   }
   // The traction curve of the reduced models: micro-slip up to the knee, then the transition to the peak.
   if (s.reduced.traction.peak_slip <= s.reduced.traction.knee_slip) {
-    fail("reduced.traction.peak_slip", "must exceed reduced.traction.knee_slip (" + number(s.reduced.traction.knee_slip) + ")",
-         number(s.reduced.traction.knee_slip) + " < value < 1");
+    fail("reduced.traction.peak_slip", "must exceed reduced.traction.knee_slip (" + short_number(s.reduced.traction.knee_slip) + ")",
+         short_number(s.reduced.traction.knee_slip) + " < value < 1");
   }
   // A run samples at least once and averages over a window it can reach.
   if (s.simulation.sample_interval > s.simulation.end_time) {
-    fail("simulation.sample_interval", "longer than simulation.end_time (" + number(s.simulation.end_time) + " s): the run would take no sample",
-         "0 < value <= " + number(s.simulation.end_time) + " s");
+    fail("simulation.sample_interval", "longer than simulation.end_time (" + short_number(s.simulation.end_time) + " s): the run would take no sample",
+         "0 < value <= " + short_number(s.simulation.end_time) + " s");
   }
   if (s.operation.primary_drive == "torque" && s.operation.secondary_load == "torque") {
     fail("operation.secondary_load", "with a torque-driven primary the secondary must be speed-controlled (else nothing sets the speed)",
