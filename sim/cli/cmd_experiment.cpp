@@ -37,6 +37,8 @@ struct ExperimentOptions {
   ScenarioArgs scenario;
   std::string out;
   bool quick = false;
+  std::vector<std::string> ratios;  // a part of the plan: these ratios, these torques
+  std::vector<double> torques;
   std::optional<int> jobs;
 };
 
@@ -211,7 +213,7 @@ int experiment_command(const ExperimentOptions& o) {
   if (o.out.empty()) bad_option("--out", "the experiment needs an output directory", "a writable directory path");
   if (o.jobs && (*o.jobs < 1 || *o.jobs > 256)) bad_option("--jobs", std::to_string(*o.jobs) + " is out of range", "1 <= value <= 256");
   o.scenario.load();  // bad input stops here, before anything runs
-  const SlipControlPlan plan = o.quick ? quick_slip_control_plan() : full_slip_control_plan();
+  const SlipControlPlan plan = select_slip_control_cases(o.quick ? quick_slip_control_plan() : full_slip_control_plan(), o.ratios, o.torques);
   const std::vector<SlipControlCase> cases = slip_control_cases(plan);
   check_cases(o, cases);
   prepare_output_directory(o.out, "the slip-control experiment");
@@ -306,6 +308,8 @@ Command add_experiment_command(CLI::App& parent) {
   o->scenario.add_to(app);
   app->add_option("--out", o->out, "Output directory: runs/<case>, the tables, summary.json and slip_control.png (resumed when present)")->required();
   app->add_flag("--quick", o->quick, "MED at 80 N m only: the hold and the shock under both strategies, 3 ring layers of 60 nodes (the CI version)");
+  app->add_option("--ratios", o->ratios, "Only these of the plan's ratios, comma-separated (low, med, od)")->delimiter(',');
+  app->add_option("--torques", o->torques, "These primary torques [N m] in place of the plan's 20,50,80,120, comma-separated")->delimiter(',');
   app->add_option("--jobs", o->jobs, "Runs at a time on this machine (per MPI rank), one thread each (default: one per core; 1 per rank under mpirun)");
   // One experiment so far; `experiment` alone is a parse error naming the subcommand it needs.
   return {group, [o] { return experiment_command(*o); }};

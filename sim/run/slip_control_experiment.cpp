@@ -5,26 +5,15 @@
 #include <cstdio>
 
 #include "pulleys/efficiency_model.hpp"
+#include "sim/core/excerpt.hpp"
 #include "sim/core/hdf5_file.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/number_text.hpp"
 #include "sim/run/run_files.hpp"
 #include "sim/scenario/reduced_scenario.hpp"
 
 namespace pushbelt {
 namespace {
-
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// A time for a message.
-std::string short_number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // Mean of v over the samples with t0 <= time <= t1.
 double window_mean(const std::vector<double>& time, const std::vector<double>& v, double t0, double t1) {
@@ -74,6 +63,32 @@ SlipControlPlan quick_slip_control_plan() {
   return p;
 }
 
+SlipControlPlan select_slip_control_cases(SlipControlPlan plan, const std::vector<std::string>& ratio_names,
+                                          const std::vector<double>& torques) {
+  if (!ratio_names.empty()) {
+    std::string known;
+    for (const SlipControlRatio& r : plan.ratios) known += (known.empty() ? "" : ", ") + r.name;
+    std::vector<SlipControlRatio> kept;
+    for (const std::string& name : ratio_names) {
+      const auto it = std::find_if(plan.ratios.begin(), plan.ratios.end(), [&](const SlipControlRatio& r) { return r.name == name; });
+      if (it == plan.ratios.end()) throw InputError("--ratios", 0, excerpt(name), "is not a ratio of this plan", known);
+    }
+    for (const SlipControlRatio& r : plan.ratios) {
+      if (std::find(ratio_names.begin(), ratio_names.end(), r.name) != ratio_names.end()) kept.push_back(r);
+    }
+    plan.ratios = kept;
+  }
+  if (!torques.empty()) {
+    for (double T : torques) {
+      if (!(std::isfinite(T) && T > 0 && T <= 1000)) {
+        throw InputError("--torques", 0, short_number(T), "is not a primary torque of the plan", "0 < value <= 1000 N m");
+      }
+    }
+    plan.torques = torques;
+  }
+  return plan;
+}
+
 std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
   auto make = [&](const SlipControlRatio& r, double T, const ClampingStrategy& strategy, bool shock, bool step) {
     SlipControlCase c;
@@ -87,25 +102,25 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
     std::snprintf(id, sizeof id, "%s_T%03.0f_%s%s", r.name.c_str(), T, c.strategy.c_str(), step ? "_step" : "");
     c.id = id;
     c.sets = plan.common;
-    for (const Override& o : std::vector<Override>{{"operation.ratio", exact(r.ratio)},
-                                                   {"operation.primary_speed", exact(plan.primary_speed)},
-                                                   {"operation.primary_torque", exact(T)},
+    for (const Override& o : std::vector<Override>{{"operation.ratio", exact_number(r.ratio)},
+                                                   {"operation.primary_speed", exact_number(plan.primary_speed)},
+                                                   {"operation.primary_torque", exact_number(T)},
                                                    {"operation.primary_drive", "speed"},
                                                    {"operation.secondary_load", "torque"},
                                                    {"operation.primary_sheave", "position"},
                                                    {"operation.secondary_sheave", "force"},
                                                    {"control.clamping", strategy.clamping},
-                                                   {"control.safety_factor", exact(strategy.safety_factor)},
-                                                   {"control.safety_torque", exact(strategy.safety_torque)},
-                                                   {"control.minimum_clamping_force", exact(plan.minimum_clamping_force)},
-                                                   {"control.slip.setpoint", exact(r.setpoint)},
-                                                   {"control.slip.step", exact(step ? plan.setpoint_step : 0.0)},
-                                                   {"control.slip.step_time", exact(plan.hold_end)},
-                                                   {"operation.torque_shock.factor", exact(shock ? plan.shock_factor : 1.0)},
-                                                   {"operation.torque_shock.start_time", exact(plan.hold_end)},
-                                                   {"operation.torque_shock.duration", exact(plan.shock_duration)},
-                                                   {"simulation.ramp_time", exact(plan.ramp_time)},
-                                                   {"simulation.end_time", exact(c.end_time)},
+                                                   {"control.safety_factor", exact_number(strategy.safety_factor)},
+                                                   {"control.safety_torque", exact_number(strategy.safety_torque)},
+                                                   {"control.minimum_clamping_force", exact_number(plan.minimum_clamping_force)},
+                                                   {"control.slip.setpoint", exact_number(r.setpoint)},
+                                                   {"control.slip.step", exact_number(step ? plan.setpoint_step : 0.0)},
+                                                   {"control.slip.step_time", exact_number(plan.hold_end)},
+                                                   {"operation.torque_shock.factor", exact_number(shock ? plan.shock_factor : 1.0)},
+                                                   {"operation.torque_shock.start_time", exact_number(plan.hold_end)},
+                                                   {"operation.torque_shock.duration", exact_number(plan.shock_duration)},
+                                                   {"simulation.ramp_time", exact_number(plan.ramp_time)},
+                                                   {"simulation.end_time", exact_number(c.end_time)},
                                                    {"simulation.stop_at_steady_state", "false"},
                                                    {"simulation.threads", "1"}}) {
       c.sets.push_back(o);
@@ -120,7 +135,9 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
         out.push_back(make(r, T, st, events && T == plan.shock_torque && st.name != strategy_safety_torque, false));
       }
     }
-    if (events && plan.step_run) {
+    // The step belongs to the plan's step torque: a part without that torque has no step run.
+    const bool step_torque = std::find(plan.torques.begin(), plan.torques.end(), plan.step_torque) != plan.torques.end();
+    if (events && plan.step_run && step_torque) {
       for (const ClampingStrategy& st : plan.strategies) {
         if (st.name == strategy_slip) out.push_back(make(r, plan.step_torque, st, false, true));
       }

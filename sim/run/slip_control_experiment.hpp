@@ -78,6 +78,14 @@ SlipControlPlan full_slip_control_plan();
 // layers of 60 nodes per pack. No step run: its comparison with the linear loop does not pass yet
 // (docs/control.md), and `make validate` reports it.
 SlipControlPlan quick_slip_control_plan();
+// A part of `plan` for a researcher's question or a machine's hours: the named ratios (of the
+// plan's, in its order) and these torques in place of the plan's; empty keeps the plan's. The
+// shock and the step stay at their torque, so they are in the part only when it has that torque.
+// The cases keep their ids, so a part resumes into the whole plan's directory and back. Throws
+// InputError naming `--ratios` or `--torques` for a ratio the plan lacks or a torque that is not
+// a positive number of at most 1000 N m.
+SlipControlPlan select_slip_control_cases(SlipControlPlan plan, const std::vector<std::string>& ratio_names,
+                                          const std::vector<double>& torques);
 
 struct SlipControlCase {
   std::string id;  // med_T080_slip

@@ -37,6 +37,17 @@ TEST(CmdExperiment, BadOptionsExitTwoNamingThem) {
   r = run_pushbelt("experiment slip-control " + scenario + " --set control.slip.damping_ratio=5 --out /tmp/pushbelt_cmd_experiment_x");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("control.slip.damping_ratio"), std::string::npos) << r.err;
+  r = run_pushbelt("experiment slip-control " + scenario + " --ratios med,high --out /tmp/pushbelt_cmd_experiment_x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--ratios"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("high"), std::string::npos) << r.err;
+  r = run_pushbelt("experiment slip-control " + scenario + " --torques 20,-5 --out /tmp/pushbelt_cmd_experiment_x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--torques"), std::string::npos) << r.err;
+  r = run_pushbelt("experiment slip-control " + scenario + " --torques 20,abc --out /tmp/pushbelt_cmd_experiment_x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--torques"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("/tmp/pushbelt_cmd_experiment_x/runs"));
 }
 
 }  // namespace

@@ -56,6 +56,40 @@ TEST(SlipControlExperiment, FullPlanIsEveryRatioTorqueAndStrategyWithTheEventsAt
   EXPECT_EQ(slip_control_cases(quick_slip_control_plan()).size(), 2u);  // the two shocks
 }
 
+TEST(SlipControlExperiment, APartOfThePlanKeepsItsCaseIdsAndItsEventsOnlyAtTheirTorque) {
+  const SlipControlPlan full = full_slip_control_plan();
+  std::set<std::string> ids;
+  for (const SlipControlCase& c : slip_control_cases(full)) ids.insert(c.id);
+  // Low torque at every ratio: three strategies each, no shock and no step (they are at 80 N m).
+  const std::vector<SlipControlCase> low = slip_control_cases(select_slip_control_cases(full, {}, {20}));
+  EXPECT_EQ(low.size(), 3u * 3u);
+  for (const SlipControlCase& c : low) {
+    EXPECT_TRUE(ids.count(c.id)) << c.id;  // resumes into the whole plan's directory
+    EXPECT_FALSE(c.shock || c.step) << c.id;
+    EXPECT_DOUBLE_EQ(c.torque, 20);
+  }
+  // MED at 80 N m: its three strategies, two of them with the shock, and the step run.
+  const std::vector<SlipControlCase> med = slip_control_cases(select_slip_control_cases(full, {"med"}, {80}));
+  EXPECT_EQ(med.size(), 3u + 1u);
+  int shocks = 0, steps = 0;
+  for (const SlipControlCase& c : med) {
+    EXPECT_TRUE(ids.count(c.id)) << c.id;
+    shocks += c.shock;
+    steps += c.step;
+  }
+  EXPECT_EQ(shocks, 2);
+  EXPECT_EQ(steps, 1);
+  // The named ratios come in the plan's order, whatever the order given.
+  const SlipControlPlan two = select_slip_control_cases(full, {"od", "low"}, {});
+  ASSERT_EQ(two.ratios.size(), 2u);
+  EXPECT_EQ(two.ratios[0].name, "low");
+  EXPECT_EQ(two.ratios[1].name, "od");
+  EXPECT_EQ(two.torques, full.torques);
+  EXPECT_THROW(select_slip_control_cases(full, {"high"}, {}), InputError);
+  EXPECT_THROW(select_slip_control_cases(full, {}, {0.0}), InputError);
+  EXPECT_THROW(select_slip_control_cases(full, {}, {std::nan("")}), InputError);
+}
+
 TEST(SlipControlExperiment, StepRiseTimeAndOvershootOfKnownResponses) {
   const double t_step = 0.3, step = 0.005, base = 0.02, tau = 0.02;
   const std::vector<double> t = times(0.2, 0.6, 1e-4);
