@@ -72,20 +72,24 @@ void write_table(const fs::path& path, const CsvTable& t) { atomic_write_file(pa
 // Efficiency against torque, per ratio and strategy, and slip control's gain over each baseline.
 void efficiency_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::map<std::string, CaseData>& data, JsonWriter& j) {
   CsvTable table({"ratio_name", "ratio", "torque", "strategy", "setpoint", "slip", "slip_low", "slip_high", "efficiency",
-                  "efficiency_with_pump", "pump_power", "Tp", "Ts", "Fp", "Fs", "at_minimum_force"});
+                  "efficiency_with_pump", "pump_power", "Tp", "Ts", "Fp", "Fs", "at_minimum_force", "minimum_force_torque"});
   CsvTable gains({"ratio_name", "torque", "baseline", "efficiency_baseline", "efficiency_slip", "gain", "relative_gain",
                   "gain_with_pump", "Fs_baseline", "Fs_slip"});
   j.key("efficiency").begin_array();
   for (const SlipControlRatio& r : plan.ratios) {
     for (double T : plan.torques) {
       std::map<std::string, HoldMeasurement> by;
+      std::map<std::string, double> at_minimum_below;  // the torque below which the strategy sits at the minimum force
       for (const ClampingStrategy& st : plan.strategies) {
         for (const auto& [id, d] : data) {
           if (d.c->step || d.c->ratio.name != r.name || d.c->torque != T || d.c->strategy != st.name || !d.ts) continue;
           const HoldMeasurement h = measure_hold(*d.ts, d.scenario, plan.hold_start, plan.hold_end);
+          const MinimumForceTorques below = minimum_force_torques(d.scenario, h.Fp / h.Fs);  // at the measured Psi
+          const double T_min = st.name == strategy_slip ? below.slip : below.safety;
           by[st.name] = h;
+          at_minimum_below[st.name] = T_min;
           table.add({r.name, r.ratio, T, st.name, r.setpoint, h.slip, h.slip_low, h.slip_high, h.efficiency, h.efficiency_with_pump,
-                     h.pump_power, h.Tp, h.Ts, h.Fp, h.Fs, h.at_minimum_force});
+                     h.pump_power, h.Tp, h.Ts, h.Fp, h.Fs, h.at_minimum_force, T_min});
         }
       }
       if (!by.count(strategy_slip) || by.size() < 2) continue;
@@ -94,18 +98,20 @@ void efficiency_outputs(const fs::path& dir, const SlipControlPlan& plan, const 
       for (const auto& [name, h] : by) {
         j.key(name).begin_object().field("slip", h.slip).field("slip_low", h.slip_low).field("slip_high", h.slip_high);
         j.field("efficiency", h.efficiency).field("efficiency_with_pump", h.efficiency_with_pump).field("Fs", h.Fs).field("Fp", h.Fp);
-        j.field("at_minimum_force", h.at_minimum_force).end_object();
+        j.field("at_minimum_force", h.at_minimum_force).field("minimum_force_torque", at_minimum_below[name]).end_object();
       }
       j.end_object().end_object();
       const HoldMeasurement& sl = by[strategy_slip];
-      std::printf("  %-3s %5.0f N m: slip control %.3f %% (10 ms band %.3f-%.3f %%), Fs %.0f N, efficiency %.4f\n", r.name.c_str(), T,
-                  100 * sl.slip, 100 * sl.slip_low, 100 * sl.slip_high, sl.Fs, sl.efficiency);
+      std::printf("  %-3s %5.0f N m: slip control %.3f %% (10 ms band %.3f-%.3f %%), Fs %.0f N (at the minimum below %.0f N m), "
+                  "efficiency %.4f\n", r.name.c_str(), T, 100 * sl.slip, 100 * sl.slip_low, 100 * sl.slip_high, sl.Fs,
+                  at_minimum_below[strategy_slip], sl.efficiency);
       for (const auto& [name, b] : by) {
         if (name == strategy_slip) continue;
         gains.add({r.name, T, name, b.efficiency, sl.efficiency, sl.efficiency - b.efficiency, sl.efficiency / b.efficiency - 1,
                    sl.efficiency_with_pump - b.efficiency_with_pump, b.Fs, sl.Fs});
-        std::printf("      against %-13s: slip %.3f %%, Fs %.0f N, efficiency %.4f: gain %+.4f (with pump %+.4f)\n", name.c_str(),
-                    100 * b.slip, b.Fs, b.efficiency, sl.efficiency - b.efficiency, sl.efficiency_with_pump - b.efficiency_with_pump);
+        std::printf("      against %-13s: slip %.3f %%, Fs %.0f N (at the minimum below %.0f N m), efficiency %.4f: gain %+.4f (with pump %+.4f)\n",
+                    name.c_str(), 100 * b.slip, b.Fs, at_minimum_below[name], b.efficiency, sl.efficiency - b.efficiency,
+                    sl.efficiency_with_pump - b.efficiency_with_pump);
       }
     }
   }

@@ -59,6 +59,19 @@ SlipControlDesign slip_control_design(const Scenario& s, double nu, const std::o
   return d;
 }
 
+MinimumForceTorques minimum_force_torques(const Scenario& s, double psi) {
+  if (!(psi > 0)) throw std::invalid_argument("minimum_force_torques: Psi must be > 0");
+  const Scenario::Control& c = s.control;
+  const TractionCurve curve = traction_curve(s);
+  const SlipSchedulePoint at = slip_schedule_point(s);
+  // The belt torque one unit of traction coefficient carries at the minimum force.
+  const double per_mu = 2.0 * at.Rp * c.minimum_clamping_force * std::min(psi, 1.0) / at.cos_beta;
+  MinimumForceTorques t;
+  t.safety = c.safety_factor > 0 ? std::max(0.0, (curve.peak_mu() * per_mu - c.safety_torque) / c.safety_factor) : 0.0;
+  t.slip = std::max(0.0, curve.mu(c.slip_setpoint)) * per_mu;
+  return t;
+}
+
 void build_clamping_control(const Scenario& s, Model& m) {
   const Scenario::Control& c = s.control;
   ClampingControlModel& k = m.control;

@@ -47,6 +47,19 @@ struct SlipControlDesign {
 };
 SlipControlDesign slip_control_design(const Scenario& s, double nu, const std::optional<TractionAt>& plant = std::nullopt);
 
+// The primary torque below which a clamping strategy sits at the actuator's minimum force
+// (control.minimum_clamping_force) at the scenario's ratio, with the smaller force Fs min(Psi, 1)
+// (eq 5.3): thesis 7.3's reason why OD, with its large primary radius, gains little. Eq 5.1's
+// capacity S_f |T| + T_sf reaches the minimum at T = (2 mu_max Rp F_min min(Psi,1) / cos(beta) - T_sf) / S_f
+// (control.safety_factor, control.safety_torque; at most 0: never at the minimum), and the slip
+// controller's belt carries T = 2 mu(nu_set) Rp F_min min(Psi,1) / cos(beta) at the minimum on the
+// reduced traction curve, at its setpoint (control.slip.setpoint): below it the slip stays under
+// the setpoint at the minimum force.
+struct MinimumForceTorques {
+  double safety = 0, slip = 0;  // [N m]
+};
+MinimumForceTorques minimum_force_torques(const Scenario& s, double psi);
+
 // Builds the Model. Throws InputError for what cannot be simulated (naming the scenario key): a
 // time step above the critical estimate, a belt that cannot be assembled.
 Model build_model(const Scenario& s);

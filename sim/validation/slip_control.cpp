@@ -58,8 +58,13 @@ ReportSection validate_slip_control(ValidationContext& c) {
                    "input, the actuation the element level does not model.\n\n";
 
   // 1. Efficiency against torque, and the hold at each slip-controlled point.
-  md += "| ratio | torque [N m] | strategy | slip (10 ms band) | Fs [N] | at minimum force | efficiency | with pump | slip control's gain "
-        "(with pump) |\n|---|---|---|---|---|---|---|---|---|\n";
+  // Thesis 7.3: where eq 5.3 and the slip controller both ask less than the actuator's minimum, the
+  // strategies clamp alike; a large primary radius (OD) puts that torque high, so OD gains little.
+  md += "'Minimum below' is the torque under which the strategy clamps at the actuator's minimum force (eq 5.3 inverted, or the "
+        "reduced traction curve at the setpoint, with the smaller force at the measured Psi): where both strategies are below it they "
+        "clamp alike, and a large primary radius (OD) puts it high (thesis 7.3).\n\n";
+  md += "| ratio | torque [N m] | strategy | slip (10 ms band) | Fs [N] | at minimum force | minimum below [N m] | efficiency | with pump | "
+        "slip control's gain (with pump) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : root["efficiency"]) {
     const std::string ratio = e["ratio"].as<std::string>();
     const double T = e["torque"].as<double>(), set = e["setpoint"].as<double>();
@@ -82,6 +87,7 @@ ReportSection validate_slip_control(ValidationContext& c) {
       md += table_row({ratio, format_value(T), name == "slip" ? "slip " + pct(set) : name,
                        pct(h["slip"].as<double>()) + " (" + pct(h["slip_low"].as<double>()) + "-" + pct(h["slip_high"].as<double>()) + ")",
                        format_value(h["Fs"].as<double>()), format_value(h["at_minimum_force"].as<double>()),
+                       h["minimum_force_torque"] ? format_value(h["minimum_force_torque"].as<double>()) : std::string("-"),
                        format_value(h["efficiency"].as<double>()), format_value(h["efficiency_with_pump"].as<double>()), gain});
     }
     // Where the actuator sat at its minimum the slip is whatever that force leaves: no setpoint to hold.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "pulleys/slip_control.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/build_model.hpp"
 #include "tests/support/process.hpp"
@@ -38,6 +39,34 @@ TEST(BuildControl, SetpointTractionAndBandwidthsComeFromTheScenario) {
   EXPECT_NEAR(m.control.closed_loop_bandwidth, 2 * M_PI * 4, 1e-9);
   EXPECT_EQ(m.control.start_time, 0.03);  // it takes over when the load ramp ends
   EXPECT_EQ(model({}).control.mode, ClampingMode::fixed);
+}
+
+// Eq 5.3 inverted: at the threshold torque the safety strategy asks exactly the minimum force
+// (pulleys/slip_control's eq 5.3, not this function's algebra), and the thresholds grow with the
+// primary radius, from LOW to OD (thesis 7.3: why OD gains little).
+TEST(BuildControl, MinimumForceTorqueIsWhereEquation5_3AsksTheMinimum) {
+  double last = 0;
+  for (const char* ratio : {"0.45", "1", "2.25"}) {
+    for (const char* margin : {"0", "30"}) {
+      const Scenario s = load_scenario(std::nullopt, {{"operation.ratio", ratio}, {"control.clamping", "safety-factor"},
+                                                      {"operation.secondary_sheave", "force"}, {"control.safety_factor", "1.3"},
+                                                      {"control.safety_torque", margin}, {"control.minimum_clamping_force", "8184"}});
+      const Model m = build_model(s);
+      for (double psi : {0.8, 1.0, 1.4}) {
+        const MinimumForceTorques t = minimum_force_torques(s, psi);
+        const double capacity = 1.3 * t.safety + std::stod(margin);
+        EXPECT_NEAR(safety_factor_secondary_force(1.0, capacity, m.path.Rp, m.pulley[secondary].cos_beta, m.control.mu_max, psi), 8184,
+                    1e-6)
+            << "rg " << ratio << " margin " << margin << " psi " << psi;
+        // The slip controller's belt at the minimum: mu(2 %) = 0.066 of the reference curve.
+        EXPECT_NEAR(t.slip, 2 * 0.066 * m.path.Rp * 8184 * std::min(psi, 1.0) / m.pulley[secondary].cos_beta, 1e-9);
+      }
+      if (std::string(margin) == "0") {
+        EXPECT_GT(minimum_force_torques(s, 1.0).safety, last) << "rg " << ratio;
+        last = minimum_force_torques(s, 1.0).safety;
+      }
+    }
+  }
 }
 
 TEST(BuildControl, ControllersTheOperatingModeCannotCarryAreRefused) {
