@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/support/process.hpp"
 
@@ -26,27 +29,22 @@ TEST(CmdExperiment, ASecondaryTooLightForTheActuatorIsRefusedBeforeAnyRun) {
 
 TEST(CmdExperiment, BadOptionsExitTwoNamingThem) {
   const std::string scenario = std::string(PUSHBELT_SOURCE_DIR) + "/assets/scenarios/p811_slip_control.yaml";
-  auto r = run_pushbelt("experiment slip-control " + scenario + " --quick --jobs 0 --out /tmp/pushbelt_cmd_experiment_jobs");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--jobs"), std::string::npos) << r.err;
-  r = run_pushbelt("experiment slip-control " + scenario);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
-  r = run_pushbelt("experiment nonsense --out /tmp/x");
-  EXPECT_EQ(r.status, 2);
-  r = run_pushbelt("experiment slip-control " + scenario + " --set control.slip.damping_ratio=5 --out /tmp/pushbelt_cmd_experiment_x");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("control.slip.damping_ratio"), std::string::npos) << r.err;
-  r = run_pushbelt("experiment slip-control " + scenario + " --ratios med,high --out /tmp/pushbelt_cmd_experiment_x");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--ratios"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("high"), std::string::npos) << r.err;
-  r = run_pushbelt("experiment slip-control " + scenario + " --torques 20,-5 --out /tmp/pushbelt_cmd_experiment_x");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--torques"), std::string::npos) << r.err;
-  r = run_pushbelt("experiment slip-control " + scenario + " --torques 20,abc --out /tmp/pushbelt_cmd_experiment_x");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--torques"), std::string::npos) << r.err;
+  const std::string out = " --out /tmp/pushbelt_cmd_experiment_x";
+  // The arguments, and what the message must name ("" where the parser's own message will do).
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"experiment slip-control " + scenario + " --quick --jobs 0" + out, {"--jobs"}},
+      {"experiment slip-control " + scenario, {"--out"}},
+      {"experiment nonsense" + out, {}},
+      {"experiment slip-control " + scenario + " --set control.slip.damping_ratio=5" + out, {"control.slip.damping_ratio"}},
+      {"experiment slip-control " + scenario + " --ratios med,high" + out, {"--ratios", "high"}},
+      {"experiment slip-control " + scenario + " --torques 20,-5" + out, {"--torques"}},
+      {"experiment slip-control " + scenario + " --torques 20,abc" + out, {"--torques"}},
+  };
+  for (const auto& [args, named] : cases) {
+    const auto r = run_pushbelt(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    for (const std::string& n : named) EXPECT_NE(r.err.find(n), std::string::npos) << args << "\n" << r.err;
+  }
   EXPECT_FALSE(fs::exists("/tmp/pushbelt_cmd_experiment_x/runs"));
 }
 
