@@ -15,6 +15,13 @@
 namespace pushbelt {
 namespace {
 
+// The torque's part of a case id: T080.
+std::string torque_id(double T) {
+  char id[24];
+  std::snprintf(id, sizeof id, "T%03.0f", T);
+  return id;
+}
+
 // Mean of v over the samples with t0 <= time <= t1.
 double window_mean(const std::vector<double>& time, const std::vector<double>& v, double t0, double t1) {
   double sum = 0;
@@ -79,10 +86,17 @@ SlipControlPlan select_slip_control_cases(SlipControlPlan plan, const std::vecto
     plan.ratios = kept;
   }
   if (!torques.empty()) {
+    std::vector<std::string> ids;  // a case's id names its torque in whole N m: two torques, two ids
     for (double T : torques) {
       if (!(std::isfinite(T) && T > 0 && T <= 1000)) {
         throw InputError("--torques", 0, short_number(T), "is not a primary torque of the plan", "0 < value <= 1000 N m");
       }
+      const std::string id = torque_id(T);
+      if (std::find(ids.begin(), ids.end(), id) != ids.end()) {
+        throw InputError("--torques", 0, short_number(T), "gives the case id " + id + " of another torque given",
+                         "torques that differ in whole N m, each once");
+      }
+      ids.push_back(id);
     }
     plan.torques = torques;
   }
@@ -98,9 +112,7 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
     c.shock = shock;
     c.step = step;
     c.end_time = shock ? plan.shock_end : step ? plan.step_end : plan.hold_end;
-    char id[80];
-    std::snprintf(id, sizeof id, "%s_T%03.0f_%s%s", r.name.c_str(), T, c.strategy.c_str(), step ? "_step" : "");
-    c.id = id;
+    c.id = r.name + "_" + torque_id(T) + "_" + c.strategy + (step ? "_step" : "");
     c.sets = plan.common;
     for (const Override& o : std::vector<Override>{{"operation.ratio", exact_number(r.ratio)},
                                                    {"operation.primary_speed", exact_number(plan.primary_speed)},

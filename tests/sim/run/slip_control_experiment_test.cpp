@@ -88,6 +88,10 @@ TEST(SlipControlExperiment, APartOfThePlanKeepsItsCaseIdsAndItsEventsOnlyAtTheir
   EXPECT_THROW(select_slip_control_cases(full, {"high"}, {}), InputError);
   EXPECT_THROW(select_slip_control_cases(full, {}, {0.0}), InputError);
   EXPECT_THROW(select_slip_control_cases(full, {}, {std::nan("")}), InputError);
+  // Two torques of one case id (whole N m) would run into one directory.
+  EXPECT_THROW(select_slip_control_cases(full, {}, {20, 20}), InputError);
+  EXPECT_THROW(select_slip_control_cases(full, {}, {20, 20.2}), InputError);
+  EXPECT_EQ(slip_control_cases(select_slip_control_cases(full, {"low"}, {12.5, 20})).size(), 2u * 3u);
 }
 
 TEST(SlipControlExperiment, StepRiseTimeAndOvershootOfKnownResponses) {
