@@ -198,6 +198,11 @@ def plot_wear(plt, d):
     return fig
 
 
+def not_in_part(ax, what):
+    """An empty panel of a part of the plan says so, instead of empty axes."""
+    ax.text(0.5, 0.5, "%s: not in this part of the plan" % what, ha="center", va="center", transform=ax.transAxes, color="0.4")
+
+
 def plot_slip_control(plt, d):
     """`pushbelt experiment slip-control`: efficiency against torque (thesis fig 7.7), the torque shock's
     slip and its F-v passes against the wear boundary (figs 5.4, 5.5), and the setpoint step."""
@@ -237,11 +242,14 @@ def plot_slip_control(plt, d):
     ax.set_ylabel("slip [%]")
     ax.set_title("torque shock on the secondary (thesis fig 5.5)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize="small")
-    tx = ax.twinx()
-    pts = [p for p in series if p["strategy"] == "slip"]
-    tx.plot([float(p["time"]) for p in pts], [float(p["Ts"]) for p in pts], color="0.6", lw=0.8)
-    tx.set_ylabel("secondary torque, slip-control run [N m]", color="0.4")
+    if series:
+        ax.legend(fontsize="small")
+        tx = ax.twinx()
+        pts = [p for p in series if p["strategy"] == "slip"]
+        tx.plot([float(p["time"]) for p in pts], [float(p["Ts"]) for p in pts], color="0.6", lw=0.8)
+        tx.set_ylabel("secondary torque, slip-control run [N m]", color="0.4")
+    else:
+        not_in_part(ax, "the shock")
     ax = axes[1][0]
     top = 1.0
     for j, strategy in enumerate(styles):
@@ -262,7 +270,10 @@ def plot_slip_control(plt, d):
     ax.set_ylabel("element normal force, both flanks [N]")
     ax.set_title("F-v diagram of the shock's block passes (thesis fig 5.4)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize="x-small")
+    if passes or boundary:
+        ax.legend(fontsize="x-small")
+    else:
+        not_in_part(ax, "the shock")
     ax = axes[1][1]
     if step:
         ax.plot([float(p["time"]) for p in step], [float(p["normalised"]) for p in step], label="element level")
@@ -271,6 +282,8 @@ def plot_slip_control(plt, d):
         ax.set_title("setpoint step %+.1f %%: rise %.0f ms (linear loop %.0f ms), overshoot %.0f %% (%.0f %%)"
                      % (100 * st["step"], 1e3 * st["rise_time"], 1e3 * st["predicted_rise_time"], 100 * st["overshoot"],
                         100 * st["predicted_overshoot"]), fontsize="small")
+    else:
+        not_in_part(ax, "the setpoint step")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("slip change over the step")
     ax.grid(True, alpha=0.3)
