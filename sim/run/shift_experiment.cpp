@@ -1,4 +1,3 @@
-#include "sim/core/number_text.hpp"
 #include "sim/run/shift_experiment.hpp"
 
 #include <cmath>
@@ -7,6 +6,7 @@
 #include <stdexcept>
 
 #include "pulleys/shift_models.hpp"
+#include "sim/core/number_text.hpp"
 #include "sim/engine/belt_assembly.hpp"
 #include "sim/engine/measurement.hpp"
 #include "sim/engine/model.hpp"
