@@ -32,13 +32,14 @@ test: build
 
 # The fast tests (every folder but the physics cases of tests/validation) built with AddressSanitizer
 # and UndefinedBehaviorSanitizer in their own build directory; any report fails the run. CI runs it.
-# SANITIZE_SKIP leaves out the tests whose cost is only the length of a physics run (10-28 times
-# slower under the sanitizers: 690 s and 635 s of CI's 5400 s): each of their code paths is run by
-# a shorter test here (the capstan's ring by RingLayer.NoFrictionNoTensionChange, the shock's pulse by
+# SANITIZE_SKIP leaves out the tests whose cost is only the length of a run (10-28 times slower
+# under the sanitizers: 690 s and 635 s of CI's 5400 s for the first two). Each of their code paths
+# is run sanitized by a shorter test: the ring layer by every belt test, the shock's pulse by
 # TorqueShock.RaisedCosinePulseHasItsPeakAndImpulse and the slip-control tests, the free block by
-# Integrator.SpinAboutAPrincipalAxisStaysPut), and the full tests run without sanitizers in `make test`.
+# Integrator.SpinAboutAPrincipalAxisStaysPut, results.h5's writer by CheckpointFile's resumed run and
+# the Hdf5File tests, the MPI ranks by CmdValidate.UnderMpirun. All of them run in `make test`.
 SANITIZE_BUILD ?= build-sanitize
-SANITIZE_SKIP ?= ^(RingLayer\.CapstanRatioAtTheSlidingLimitIsExpMuAlpha|TorqueShock\.ShockBeyondTheCapacityMakesTheBeltSlip|Integrator\.FreeBlockKeepsEnergyAndAngularMomentumOver1e5Steps|Integrator\.WithoutTheGyroscopicTermAFreeBlockKeepsItsBodySpin)$$
+SANITIZE_SKIP ?= ^(RingLayer\.CapstanRatioAtTheSlidingLimitIsExpMuAlpha|TorqueShock\.ShockBeyondTheCapacityMakesTheBeltSlip|Integrator\.FreeBlockKeepsEnergyAndAngularMomentumOver1e5Steps|Integrator\.WithoutTheGyroscopicTermAFreeBlockKeepsItsBodySpin|RingLayer\.NoFrictionNoTensionChange|results_file_h5|CmdSweep\.UnderMpirunTheRanksSplitTheCasesAndTheTableIsTheSame)$$
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPUSHBELT_BENCH=OFF -DPUSHBELT_NATIVE=OFF -DPUSHBELT_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
