@@ -32,6 +32,8 @@ test: build
 
 # The fast tests (every folder but the physics cases of tests/validation) built with AddressSanitizer
 # and UndefinedBehaviorSanitizer in their own build directory; any report fails the run. CI runs it.
+# -O1 -g1 (the sanitizers' own advice, with line tables for their reports) builds in about half the
+# time of -O2 -g, the largest part of CI's time.
 # SANITIZE_SKIP leaves out the tests whose cost is only the length of a run (10-28 times slower
 # under the sanitizers: 690 s and 635 s of CI's 5400 s for the first two). Each of their code paths
 # is run sanitized by a shorter test: the ring layer by every belt test, the shock's pulse by
@@ -41,7 +43,8 @@ test: build
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_SKIP ?= ^(RingLayer\.CapstanRatioAtTheSlidingLimitIsExpMuAlpha|TorqueShock\.ShockBeyondTheCapacityMakesTheBeltSlip|Integrator\.FreeBlockKeepsEnergyAndAngularMomentumOver1e5Steps|Integrator\.WithoutTheGyroscopicTermAFreeBlockKeepsItsBodySpin|RingLayer\.NoFrictionNoTensionChange|results_file_h5|CmdSweep\.UnderMpirunTheRanksSplitTheCasesAndTheTableIsTheSame)$$
 test-sanitize: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPUSHBELT_BENCH=OFF -DPUSHBELT_NATIVE=OFF -DPUSHBELT_PYTHON=OFF \
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	  -DPUSHBELT_BENCH=OFF -DPUSHBELT_NATIVE=OFF -DPUSHBELT_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
