@@ -104,7 +104,8 @@ inline Factors factors(const SplineLayer& L, const std::array<int, 4>& s) {
 inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, int segment, double u, int max_steps) {
   const Eigen::Vector3d* x = L.nodes;
   const int n = L.n;
-  int j = ((segment % n) + n) % n;
+  // A hint is a segment of the layer already but for a layer that changed: no division then.
+  int j = segment >= 0 && segment < n ? segment : ((segment % n) + n) % n;
   for (int it = 0; it < max_steps; ++it) {
     const auto s = spline_support(j, n);
     const spline_detail::Factors fa = spline_detail::factors(L, s);
@@ -131,11 +132,11 @@ inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d
     u -= step;
     while (u > 1.0) {
       u -= 1.0;
-      j = (j + 1) % n;
+      j = j + 1 == n ? 0 : j + 1;
     }
     while (u < 0.0) {
       u += 1.0;
-      j = (j + n - 1) % n;
+      j = j == 0 ? n - 1 : j - 1;
     }
     if (done) break;
   }

@@ -166,7 +166,7 @@ void stage_block_pairs(const Model& m, Data& d) {
     return;
   }
   for (int b = mine.begin; b < mine.end; ++b) {
-    const int a = (b + 1) % nb;  // the block ahead
+    const int a = next_in_loop(b, nb);  // the block ahead
     const Mat3& Rb = d.block_rot[b];
     const Mat3& Ra = d.block_rot[a];
     const Vec3& pb = d.blocks.pos[b];
@@ -249,7 +249,7 @@ void stage_block_pair_gather(const Model& m, Data& d) {
   const int nb = m.block.count;
   const IndexRange mine = my_blocks(m, d);
   for (int b = mine.begin; b < mine.end; ++b) {
-    const int behind = (b + nb - 1) % nb;
+    const int behind = prev_in_loop(b, nb);
     d.acc.block_force[b] += d.acc.pair_force[b] - d.acc.pair_force[behind];
     d.acc.block_torque[b] += d.acc.pair_torque_front[b] + d.acc.pair_torque_back[behind];
   }

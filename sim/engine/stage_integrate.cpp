@@ -74,13 +74,17 @@ void stage_integrate(const Model& m, Data& d) {
     d.block_rot[b] = q.toRotationMatrix();
   }
 
-  const int n = m.ring.nodes;
-  const IndexRange nodes = my_nodes(m, d);
-  for (int idx = nodes.begin; idx < nodes.end; ++idx) {
-    const double inv = 1.0 / m.ring.node_mass[(idx / n) % m.ring.layers];
-    d.rings.vel[idx] += dt * inv * d.acc.node_force[idx];
-    d.rings.pos[idx] += dt * d.rings.vel[idx];
-  }
+  // The inverse mass once per layer (the same quotient, so the same bits), not once per node.
+  int inv_layer = -1;
+  double inv = 0;
+  for_each_node(my_nodes(m, d), m.ring.nodes, m.ring.layers, [&](const RingNode& node) {
+    if (node.l != inv_layer) {
+      inv_layer = node.l;
+      inv = 1.0 / m.ring.node_mass[node.k];
+    }
+    d.rings.vel[node.idx] += dt * inv * d.acc.node_force[node.idx];
+    d.rings.pos[node.idx] += dt * d.rings.vel[node.idx];
+  });
 
   // The shafts and sheaves; the end of the step's parallel region is the barrier after it.
 #pragma omp single nowait

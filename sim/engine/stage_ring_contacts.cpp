@@ -94,7 +94,7 @@ int walk_to_nearest_block(const Data& d, int nb, int b, const Vec3& x) {
   double here = dist(b);
   for (int dir : {+1, -1}) {
     for (;;) {
-      const int next = (b + dir + nb) % nb;
+      const int next = dir > 0 ? next_in_loop(b, nb) : prev_in_loop(b, nb);
       const double there = dist(next);
       if (!(there < here)) break;
       b = next;
@@ -139,30 +139,26 @@ void stage_ring_segments(const Model& m, Data& d) {
   // With the implicit update the dampers act in the layer's solve (stage_ring_gather), which
   // also writes the segments' power then.
   const bool damped = m.opt.on(Part::ring_damping) && !m.ring.implicit_axial;
-  const IndexRange mine = my_nodes(m, d);
-  for (int idx = mine.begin; idx < mine.end; ++idx) {
-    const int l = idx / n;
-    const int i = idx % n;
-    const std::size_t next = std::size_t(l) * n + (i + 1) % n;
-    const double damping = damped ? m.ring.axial_damping[l % layers] : 0.0;
-    const SegmentForce f = segment_force(EA, m.ring.segment_rest[l % layers], damping, d.rings.pos[idx],
-                                         d.rings.pos[next], d.rings.vel[idx], d.rings.vel[next]);
+  for_each_node(my_nodes(m, d), n, layers, [&](const RingNode& node) {
+    const int idx = node.idx;
+    const std::size_t next = std::size_t(node.l) * n + next_in_loop(node.i, n);
+    const double damping = damped ? m.ring.axial_damping[node.k] : 0.0;
+    const SegmentForce f = segment_force(EA, m.ring.segment_rest[node.k], damping, d.rings.pos[idx], d.rings.pos[next],
+                                         d.rings.vel[idx], d.rings.vel[next]);
     d.segment_dir[idx] = f.direction;
     d.segment_rate[idx] = f.rate;
     d.segment_tension[idx] = f.tension;
     d.segment_power[idx] = f.power;
     d.segment_elastic[idx] = f.elastic;
-  }
+  });
 }
 
 void stage_ring_tangents(const Model& m, Data& d) {
   const int n = m.ring.nodes;
-  const IndexRange mine = my_nodes(m, d);
-  for (int idx = mine.begin; idx < mine.end; ++idx) {
-    const int i = idx % n;
-    const std::size_t prev = std::size_t(idx / n) * n + (i + n - 1) % n;
-    d.ring_scale[idx] = tangent_scale_of_directions(d.segment_dir[prev], d.segment_dir[idx]);
-  }
+  for_each_node(my_nodes(m, d), n, m.ring.layers, [&](const RingNode& node) {
+    const std::size_t prev = std::size_t(node.l) * n + prev_in_loop(node.i, n);
+    d.ring_scale[node.idx] = tangent_scale_of_directions(d.segment_dir[prev], d.segment_dir[node.idx]);
+  });
 }
 
 void stage_block_ring(const Model& m, Data& d) {
@@ -246,15 +242,13 @@ void stage_ring_ring(const Model& m, Data& d) {
   const double dt = m.opt.dt;
   PointContactLaw law = m.ring_ring;
   law.friction = m.opt.on(Part::ring_ring_friction);
-  const IndexRange mine = my_nodes(m, d);
-  for (int idx = mine.begin; idx < mine.end; ++idx) {
-    const int l = idx / n;
-    const int k = l % layers;
+  for_each_node(my_nodes(m, d), n, layers, [&](const RingNode& node) {
+    const int idx = node.idx, l = node.l;
     RingCoupling& coupling = d.acc.layer[idx];
-    if (k == 0) {
+    if (node.k == 0) {
       coupling.force.setZero();
       d.power.ring_ring[idx] = 0;
-      continue;
+      return;
     }
     const std::size_t below = std::size_t(l - 1) * n;
     const Vec3& x = d.rings.pos[idx];
@@ -269,7 +263,7 @@ void stage_ring_ring(const Model& m, Data& d) {
     const Vec3 in_plane = Vec3(sp.tangent.y(), -sp.tangent.x(), 0.0).normalized();
     Vec3 normal = in_plane;
     if (m.ring_ring_normal_from_blocks) {
-      const int pack = l / layers;
+      const int pack = l < layers ? 0 : 1;
       // The nearest block changes when the layer has slid half a block over the blocks (ms);
       // every 16th step is plenty.
       if (d.step % 16 == 0) d.node_block[idx] = walk_to_nearest_block(d, m.block.count, d.node_block[idx], x);
@@ -290,7 +284,7 @@ void stage_ring_ring(const Model& m, Data& d) {
     capture_contact(d, &ContactCapture::ring_ring, idx, x, v_rel);
     set_coupling(coupling, sp, -r.force);
     d.power.ring_ring[idx] = r.power;
-  }
+  });
 }
 
 namespace {
@@ -310,8 +304,8 @@ void implicit_axial_update(const Model& m, Data& d, int l) {
                        &d.ring_solve_scratch[std::size_t(l) * implicit_axial_scratch(n)]);
   for (int i = 0; i < n; ++i) {
     const std::size_t idx = base + i;
-    const std::size_t prev = base + (i + n - 1) % n;
-    d.acc.node_force[idx] += tau[i] * d.segment_dir[idx] - tau[(i + n - 1) % n] * d.segment_dir[prev];
+    const int before = prev_in_loop(i, n);
+    d.acc.node_force[idx] += tau[i] * d.segment_dir[idx] - tau[before] * d.segment_dir[base + before];
   }
   for (int i = 0; i < n; ++i) {
     const std::size_t idx = base + i;
@@ -355,7 +349,7 @@ void stage_ring_gather(const Model& m, Data& d) {
     }
     for (int i = 0; i < n; ++i) {
       const std::size_t idx = base + i;
-      const std::size_t prev = base + (i + n - 1) % n;
+      const std::size_t prev = base + prev_in_loop(i, n);
       Vec3 f = d.segment_tension[idx] * d.segment_dir[idx] - d.segment_tension[prev] * d.segment_dir[prev];
       if (k != 0) f += d.ring_ring[idx].normal * d.ring_ring[idx].normal_force + d.ring_ring[idx].friction;
       d.acc.node_force[idx] += f;

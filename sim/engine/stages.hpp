@@ -61,6 +61,37 @@ inline IndexRange my_blocks(const Model& m, const Data& d) { return my_range(d.p
 inline IndexRange my_nodes(const Model& m, const Data& d) { return my_range(d.partition, d.partition.node_cut, m.ring.node_count()); }
 inline IndexRange my_layers(const Model& m, const Data& d) { return my_range(d.partition, d.partition.layer_cut, 2 * m.ring.layers); }
 
+// Neighbours in a closed loop of n (nodes of a layer, blocks of the belt), without a division.
+// (Measured against the modulo form on the reference step: no difference above the machine's
+// noise of some 20 %; they stay because they say what they mean.)
+inline int next_in_loop(int i, int n) { return i + 1 == n ? 0 : i + 1; }
+inline int prev_in_loop(int i, int n) { return i == 0 ? n - 1 : i - 1; }
+
+// A ring node of a node loop: its layer l (0 .. 2 layers - 1), its place k in its pack, its
+// place i in the layer and its index idx = l n + i.
+struct RingNode {
+  int l = 0, k = 0, i = 0, idx = 0;
+};
+
+// Visits the nodes of `range` (indices into every layer's n nodes, layer by layer) in order,
+// counting layer and place as it goes: one division for the whole range, none per node.
+template <class Visit>
+inline void for_each_node(IndexRange range, int n, int layers, Visit&& visit) {
+  if (range.begin >= range.end) return;
+  RingNode at;
+  at.l = range.begin / n;
+  at.k = at.l % layers;
+  at.i = range.begin - at.l * n;
+  for (at.idx = range.begin; at.idx < range.end; ++at.idx) {
+    visit(static_cast<const RingNode&>(at));
+    if (++at.i == n) {
+      at.i = 0;
+      ++at.l;
+      if (++at.k == layers) at.k = 0;
+    }
+  }
+}
+
 // Velocity of a world point x of block b.
 inline Vec3 block_point_velocity(const Data& d, int b, const Vec3& x) {
   return d.blocks.vel[b] + d.block_omega[b].cross(x - d.blocks.pos[b]);
