@@ -51,14 +51,21 @@ test-sanitize: deps
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j $(JOBS) --timeout 900 -LE '^validation$$' -E '$(SANITIZE_SKIP)'
 
+# Benchmarks: each step benchmark 3 times (medians in the table), the lean baseline kernel before
+# and after them, one revolution beside the baseline; build/bench-results/*.json and table.md.
+BENCH_REPETITIONS ?= 3
 bench: build
 	@mkdir -p $(BUILD)/bench-results
+	@./scripts/bench_baseline.sh $(BUILD) before
 	@for b in $(BUILD)/bench/*_bench; do \
 	  [ -x "$$b" ] || continue; \
 	  echo "== $$b"; \
-	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
+	  "$$b" --benchmark_repetitions=$(BENCH_REPETITIONS) --benchmark_counters_tabular=true \
+	    --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
 	done
+	@./scripts/bench_baseline.sh $(BUILD) after
 	@./scripts/bench_revolution.sh $(BUILD)
+	@/usr/bin/python3 scripts/bench_table.py $(BUILD)/bench-results
 
 # The validation report (docs/validation.md): element level against the reduced models. Resumes
 # from the runs already in the output directory. validate-quick is the CI version (.ci/run, about 6 min on 2 cores).

@@ -1,7 +1,7 @@
-// Cost of one step of the element-level simulator: the reference belt at 1 and 2 threads, and the
-// cost per block-step at 100, 200 and 400 blocks (the same variator, blocks of a third, two thirds
-// and four thirds the reference count... by their thickness; ring nodes in proportion), which must
-// stay flat: nothing in the step is worse than linear.
+// Cost of one step of the element-level simulator: the reference belt at 1 and 2 threads with the
+// time of each stage, the cost at 180, 361 and 722 blocks (the same variator, blocks of twice, once
+// and half the reference thickness; ring nodes held) and at 90, 180 and 360 nodes per ring layer
+// (blocks held): each doubling must add the same cost per added block or node (linear).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -21,11 +21,22 @@ namespace {
 using scenes::loaded_belt;
 using scenes::reference_model;
 
+// Microseconds per step of each stage (the master thread's laps: its own work and its wait at the
+// barrier that ends the stage), so a stage that does not scale with threads shows by name.
+void stage_counters(benchmark::State& state, const Data& d) {
+  const double steps = double(state.iterations());
+  for (int i = 0; i < StageTimers::count; ++i) {
+    state.counters[std::string("us_") + StageTimers::name(i)] = d.timers.seconds[std::size_t(i)] / steps * 1e6;
+  }
+}
+
 void BM_ReferenceStep(benchmark::State& state) {
   omp_set_num_threads(int(state.range(0)));
   const Model m = reference_model({});
   Data d = loaded_belt(m);
+  d.timers = StageTimers{};
   for (auto _ : state) step(m, d);
+  stage_counters(state, d);
   state.counters["blocks"] = m.block.count;
   state.counters["dt_us"] = m.opt.dt * 1e6;
   // Wall seconds per belt revolution at this step: L / (omega_p Rp) of simulated time.
@@ -46,6 +57,34 @@ void BM_DeformableSheavesStep(benchmark::State& state) {
 }
 BENCHMARK(BM_DeformableSheavesStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
 
+// The step as the physics issue would leave it if every feature it added became the default:
+// deformable sheaves, two flank rows and two saddle points, a 5 mm rocking edge, one ring node per
+// block with the implicit axial update (and the layer contact per node scaled to the same
+// stiffness per length of belt, docs/element_model.md), the neck walls, ring-ring normals across the blocks and
+// stick creep on the flanks. Against BM_ReferenceStep, what those features cost per step and what
+// the implicit ring gives back in the time step (dt_us).
+void BM_AllFeaturesStep(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(0)));
+  const Model m = scenes::deformable_model({{"contact.flank_rows", "2"},
+                                            {"contact.saddle_points", "2"},
+                                            {"belt.block.rocking_edge_radius", "0.005"},
+                                            {"belt.rings.node_placement", "per_block"},
+                                            {"belt.rings.axial_integration", "implicit"},
+                                            {"contact.ring_ring.stiffness", "7.5e6"},
+                                            {"contact.ring_ring.tangential_stiffness", "5e6"},
+                                            {"contact.ring_pillar.enabled", "true"},
+                                            {"contact.ring_ring_normal", "blocks"},
+                                            {"contact.block_pulley.stick_relaxation_time", "3e-5"}});
+  Data d = loaded_belt(m);
+  d.timers = StageTimers{};
+  for (auto _ : state) step(m, d);
+  stage_counters(state, d);
+  state.counters["ring_nodes"] = m.ring.node_count();
+  state.counters["dt_us"] = m.opt.dt * 1e6;
+  state.counters["steps_per_revolution"] = scenes::revolution_time(m) / m.opt.dt;
+}
+BENCHMARK(BM_AllFeaturesStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
+
 void BM_StepPerBlock(benchmark::State& state) {
   omp_set_num_threads(1);
   const int blocks = int(state.range(0));
@@ -65,7 +104,19 @@ void BM_StepPerBlock(benchmark::State& state) {
   state.counters["s_per_block_step"] =
       benchmark::Counter(double(m.block.count), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_StepPerBlock)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_StepPerBlock)->Arg(180)->Arg(361)->Arg(722)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+
+// The reference belt with 90, 180 and 360 nodes per ring layer (blocks as they are): the step's
+// growth per ring node, which must be the same from 90 to 180 as from 180 to 360 (linear).
+void BM_StepPerRingNode(benchmark::State& state) {
+  omp_set_num_threads(1);
+  const Model m = reference_model({{"belt.rings.nodes_per_layer", std::to_string(state.range(0))}});
+  Data d = loaded_belt(m);
+  for (auto _ : state) step(m, d);
+  state.counters["blocks"] = m.block.count;
+  state.counters["ring_nodes"] = m.ring.node_count();
+}
+BENCHMARK(BM_StepPerRingNode)->Arg(90)->Arg(180)->Arg(360)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
 
 // The machine under the numbers above: how long a cache line takes to go from one core to the
 // other and back, and one OpenMP barrier of two threads. A step has five barriers and moves the
