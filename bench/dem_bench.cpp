@@ -23,10 +23,15 @@ using scenes::reference_model;
 
 // Microseconds per step of each stage (the master thread's laps: its own work and its wait at the
 // barrier that ends the stage), so a stage that does not scale with threads shows by name.
+// With it, each thread's busy time per step (its work between barriers, waits excluded): the
+// rest of the step is what the thread waited for the other.
 void stage_counters(benchmark::State& state, const Data& d) {
   const double steps = double(state.iterations());
   for (int i = 0; i < StageTimers::count; ++i) {
     state.counters[std::string("us_") + StageTimers::name(i)] = d.timers.seconds[std::size_t(i)] / steps * 1e6;
+  }
+  for (std::size_t t = 0; t < d.partition.clock.size(); ++t) {
+    state.counters["us_busy_thread" + std::to_string(t)] = d.partition.clock[t].busy_total / steps * 1e6;
   }
 }
 
@@ -35,6 +40,7 @@ void BM_ReferenceStep(benchmark::State& state) {
   const Model m = reference_model({});
   Data d = loaded_belt(m);
   d.timers = StageTimers{};
+  d.partition = WorkPartition{};
   for (auto _ : state) step(m, d);
   stage_counters(state, d);
   state.counters["blocks"] = m.block.count;
@@ -77,6 +83,7 @@ void BM_AllFeaturesStep(benchmark::State& state) {
                                             {"contact.block_pulley.stick_relaxation_time", "3e-5"}});
   Data d = loaded_belt(m);
   d.timers = StageTimers{};
+  d.partition = WorkPartition{};
   for (auto _ : state) step(m, d);
   stage_counters(state, d);
   state.counters["ring_nodes"] = m.ring.node_count();

@@ -60,7 +60,10 @@ void rebalance_partition(WorkPartition& p, int blocks, int nodes, int layers) {
     for (double& s : p.share) s /= sum;
     make_cuts(p, blocks, nodes, layers);
   }
-  for (ThreadClock& c : p.clock) c.busy = 0;
+  for (ThreadClock& c : p.clock) {
+    c.busy_total += c.busy;
+    c.busy = 0;
+  }
   p.steps_timed = 0;
 }
 

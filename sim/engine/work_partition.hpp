@@ -26,6 +26,7 @@ struct IndexRange {
 struct alignas(64) ThreadClock {
   double busy = 0;   // seconds of work since the last rebalance (barrier waits excluded)
   double since = 0;  // when it last left a barrier
+  double busy_total = 0;  // seconds of work since the partition was made (for the benchmarks)
 };
 
 struct WorkPartition {
