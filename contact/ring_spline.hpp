@@ -104,7 +104,7 @@ inline Factors factors(const SplineLayer& L, const std::array<int, 4>& s) {
 inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, int segment, double u, int max_steps) {
   const Eigen::Vector3d* x = L.nodes;
   const int n = L.n;
-  // A hint is a segment of the layer already but for a layer that changed: no division then.
+  // A hint is a segment of the layer already; only one that is not (a new layer) needs the division.
   int j = segment >= 0 && segment < n ? segment : ((segment % n) + n) % n;
   for (int it = 0; it < max_steps; ++it) {
     const auto s = spline_support(j, n);
