@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -30,8 +31,12 @@ void stage_counters(benchmark::State& state, const Data& d) {
   for (int i = 0; i < StageTimers::count; ++i) {
     state.counters[std::string("us_") + StageTimers::name(i)] = d.timers.seconds[std::size_t(i)] / steps * 1e6;
   }
-  for (std::size_t t = 0; t < d.partition.clock.size(); ++t) {
-    state.counters["us_busy_thread" + std::to_string(t)] = d.partition.clock[t].busy_total / steps * 1e6;
+  // Both threads' counters on every run, 0 for a thread the run did not have: the CSV reporter
+  // needs the same counters in every row.
+  const std::size_t threads = std::max<std::size_t>(2, d.partition.clock.size());
+  for (std::size_t t = 0; t < threads; ++t) {
+    const double busy = t < d.partition.clock.size() ? d.partition.clock[t].busy_total : 0.0;
+    state.counters["us_busy_thread" + std::to_string(t)] = busy / steps * 1e6;
   }
 }
 
