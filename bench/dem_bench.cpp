@@ -40,14 +40,20 @@ void stage_counters(benchmark::State& state, const Data& d) {
   }
 }
 
-void BM_ReferenceStep(benchmark::State& state) {
-  omp_set_num_threads(int(state.range(0)));
-  const Model m = reference_model({});
+// The benchmark's steps of a loaded belt, its stage and busy counters from them alone (the
+// loading steps' timers and partition cleared first).
+void timed_steps(benchmark::State& state, const Model& m) {
   Data d = loaded_belt(m);
   d.timers = StageTimers{};
   d.partition = WorkPartition{};
   for (auto _ : state) step(m, d);
   stage_counters(state, d);
+}
+
+void BM_ReferenceStep(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(0)));
+  const Model m = reference_model({});
+  timed_steps(state, m);
   state.counters["blocks"] = m.block.count;
   state.counters["dt_us"] = m.opt.dt * 1e6;
   // Wall seconds per belt revolution at this step: L / (omega_p Rp) of simulated time.
@@ -71,8 +77,8 @@ BENCHMARK(BM_DeformableSheavesStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecon
 // The step as the physics issue would leave it if every feature it added became the default:
 // deformable sheaves, two flank rows and two saddle points, a 5 mm rocking edge, one ring node per
 // block with the implicit axial update (and the layer contact per node scaled to the same
-// stiffness per length of belt, docs/element_model.md), the neck walls, ring-ring normals across the blocks and
-// stick creep on the flanks. Against BM_ReferenceStep, what those features cost per step and what
+// stiffness per length of belt, docs/element_model.md), the neck walls, ring-ring normals across
+// the blocks and stick creep on the flanks. Against BM_ReferenceStep, what those features cost per step and what
 // the implicit ring gives back in the time step (dt_us).
 void BM_AllFeaturesStep(benchmark::State& state) {
   omp_set_num_threads(int(state.range(0)));
@@ -86,11 +92,7 @@ void BM_AllFeaturesStep(benchmark::State& state) {
                                             {"contact.ring_pillar.enabled", "true"},
                                             {"contact.ring_ring_normal", "blocks"},
                                             {"contact.block_pulley.stick_relaxation_time", "3e-5"}});
-  Data d = loaded_belt(m);
-  d.timers = StageTimers{};
-  d.partition = WorkPartition{};
-  for (auto _ : state) step(m, d);
-  stage_counters(state, d);
+  timed_steps(state, m);
   state.counters["ring_nodes"] = m.ring.node_count();
   state.counters["dt_us"] = m.opt.dt * 1e6;
   state.counters["steps_per_revolution"] = scenes::revolution_time(m) / m.opt.dt;

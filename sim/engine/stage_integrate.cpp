@@ -74,14 +74,8 @@ void stage_integrate(const Model& m, Data& d) {
     d.block_rot[b] = q.toRotationMatrix();
   }
 
-  // The inverse mass once per layer (the same quotient, so the same bits), not once per node.
-  int inv_layer = -1;
-  double inv = 0;
   for_each_node(my_nodes(m, d), m.ring.nodes, m.ring.layers, [&](const RingNode& node) {
-    if (node.l != inv_layer) {
-      inv_layer = node.l;
-      inv = 1.0 / m.ring.node_mass[node.k];
-    }
+    const double inv = 1.0 / m.ring.node_mass[node.k];
     d.rings.vel[node.idx] += dt * inv * d.acc.node_force[node.idx];
     d.rings.pos[node.idx] += dt * d.rings.vel[node.idx];
   });
