@@ -44,6 +44,8 @@ find_package(pybind11 2.10 REQUIRED CONFIG)
 find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Convex pieces and their GJK/EPA (contact/convex_piece.hpp): Debian's double-precision Bullet.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 include(cmake/pushbelt.cmake)
 

@@ -1,2 +1,2 @@
 # Contact laws (pure functions) and contact geometry, shared by the DEM and the reduced models.
-pushbelt_folder_library(pb_contact DEPS Eigen3::Eigen assimp::assimp)
+pushbelt_folder_library(pb_contact DEPS Eigen3::Eigen assimp::assimp PkgConfig::BULLET)

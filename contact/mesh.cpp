@@ -63,23 +63,32 @@ bool is_closed(const TriangleMesh& mesh) {
   return !mesh.triangles.empty();
 }
 
-TriangleMesh lofted_polygons(const std::vector<Eigen::Vector3d>& bottom, const std::vector<Eigen::Vector3d>& top) {
-  if (bottom.size() != top.size() || bottom.size() < 3) throw std::invalid_argument("lofted_polygons: loops must match, >= 3 points");
-  const int n = static_cast<int>(bottom.size());
+TriangleMesh lofted_sections(const std::vector<std::vector<Eigen::Vector3d>>& sections) {
+  if (sections.size() < 2) throw std::invalid_argument("lofted_sections: at least 2 sections");
+  const int n = static_cast<int>(sections.front().size());
+  for (const auto& s : sections) {
+    if (static_cast<int>(s.size()) != n || n < 3) throw std::invalid_argument("lofted_sections: loops must match, >= 3 points");
+  }
   TriangleMesh m;
-  m.vertices = bottom;
-  m.vertices.insert(m.vertices.end(), top.begin(), top.end());
-  // Bottom cap faces away from the top: reversed fan. Top cap: fan in loop order.
+  for (const auto& s : sections) m.vertices.insert(m.vertices.end(), s.begin(), s.end());
+  const int top = static_cast<int>(sections.size() - 1) * n;
+  // Bottom cap faces away from the rest: reversed fan. Top cap: fan in loop order.
   for (int i = 1; i + 1 < n; ++i) {
     m.triangles.push_back({0, i + 1, i});
-    m.triangles.push_back({n, n + i, n + i + 1});
+    m.triangles.push_back({top, top + i, top + i + 1});
   }
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    m.triangles.push_back({i, j, n + j});
-    m.triangles.push_back({i, n + j, n + i});
+  for (int k = 0; k < top; k += n) {
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      m.triangles.push_back({k + i, k + j, k + n + j});
+      m.triangles.push_back({k + i, k + n + j, k + n + i});
+    }
   }
   return m;
+}
+
+TriangleMesh lofted_polygons(const std::vector<Eigen::Vector3d>& bottom, const std::vector<Eigen::Vector3d>& top) {
+  return lofted_sections({bottom, top});
 }
 
 TriangleMesh extruded_polygon(const std::vector<Eigen::Vector3d>& outline, const Eigen::Vector3d& sweep) {

@@ -41,5 +41,7 @@ TriangleMesh extruded_polygon(const std::vector<Eigen::Vector3d>& outline, const
 // A closed mesh from two polygons of the same vertex count (bottom and top loop, both
 // counter-clockwise seen from outside the bottom), joined by quads: a "loft" of convex sections.
 TriangleMesh lofted_polygons(const std::vector<Eigen::Vector3d>& bottom, const std::vector<Eigen::Vector3d>& top);
+// The same through a stack of sections, each joined to the next by quads, capped at both ends.
+TriangleMesh lofted_sections(const std::vector<std::vector<Eigen::Vector3d>>& sections);
 
 }  // namespace pushbelt

@@ -79,40 +79,94 @@ void write_stl(const TriangleMesh& mesh, const std::string& path) {
   if (!out) throw MeshFileError("writing '" + path + "' failed");
 }
 
-}  // namespace
-
-TriangleMesh load_mesh(const std::string& path) {
+const aiScene* read_scene(Assimp::Importer& importer, const std::string& path, unsigned flags) {
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw MeshFileError("cannot read '" + path + "' (missing or not readable)");
   }
-  Assimp::Importer importer;
-  // Pre-transforming flattens the node hierarchy (glTF, OBJ groups) into one frame.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     throw MeshFileError("'" + path + "' is not a readable mesh file: " + importer.GetErrorString());
   }
-  TriangleMesh mesh;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* am = scene->mMeshes[m];
-    const int base = static_cast<int>(mesh.vertices.size());
-    for (unsigned i = 0; i < am->mNumVertices; ++i) {
-      const aiVector3D& v = am->mVertices[i];
-      mesh.vertices.emplace_back(v.x, v.y, v.z);
-    }
-    for (unsigned f = 0; f < am->mNumFaces; ++f) {
-      const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      mesh.triangles.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
-    }
+  return scene;
+}
+
+// Appends an assimp mesh's triangles, its vertices through `to_file` (the node transforms).
+void append_triangles(const aiMesh* am, const aiMatrix4x4& to_file, TriangleMesh& mesh) {
+  const int base = static_cast<int>(mesh.vertices.size());
+  for (unsigned i = 0; i < am->mNumVertices; ++i) {
+    const aiVector3D v = to_file * am->mVertices[i];
+    mesh.vertices.emplace_back(v.x, v.y, v.z);
   }
-  if (mesh.triangles.empty()) throw MeshFileError("'" + path + "' holds no triangles");
+  for (unsigned f = 0; f < am->mNumFaces; ++f) {
+    const aiFace& face = am->mFaces[f];
+    if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+    mesh.triangles.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
+  }
+}
+
+// The checks every mesh read passes: triangles, finite vertices, STL's repeated corners joined
+// (float32; a relative 1e-6 of the size joins them without joining distinct corners of any
+// sensible mesh).
+void finish_mesh(TriangleMesh& mesh, const std::string& what) {
+  if (mesh.triangles.empty()) throw MeshFileError(what + " holds no triangles");
   for (const auto& v : mesh.vertices) {
-    if (!v.allFinite()) throw MeshFileError("'" + path + "' has a vertex that is not a finite number");
+    if (!v.allFinite()) throw MeshFileError(what + " has a vertex that is not a finite number");
   }
-  // STL repeats every corner per triangle (float32); a relative 1e-6 of the size joins them
-  // without joining distinct corners of any sensible mesh.
   merge_duplicate_vertices(mesh, 1e-6 * bounding_size(mesh));
+}
+
+void collect_parts(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, std::vector<NamedMesh>& parts) {
+  const aiMatrix4x4 to_file = parent * node->mTransformation;
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    const aiMesh* am = scene->mMeshes[node->mMeshes[i]];
+    std::string name = node->mName.C_Str();
+    if (name.empty() || node == scene->mRootNode) name = am->mName.C_Str();
+    NamedMesh part{name, {}};
+    append_triangles(am, to_file, part.mesh);
+    parts.push_back(std::move(part));
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collect_parts(scene, node->mChildren[c], to_file, parts);
+}
+
+}  // namespace
+
+std::vector<NamedMesh> load_named_meshes(const std::string& path) {
+  Assimp::Importer importer;
+  // No pre-transforming here: it would join the parts that share a material.
+  const aiScene* scene = read_scene(importer, path, aiProcess_Triangulate);
+  std::vector<NamedMesh> parts;
+  collect_parts(scene, scene->mRootNode, aiMatrix4x4(), parts);
+  if (parts.empty()) throw MeshFileError("'" + path + "' holds no triangles");
+  for (NamedMesh& p : parts) finish_mesh(p.mesh, "'" + path + "' part '" + p.name + "'");
+  return parts;
+}
+
+void write_named_obj(const std::vector<NamedMesh>& parts, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw MeshFileError("cannot write '" + path + "'");
+  out << "# pushbelt mesh: coordinates in metres, triangles counter-clockwise seen from outside, one object per part\n";
+  char line[128];
+  int base = 1;
+  for (const NamedMesh& p : parts) {
+    out << "o " << p.name << '\n';
+    for (const auto& v : p.mesh.vertices) {
+      std::snprintf(line, sizeof line, "v %.12g %.12g %.12g\n", v.x(), v.y(), v.z());
+      out << line;
+    }
+    for (const auto& t : p.mesh.triangles) out << "f " << t[0] + base << ' ' << t[1] + base << ' ' << t[2] + base << '\n';
+    base += int(p.mesh.vertices.size());
+  }
+  if (!out) throw MeshFileError("writing '" + path + "' failed");
+}
+
+TriangleMesh load_mesh(const std::string& path) {
+  Assimp::Importer importer;
+  // Pre-transforming flattens the node hierarchy (glTF, OBJ groups) into one frame.
+  const aiScene* scene = read_scene(importer, path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  TriangleMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) append_triangles(scene->mMeshes[m], aiMatrix4x4(), mesh);
+  finish_mesh(mesh, "'" + path + "'");
   return mesh;
 }
 

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "contact/mesh.hpp"
 
@@ -20,6 +21,20 @@ class MeshFileError : public std::runtime_error {
 // position merged, so is_closed() can tell a watertight surface. Throws MeshFileError when the
 // file is missing, unreadable, not a mesh format assimp knows, or holds no triangles.
 TriangleMesh load_mesh(const std::string& path);
+
+// One named part of a mesh file: an OBJ object ('o name'), a glTF node or any mesh of the file,
+// named by its node (or, for an unnamed node, by its mesh).
+struct NamedMesh {
+  std::string name;
+  TriangleMesh mesh;
+};
+
+// Reads every part of the file separately, each with its node transforms applied and its
+// coincident vertices merged. Throws MeshFileError as load_mesh does.
+std::vector<NamedMesh> load_named_meshes(const std::string& path);
+
+// Writes the parts as one OBJ file, each an object of its name.
+void write_named_obj(const std::vector<NamedMesh>& parts, const std::string& path);
 
 // Merges vertices closer than `tolerance` (same grid cell of that size), drops triangles that
 // collapse, and returns how many vertices were merged away.

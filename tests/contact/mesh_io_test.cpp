@@ -69,6 +69,26 @@ TEST(MeshIo, WrittenObjAndStlReadBackTheSameSolid) {
   }
 }
 
+// Two cubes as named parts: written as OBJ objects, read back each on its own (not joined, as
+// a pre-transformed read would join parts that share a material), in order, with their names.
+TEST(MeshIo, NamedPartsReadBackSeparatelyWithTheirNames) {
+  test::TempFile src(cube_obj, ".obj");
+  const TriangleMesh cube = load_mesh(src.path());
+  TriangleMesh moved = cube;
+  for (auto& v : moved.vertices) v += Eigen::Vector3d(0, 0, 3);
+  test::TempFile out("", ".obj");
+  write_named_obj({{"flank_pz", cube}, {"head", moved}}, out.path());
+  const std::vector<NamedMesh> parts = load_named_meshes(out.path());
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].name, "flank_pz");
+  EXPECT_EQ(parts[1].name, "head");
+  expect_unit_cube(parts[0].mesh, 1e-12);
+  const MassProperties p = mesh_mass_properties(parts[1].mesh, 1.0);
+  EXPECT_NEAR(p.volume, 1.0, 1e-12);
+  EXPECT_NEAR(p.center_of_mass.z(), 3.5, 1e-12);
+  EXPECT_THROW(load_named_meshes("/nonexistent/pieces.obj"), MeshFileError);
+}
+
 TEST(MeshIo, MergeJoinsOnlyCloseVertices) {
   TriangleMesh m;
   m.vertices = {{0, 0, 0}, {1e-9, 0, 0}, {1, 0, 0}, {0, 1, 0}};
