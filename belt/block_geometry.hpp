@@ -54,6 +54,8 @@ struct BlockGeometry {
   double flank_half_width(double y) const;
   // Front face position at height y: 0 above the rocking edge, tapering below it.
   double front_x(double y) const;
+  // Across the belt, the centre of the +z ring pack: the middle of its saddle (the -z pack mirrors it).
+  double pack_center_z() const { return 0.5 * (0.5 * neck_width + flank_half_width(saddle_height)); }
   // Width of each saddle (from the neck to the flank) at the saddle height.
   double saddle_width() const { return flank_half_width(saddle_height) - 0.5 * neck_width; }
 };

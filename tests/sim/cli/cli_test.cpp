@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "tests/support/process.hpp"
 
@@ -43,6 +46,35 @@ TEST(Cli, GeometryFromASheavePositionInvertsTheRatio) {
   const auto inv = run_pushbelt("geometry --primary-position " + xp + " --json");
   ASSERT_EQ(inv.status, 0) << inv.err;
   EXPECT_NE(inv.out.find("\"ratio\": 1.69999999"), std::string::npos) << inv.out;
+}
+
+// `pushbelt mesh --part block-pieces` writes the pieces the assets hold (so a scenario that names
+// them runs the shape the command makes), and refuses variants that leave no flank.
+TEST(Cli, BlockPiecesAreTheAssetsAndBadVariantsAreRefused) {
+  struct Variant {
+    std::string options, asset;
+  };
+  for (const Variant& v : {Variant{"", "block_p811_pieces.obj"}, Variant{"--crown-radius-mm 500", "block_p811_crowned_flank.obj"},
+                           Variant{"--rocking-edge-shift-mm -1", "block_p811_edge_down_1mm.obj"}}) {
+    const std::string out = testing::TempDir() + "/pushbelt_pieces_" + v.asset;
+    const auto r = run_pushbelt("mesh --part block-pieces " + v.options + " --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("4 convex pieces (flank_pz, flank_mz, neck, head)"), std::string::npos) << r.out;
+    auto text = [](const std::string& path) {
+      std::ifstream in(path);
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(text(out), text(std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/" + v.asset))
+        << v.asset << " is stale: regenerate it with pushbelt mesh --part block-pieces " << v.options;
+    std::filesystem::remove(out);
+  }
+  const std::string out = testing::TempDir() + "/pushbelt_pieces_bad.obj";
+  expect_refused("mesh --part block-pieces --crown-radius-mm 1 --out " + out, "--crown-radius-mm");
+  expect_refused("mesh --part block-pieces --crown-radius-mm 5 --crown-height-mm 1.2 --out " + out, "--crown-radius-mm");  // the arc ends above the bottom
+  expect_refused("mesh --part block-pieces --rocking-edge-shift-mm 9 --out " + out, "--rocking-edge-shift-mm");
+  expect_refused("mesh --part block-pieces --crown-height-mm 5 --crown-radius-mm 500 --out " + out, "--crown-height-mm");
+  expect_refused("mesh --part block-pieces --out " + testing::TempDir() + "/pieces.stl", "--out");
+  expect_refused("mesh --part block --crown-radius-mm 500 --out " + out, "--part");
 }
 
 TEST(Cli, ScenarioErrorsExitWithStatusTwo) {

@@ -1,0 +1,280 @@
+#include "belt/block_pieces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "belt/block_mesh_file.hpp"
+
+namespace pushbelt {
+namespace {
+
+constexpr const char* pieces_allowed =
+    "closed, outward-oriented convex pieces in metres in the block frame, named flank_pz*, flank_mz*, head* and any others "
+    "(pushbelt mesh --part block-pieces writes the reference block so)";
+
+double lerp(double a, double b, double s) { return a + (b - a) * s; }
+
+// The front face with its rocking edge at height s: flat above it, tapering below it to the
+// bottom thickness at the bottom.
+double front_x(const BlockGeometry& g, double s, double y) {
+  if (y >= s) return 0.0;
+  return -(g.thickness - g.bottom_thickness) * (s - y) / (s - g.bottom_y());
+}
+
+// How far a crowned flank recedes along its normal at height y: an arc of radius r whose top
+// touches the flat flank at yc.
+double crown_recess(double r, double yc, double y) {
+  if (!(r > 0)) return 0.0;
+  const double d = y - yc;
+  return r - std::sqrt(r * r - d * d);
+}
+
+// A piece as a stack of sections across the heights (each a quadrilateral, corners in the same
+// order), outward whichever way the corners turn.
+NamedMesh lofted_piece(const std::string& name, const std::vector<std::vector<Eigen::Vector3d>>& sections) {
+  TriangleMesh m = lofted_sections(sections);
+  if (mesh_mass_properties(m, 1.0).volume < 0) {
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  }
+  return {name, std::move(m)};
+}
+
+// The section of a piece at height y: across the thickness from the back face to the front face,
+// across the belt from z0 to z1.
+std::vector<Eigen::Vector3d> section(double x_back, double x_front, double y, double z0, double z1) {
+  return {{x_back, y, z0}, {x_front, y, z0}, {x_front, y, z1}, {x_back, y, z1}};
+}
+
+// Heights at which a piece's outline changes: its ends and the rocking edge between them.
+std::vector<double> outline_heights(double y0, double y1, double ridge) {
+  std::vector<double> h = {y0};
+  if (ridge > y0 && ridge < y1) h.push_back(ridge);
+  h.push_back(y1);
+  return h;
+}
+
+[[noreturn]] void refuse(const std::string& source, const std::string& problem) {
+  throw BlockMeshError("'" + source + "' " + problem, pieces_allowed);
+}
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+// The farthest exit, along the ray, from the pieces `which` (nothing if the ray misses them all).
+std::optional<double> farthest_exit(const BlockPieces& b, const std::vector<int>& which, const Eigen::Vector3d& origin,
+                                    const Eigen::Vector3d& direction) {
+  std::optional<double> best;
+  for (int i : which) {
+    const std::optional<double> t = ray_exit(b.pieces[i], origin, direction);
+    if (t && (!best || *t > *best)) best = t;
+  }
+  return best;
+}
+
+// The support point of the pieces `which` along `direction`.
+Eigen::Vector3d support_of(const BlockPieces& b, const std::vector<int>& which, const Eigen::Vector3d& direction) {
+  Eigen::Vector3d best = support_point(b.pieces[which.front()], direction);
+  for (int i : which) {
+    const Eigen::Vector3d s = support_point(b.pieces[i], direction);
+    if (s.dot(direction) > best.dot(direction)) best = s;
+  }
+  return best;
+}
+
+std::string mm(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g mm", metres * 1e3);
+  return text;
+}
+
+}  // namespace
+
+std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const BlockPieceShape& shape) {
+  const double yb = g.bottom_y(), ys = g.saddle_height, yh = g.head_bottom_y(), yt = g.top_y();
+  const double s = shape.rocking_edge_shift;
+  if (!(s > yb && s < ys)) {
+    throw std::invalid_argument("the rocking edge at " + mm(s) + " must lie between the bottom (" + mm(yb) + ") and the saddle (" + mm(ys) + ")");
+  }
+  const double t = g.thickness, neck = 0.5 * g.neck_width;
+  const double yc = std::isnan(shape.flank_crown_height) ? 0.5 * (yb + ys) : shape.flank_crown_height;
+  const double rc = shape.flank_crown_radius;
+  if (rc > 0 && !(yc >= yb && yc <= ys)) throw std::invalid_argument("the crown's top at " + mm(yc) + " must lie on the flank");
+  // The arc must reach both ends of the flank: beyond its end the flank would turn back (no
+  // longer convex).
+  if (rc > 0 && !(rc >= std::max(yc - yb, ys - yc))) {
+    throw std::invalid_argument("a crown of radius " + mm(rc) + " does not reach the flank's ends (" + mm(std::max(yc - yb, ys - yc)) +
+                                " from its top)");
+  }
+  const double cos_b = std::cos(g.flank_angle);
+
+  // Flanks: at every height the outline across the thickness, from the neck to the flank, the
+  // flank receded by the crown (along its normal, so by recess / cos b across the belt).
+  std::vector<double> heights = outline_heights(yb, ys, s);
+  if (rc > 0) {
+    for (int k = 1; k < shape.crown_facets; ++k) heights.push_back(lerp(yb, ys, double(k) / shape.crown_facets));
+    heights.push_back(yc);
+    std::sort(heights.begin(), heights.end());
+    // Heights closer than a nanometre are one (the crown's top on a facet's end, to rounding).
+    heights.erase(std::unique(heights.begin(), heights.end(), [](double a, double b) { return b - a < 1e-9; }), heights.end());
+  }
+  std::vector<NamedMesh> out;
+  for (int side : {+1, -1}) {
+    std::vector<std::vector<Eigen::Vector3d>> sections;
+    for (double y : heights) {
+      const double z_out = g.flank_half_width(y) - crown_recess(rc, yc, y) / cos_b;
+      if (!(z_out > neck)) throw std::invalid_argument("the crown cuts the flank back to the neck at height " + mm(y));
+      sections.push_back(section(-t, front_x(g, s, y), y, side * neck, side * z_out));
+    }
+    out.push_back(lofted_piece(side > 0 ? "flank_pz" : "flank_mz", sections));
+  }
+  // The neck: the column between the flanks, from the bottom up to the head.
+  std::vector<std::vector<Eigen::Vector3d>> neck_sections;
+  for (double y : outline_heights(yb, yh, s)) neck_sections.push_back(section(-t, front_x(g, s, y), y, -neck, neck));
+  out.push_back(lofted_piece("neck", neck_sections));
+  // The head over both packs.
+  const double head = 0.5 * g.head_width;
+  out.push_back(lofted_piece("head", {section(-t, 0.0, yh, -head, head), section(-t, 0.0, yt, -head, head)}));
+  return out;
+}
+
+BlockPieces make_block_pieces(const std::vector<NamedMesh>& parts, const std::string& source) {
+  // Roles first: a mesh without named pieces (one surface of the whole block) is told so, not
+  // that its one piece is not convex.
+  BlockPieces b;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (starts_with(parts[i].name, "flank_pz")) b.flank_plus.push_back(int(i));
+    if (starts_with(parts[i].name, "flank_mz")) b.flank_minus.push_back(int(i));
+    if (starts_with(parts[i].name, "head")) b.head.push_back(int(i));
+  }
+  const char* unnamed = " (the block must come as named convex pieces; it is not split automatically)";
+  if (b.flank_plus.empty()) refuse(source, std::string("has no flank piece on the +z side (a part named flank_pz...)") + unnamed);
+  if (b.flank_minus.empty()) refuse(source, std::string("has no flank piece on the -z side (a part named flank_mz...)") + unnamed);
+  if (b.head.empty()) refuse(source, std::string("has no head piece (a part named head...)") + unnamed);
+  for (const NamedMesh& part : parts) {
+    try {
+      b.pieces.push_back(make_convex_piece(part.name, part.mesh));
+    } catch (const ConvexPieceError& e) {
+      refuse(source, std::string("has a ") + e.what());
+    }
+  }
+  return b;
+}
+
+std::array<double, 2> groove_fit(const BlockPieces& b, const BlockGeometry& g, double radius, double wedge_angle) {
+  const double tb = std::tan(wedge_angle);
+  const double z_apex = g.flank_half_width(0.0) - radius * tb;  // the +z face through the flank at the rocking edge
+  std::array<double, 2> fit{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (int k = 0; k < 2; ++k) {
+    const int side = k == 0 ? +1 : -1;
+    const ConeSolid sheave{side * z_apex, tb, side};
+    for (int i : k == 0 ? b.flank_plus : b.flank_minus) {
+      fit[k] = std::min(fit[k], signed_distance(b.pieces[i], Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, radius, 0), sheave));
+    }
+  }
+  return fit;
+}
+
+BlockContactFeatures block_contact_features(const BlockPieces& b, const BlockGeometry& g, int levels, int rows,
+                                            int saddle_points, double pack_z, double seat_radius, double wedge_angle) {
+  BlockContactFeatures f;
+  std::vector<int> all(b.pieces.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+
+  // Flanks: the parametric sample heights and positions across the thickness, each point where a
+  // ray across the belt leaves the side's flank pieces; its row's reach along x within them.
+  const FlankPoints nominal = flank_sample_points(g, levels, rows);
+  f.flank.normal_plus_z = nominal.normal_plus_z;
+  f.flank.normal_minus_z = nominal.normal_minus_z;
+  const std::size_t half = nominal.points.size() / 2;
+  for (std::size_t i = 0; i < nominal.points.size(); ++i) {
+    const int side = i < half ? +1 : -1;
+    const Eigen::Vector3d& q = nominal.points[i];
+    const std::vector<int>& which = side > 0 ? b.flank_plus : b.flank_minus;
+    const std::optional<double> z = farthest_exit(b, which, Eigen::Vector3d(q.x(), q.y(), 0.0), Eigen::Vector3d(0, 0, side));
+    if (!z) {
+      throw BlockMeshError("the " + std::string(side > 0 ? "flank_pz" : "flank_mz") + " pieces do not reach the flank at x = " + mm(q.x()) +
+                               ", y = " + mm(q.y()) + " (a contact sample point of contact.flank_points / contact.flank_rows)",
+                           pieces_allowed);
+    }
+    const Eigen::Vector3d p(q.x(), q.y(), side * *z);
+    f.flank.points.push_back(p);
+    // Just inside the surface, how far the flank reaches back and forward.
+    const Eigen::Vector3d inside = p - Eigen::Vector3d(0, 0, side * 1e-7);
+    const double back = farthest_exit(b, which, inside, -Eigen::Vector3d::UnitX()).value_or(0.0);
+    const double front = farthest_exit(b, which, inside, Eigen::Vector3d::UnitX()).value_or(0.0);
+    f.flank_back.push_back(-back);
+    f.flank_front.push_back(front);
+  }
+
+  // The rocking edge: the pieces' support point halfway between the flat front face's normal and
+  // the taper's, at each end of the edge (a slight tilt across the belt picks the end); the
+  // contact points sit at 0.8 of the edge's half-length as the parametric ones do. The head's top
+  // front edge likewise.
+  const double psi = 0.25 * taper_angle(g);
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? 1.0 : -1.0;
+    const Eigen::Vector3d edge = support_of(b, all, Eigen::Vector3d(std::cos(psi), -std::sin(psi), side * 1e-6));
+    f.front[k] = Eigen::Vector3d(edge.x(), edge.y(), 0.8 * edge.z());
+    const Eigen::Vector3d top = support_of(b, b.head, Eigen::Vector3d(1.0, 0.1, side * 1e-6));
+    f.front[2 + k] = Eigen::Vector3d(top.x(), top.y(), 0.8 * top.z());
+  }
+  f.back_x = support_of(b, all, -Eigen::Vector3d::UnitX()).x();
+
+  // Saddles: from below, where a ray up through the pack's flank pieces leaves them. Heads: from
+  // above, where a ray down through the head leaves it.
+  const double below = g.bottom_y() - 1e-3, above = g.top_y() + 1e-3;
+  for (int k = 0; k < 2; ++k) {
+    const double z = k == 0 ? pack_z : -pack_z;
+    const std::vector<int>& which = k == 0 ? b.flank_plus : b.flank_minus;
+    for (const Eigen::Vector3d& q : saddle_sample_points(g, z, saddle_points)) {
+      const std::optional<double> up = farthest_exit(b, which, Eigen::Vector3d(q.x(), below, z), Eigen::Vector3d::UnitY());
+      if (!up) throw BlockMeshError("no flank piece lies under the ring pack at x = " + mm(q.x()) + ", z = " + mm(z), pieces_allowed);
+      f.saddle[k].emplace_back(q.x(), below + *up, z);
+    }
+    const std::optional<double> down = farthest_exit(b, b.head, Eigen::Vector3d(-0.5 * g.thickness, above, z), -Eigen::Vector3d::UnitY());
+    if (!down) throw BlockMeshError("no head piece lies over the ring pack at z = " + mm(z), pieces_allowed);
+    f.head[k] = Eigen::Vector3d(-0.5 * g.thickness, above - *down, z);
+  }
+
+  // The groove: each flank must meet its sheave where the parametric flank does.
+  const std::array<double, 2> fit = groove_fit(b, g, seat_radius, wedge_angle);
+  for (int k = 0; k < 2; ++k) {
+    if (std::fabs(fit[k]) > groove_fit_tolerance) {
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "falls outside the groove: its %s flank stands %.1f um %s the sheave with the rocking edge at radius %.4g mm "
+                    "(allowed: within %.0f um; the belt is laid out for the block's width belt.block.width at the rocking edge)",
+                    k == 0 ? "+z" : "-z", std::fabs(fit[k]) * 1e6, fit[k] < 0 ? "into" : "off", seat_radius * 1e3, groove_fit_tolerance * 1e6);
+      throw BlockMeshError(text, pieces_allowed);
+    }
+  }
+
+  TriangleMesh whole;
+  for (const ConvexPiece& p : b.pieces) whole.append(p.mesh);
+  f.mass = mesh_mass_properties(whole, g.density);
+  return f;
+}
+
+BlockContactFeatures parametric_contact_features(const BlockGeometry& g, int levels, int rows, int saddle_points, double pack_z) {
+  BlockContactFeatures f;
+  f.flank = flank_sample_points(g, levels, rows);
+  for (const Eigen::Vector3d& q : f.flank.points) {
+    f.flank_back.push_back(-g.thickness - q.x());
+    f.flank_front.push_back(g.front_x(q.y()) - q.x());
+  }
+  f.front = front_face_points(g);
+  f.back_x = -g.thickness;
+  for (int k = 0; k < 2; ++k) {
+    const double z = k == 0 ? pack_z : -pack_z;
+    f.saddle[k] = saddle_sample_points(g, z, saddle_points);
+    f.head[k] = Eigen::Vector3d(-0.5 * g.thickness, g.head_bottom_y(), z);
+  }
+  f.mass = block_mass_properties(g);
+  return f;
+}
+
+}  // namespace pushbelt

@@ -1,0 +1,85 @@
+// The block as named convex pieces: what `belt.block.contact: mesh` takes its contact geometry
+// from, and what `pushbelt mesh --part block-pieces` writes for a researcher to edit in a CAD tool.
+//
+// A piece's name says what it touches:
+//   flank_pz*, flank_mz*  the flank on the +z / -z side of the block (geometry frame): it touches
+//                         the sheave on that side; its top is the saddle the ring pack sits on;
+//   head*                 the head: its underside holds the outer ring layer in, its front face
+//                         pushes the next block in the strands;
+//   anything else         structure: it counts for the mass and the front and back faces.
+// The rocking edge is where the mesh puts it: the ridge between the front face's flat part and its
+// taper, found as the pieces' support point in the direction halfway between the two.
+//
+// The reference block (the belt.block.* keys) splits into four pieces: the two flanks
+// (from the neck out to the flank, bottom to saddle), the neck (the column between them, from the
+// bottom to the head) and the head. Their union is block_mesh's solid.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "belt/block_geometry.hpp"
+#include "contact/convex_piece.hpp"
+#include "contact/mesh_io.hpp"
+
+namespace pushbelt {
+
+// Variants of the reference block that `pushbelt mesh` offers.
+struct BlockPieceShape {
+  // Flank crowned over its height: an arc of this radius across the flank, touching the flat flank
+  // at the crown height and receding from it above and below. 0: flat.
+  double flank_crown_radius = 0;  // [m]
+  double flank_crown_height = 0;  // geometry y of the crown's top [m]; NaN: the flank's mid-height
+  int crown_facets = 24;          // flat facets over the flank's height of a crowned flank
+  // The rocking edge moved radially (outward > 0): the front face is flat above it and tapers
+  // below it, down to the same bottom thickness.
+  double rocking_edge_shift = 0;  // [m]
+};
+
+// The reference block's pieces, closed and convex, in the block's geometry frame (metres).
+std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const BlockPieceShape& shape = {});
+
+// The contact features the element level reads off the pieces, in the geometry frame, sampled where
+// the parametric block samples its own (block_geometry.hpp), so the reference block's pieces give
+// the parametric contact to rounding.
+struct BlockContactFeatures {
+  FlankPoints flank;                        // as flank_sample_points: the +z flank first
+  std::vector<double> flank_back, flank_front;  // how far each flank point's row may move along x
+  std::array<Eigen::Vector3d, 4> front;     // as front_face_points: rocking-edge points, head-top points
+  double back_x = 0;                        // the back face's x
+  std::array<std::vector<Eigen::Vector3d>, 2> saddle;  // per pack (+z, -z): as saddle_sample_points
+  std::array<Eigen::Vector3d, 2> head;      // per pack: the head's underside over the pack centre
+  MassProperties mass;                      // of the pieces at the block's density
+};
+
+// The pieces and their roles. make_block_pieces throws BlockMeshError (belt/block_mesh_file.hpp),
+// naming `source`, when a piece is open, inverted or not convex, or a role has no piece.
+struct BlockPieces {
+  std::vector<ConvexPiece> pieces;
+  std::vector<int> flank_plus, flank_minus, head;  // indices into pieces
+};
+BlockPieces make_block_pieces(const std::vector<NamedMesh>& parts, const std::string& source);
+
+// The contact features. `levels`, `rows`, `saddle_points` are the contact.* sampling keys;
+// `pack_z` the packs' centre (geometry z of the +z pack); `seat_radius` the rocking edge's radius
+// for the groove check (groove_fit). Throws BlockMeshError when a sample misses its pieces or a
+// flank does not fit the groove.
+BlockContactFeatures block_contact_features(const BlockPieces& pieces, const BlockGeometry& g, int levels, int rows,
+                                            int saddle_points, double pack_z, double seat_radius, double wedge_angle);
+
+// The parametric block's own features (block_geometry.hpp), in the same form.
+BlockContactFeatures parametric_contact_features(const BlockGeometry& g, int levels, int rows, int saddle_points, double pack_z);
+
+// How far each flank's pieces stand off the groove's sheave (signed: negative is into it) when the
+// block sits with its rocking-edge line at `radius` in a groove of the given wedge angle whose
+// faces pass through the parametric flanks at that line (Bullet's GJK/EPA against each sheave's
+// cone solid).
+std::array<double, 2> groove_fit(const BlockPieces& pieces, const BlockGeometry& g, double radius, double wedge_angle);
+// A flank may stand off or into the groove by at most this: the belt path and the ring packs are
+// laid out for the parametric block's width at the rocking edge (belt.block.width).
+inline constexpr double groove_fit_tolerance = 25e-6;  // [m]
+
+}  // namespace pushbelt

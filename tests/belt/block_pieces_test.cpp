@@ -1,0 +1,172 @@
+// The block's convex pieces: the reference pieces make the parametric block's solid, and their
+// contact features are the parametric block's (block_geometry.hpp formulas); the variants move
+// what they claim to move; pieces that cannot be a block are refused, each with its reason.
+#include "belt/block_pieces.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "belt/block_mesh_file.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace pushbelt {
+namespace {
+
+BlockGeometry reference_block() { return load_scenario(std::nullopt).belt.block; }
+double pack_z(const BlockGeometry& g) { return g.pack_center_z(); }
+constexpr double seat = 0.05;  // a rocking-edge radius within the reference variator's range [m]
+
+TEST(BlockPieces, ReferencePiecesAreTheParametricBlock) {
+  const BlockGeometry g = reference_block();
+  const std::vector<NamedMesh> parts = reference_block_pieces(g);
+  ASSERT_EQ(parts.size(), 4u);
+  const BlockPieces b = make_block_pieces(parts, "reference");
+  EXPECT_EQ(b.flank_plus.size(), 1u);
+  EXPECT_EQ(b.flank_minus.size(), 1u);
+  EXPECT_EQ(b.head.size(), 1u);
+  const BlockContactFeatures f = block_contact_features(b, g, 5, 1, 1, pack_z(g), seat, g.flank_angle);
+  const MassProperties a = block_mass_properties(g);
+  EXPECT_NEAR(f.mass.volume, a.volume, 1e-12 * a.volume);
+  EXPECT_NEAR(f.mass.mass, a.mass, 1e-12 * a.mass);
+  EXPECT_LT((f.mass.center_of_mass - a.center_of_mass).norm(), 1e-12);
+  EXPECT_LT((f.mass.inertia - a.inertia).norm(), 1e-10 * a.inertia.norm());
+}
+
+TEST(BlockPieces, ReferencePiecesGiveTheParametricContactFeatures) {
+  const BlockGeometry g = reference_block();
+  const BlockPieces b = make_block_pieces(reference_block_pieces(g), "reference");
+  for (int rows : {1, 3}) {
+    const int levels = 4, saddles = 3;
+    const BlockContactFeatures f = block_contact_features(b, g, levels, rows, saddles, pack_z(g), seat, g.flank_angle);
+    const FlankPoints nominal = flank_sample_points(g, levels, rows);
+    ASSERT_EQ(f.flank.points.size(), nominal.points.size());
+    for (std::size_t i = 0; i < nominal.points.size(); ++i) {
+      const Eigen::Vector3d& q = nominal.points[i];
+      EXPECT_LT((f.flank.points[i] - q).norm(), 1e-12) << i;
+      EXPECT_NEAR(f.flank_back[i], -g.thickness - q.x(), 1e-9) << i;
+      EXPECT_NEAR(f.flank_front[i], g.front_x(q.y()) - q.x(), 1e-9) << i;
+    }
+    const auto front = front_face_points(g);
+    for (int k = 0; k < 4; ++k) EXPECT_LT((f.front[k] - front[k]).norm(), 1e-12) << k;
+    EXPECT_NEAR(f.back_x, -g.thickness, 1e-15);
+    for (int k = 0; k < 2; ++k) {
+      const double z = k == 0 ? pack_z(g) : -pack_z(g);
+      const auto saddle = saddle_sample_points(g, z, saddles);
+      ASSERT_EQ(f.saddle[k].size(), saddle.size());
+      for (std::size_t i = 0; i < saddle.size(); ++i) EXPECT_LT((f.saddle[k][i] - saddle[i]).norm(), 1e-12);
+      EXPECT_LT((f.head[k] - Eigen::Vector3d(-0.5 * g.thickness, g.head_bottom_y(), z)).norm(), 1e-12);
+    }
+  }
+  // The flanks meet the groove's faces exactly at the rocking edge's radius.
+  const std::array<double, 2> fit = groove_fit(b, g, seat, g.flank_angle);
+  EXPECT_NEAR(fit[0], 0.0, 1e-9);
+  EXPECT_NEAR(fit[1], 0.0, 1e-9);
+}
+
+TEST(BlockPieces, MovedRockingEdgeIsWhereTheNeighbourPushes) {
+  const BlockGeometry g = reference_block();
+  for (double shift : {-1e-3, 1e-3}) {
+    BlockPieceShape shape;
+    shape.rocking_edge_shift = shift;
+    const BlockPieces b = make_block_pieces(reference_block_pieces(g, shape), "moved edge");
+    const BlockContactFeatures f = block_contact_features(b, g, 5, 1, 1, pack_z(g), seat, g.flank_angle);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_NEAR(f.front[k].y(), shift, 1e-12);
+      EXPECT_NEAR(f.front[k].x(), 0.0, 1e-15);
+      EXPECT_NEAR(std::fabs(f.front[k].z()), 0.8 * g.flank_half_width(shift), 1e-12);
+    }
+    // Flat front face above the edge, tapered below it to the same bottom thickness: the flank
+    // levels' reach along the thickness (+z flank, levels from the bottom up).
+    for (int i = 0; i < 5; ++i) {
+      const double y = f.flank.points[i].y();
+      const double taper = y >= shift ? 0.0 : (g.thickness - g.bottom_thickness) * (shift - y) / (shift - g.bottom_y());
+      EXPECT_NEAR(f.flank_front[i] - f.flank_back[i], g.thickness - taper, 1e-12) << i;
+    }
+  }
+}
+
+// A flank crowned with its top at the upper quarter of the flank: the top touches where the flat
+// flank does, the rest recedes by the arc; pressed uniformly into a flat face, the pressure's
+// centre moves from the flat flank's mid-height towards the crown.
+TEST(BlockPieces, CrownedFlankRecedesByItsArcAndMovesThePressureTowardsTheCrown) {
+  const BlockGeometry g = reference_block();
+  const double y0 = g.bottom_y(), y1 = g.saddle_height;
+  BlockPieceShape shape;
+  shape.flank_crown_radius = 0.05;
+  shape.flank_crown_height = y0 + 0.75 * (y1 - y0);
+  shape.crown_facets = 64;
+  const BlockPieces b = make_block_pieces(reference_block_pieces(g, shape), "crowned");
+  const int levels = 8;
+  const BlockContactFeatures f = block_contact_features(b, g, levels, 1, 1, pack_z(g), seat, g.flank_angle);
+  const double cos_b = std::cos(g.flank_angle);
+  double pressure = 0, moment = 0;
+  const double approach = 5e-6;  // of the flank into a flat face along its normal
+  for (int i = 0; i < levels; ++i) {
+    const Eigen::Vector3d& p = f.flank.points[i];  // +z flank, mid-thickness
+    const double recess = (g.flank_half_width(p.y()) - p.z()) * cos_b;
+    const double d = p.y() - shape.flank_crown_height;
+    const double arc = shape.flank_crown_radius - std::sqrt(shape.flank_crown_radius * shape.flank_crown_radius - d * d);
+    // Facets are chords of the arc: they recede at most (facet height)^2 / (8 r) less.
+    const double facet = (y1 - y0) / shape.crown_facets;
+    EXPECT_GE(recess, arc - facet * facet / (8 * shape.flank_crown_radius) - 1e-12) << i;
+    EXPECT_LE(recess, arc + 1e-12) << i;
+    const double depth = std::max(0.0, approach - recess);
+    pressure += depth;
+    moment += depth * p.y();
+  }
+  ASSERT_GT(pressure, 0);
+  const double centre = moment / pressure;
+  const double flat_centre = 0.5 * (y0 + y1);
+  EXPECT_GT(centre, flat_centre + 0.25 * (shape.flank_crown_height - flat_centre));
+  EXPECT_LE(centre, shape.flank_crown_height + (y1 - y0) / levels);
+  // Its top still meets the groove (to the nanometres GJK/EPA resolves on the cone's curve: the
+  // crown touches it at a point, not along a line).
+  EXPECT_LT(std::fabs(groove_fit(b, g, seat, g.flank_angle)[0]), 1e-8);
+}
+
+std::string error_of(const std::vector<NamedMesh>& parts, const BlockGeometry& g) {
+  try {
+    const BlockPieces b = make_block_pieces(parts, "bad.obj");
+    block_contact_features(b, g, 5, 1, 1, pack_z(g), seat, g.flank_angle);
+  } catch (const BlockMeshError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(BlockPieces, RefusesPiecesThatCannotBeABlock) {
+  const BlockGeometry g = reference_block();
+  const std::vector<NamedMesh> good = reference_block_pieces(g);
+  // No flank on one side.
+  std::vector<NamedMesh> one_flank = good;
+  one_flank[1].name = "side";
+  EXPECT_NE(error_of(one_flank, g).find("no flank piece on the -z side"), std::string::npos) << error_of(one_flank, g);
+  // Inside out.
+  std::vector<NamedMesh> inverted = good;
+  for (auto& t : inverted[3].mesh.triangles) std::swap(t[1], t[2]);
+  EXPECT_NE(error_of(inverted, g).find("piece 'head' encloses no positive volume"), std::string::npos) << error_of(inverted, g);
+  // Open.
+  std::vector<NamedMesh> open = good;
+  open[0].mesh.triangles.pop_back();
+  EXPECT_NE(error_of(open, g).find("piece 'flank_pz' is not a closed surface"), std::string::npos) << error_of(open, g);
+  // Both flanks 0.1 mm too wide: into the sheaves.
+  std::vector<NamedMesh> wide = good;
+  for (int k = 0; k < 2; ++k) {
+    for (auto& v : wide[k].mesh.vertices) v.z() += (k == 0 ? 1 : -1) * 1e-4;
+  }
+  // Its depth is the shift along the flank's normal.
+  char expected[96];
+  std::snprintf(expected, sizeof expected, "falls outside the groove: its +z flank stands %.1f um into the sheave",
+                1e-4 * std::cos(g.flank_angle) * 1e6);
+  EXPECT_NE(error_of(wide, g).find(expected), std::string::npos) << error_of(wide, g);
+  // The whole block one flank's worth narrower than the groove.
+  std::vector<NamedMesh> narrow = good;
+  for (auto& v : narrow[0].mesh.vertices) v.z() -= 1e-4;
+  EXPECT_NE(error_of(narrow, g).find("off the sheave"), std::string::npos) << error_of(narrow, g);
+}
+
+}  // namespace
+}  // namespace pushbelt
