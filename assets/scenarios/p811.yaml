@@ -80,6 +80,7 @@ belt:
     saddle_crown_radius_mm: 0   # mm, flat; real crowns are 100-200 mm, but on string rings a crown
                                 # only destabilises (no band tracking; docs/element_model.md)
     mesh: parametric            # or a mesh file in the block frame
+    contact: parametric         # or mesh: contacts read off the block's convex pieces (docs/block_mesh.md)
     rocking_edge_radius: 0      # m, convex rocking edge (docs/element_model.md); 0: sharp
   rings:
     layers: 12                  # per pack

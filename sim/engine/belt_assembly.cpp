@@ -62,14 +62,20 @@ void assemble_belt(const Model& m, Data& d) {
   const BeltCurve pitch = pitch_curve(m);
   const double belt_speed = m.pulley[primary].speed_target * m.path.Rp;
   const int nb = m.block.count;
-  const double spacing = pitch.length() / nb;
+  // The blocks are spaced evenly along the loop of their rocking edges (the pitch line itself for
+  // the parametric block), so they start with the play spread evenly where they push.
+  const double zp = m.pulley[primary].belt_plane_z(m.pulley[primary].c_target);
+  const double zs = m.pulley[secondary].belt_plane_z(m.pulley[secondary].c_target);
+  const BeltCurve edges(m.path, m.dims.center_distance, m.block.edge_height, zp, zs);
+  const double spacing = edges.length() / nb;
+  const Vec3 edge_to_com = m.block.com_geom - Vec3(0.0, m.block.edge_height, 0.0);
 
   for (int b = 0; b < nb; ++b) {
-    const PathPoint p = pitch.at(b * spacing);
+    const PathPoint p = edges.at(b * spacing);
     const Mat3 R_wg = block_geometry_frame(p);
     const Mat3 R_wb = R_wg * m.block.R_gb;
     d.blocks.q[b] = Quat(R_wb).normalized();
-    d.blocks.pos[b] = p.position + R_wg * m.block.com_geom;
+    d.blocks.pos[b] = p.position + R_wg * edge_to_com;
     d.blocks.vel[b] = belt_speed * p.tangent;
     const Vec3 omega = path_angular_velocity(m, p, belt_speed, 0.0);
     d.blocks.omega_body[b] = R_wb.transpose() * omega;

@@ -49,6 +49,10 @@ struct BlockModel {
   std::vector<double> flank_back, flank_front;
   bool flank_shift = true;
   std::array<Vec3, 4> front_points;
+  // Geometry y of the rocking edge: 0 for the parametric block, where a mesh puts it otherwise.
+  // The blocks push one another on the loop at this offset from the pitch line, so the belt holds
+  // as many blocks as that loop's length allows (belt.length + 2 pi edge_height less the play).
+  double edge_height = 0;
   // Convex rocking edge (radius 0: the sharp edge of front_points[0, 1]); the contact point's
   // geometry (x, y) follows the neighbour's pitch, z that of front_points[0, 1].
   RockingEdge rocking_edge;

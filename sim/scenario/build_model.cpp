@@ -50,9 +50,18 @@ void principal_frame(BlockModel& b) {
 BlockModel make_block(const Scenario& s) {
   BlockModel b;
   b.geom = s.belt.block;
-  // A block mesh in the scenario carries the real block's mass, centre of mass and inertia (the
-  // parametric outline leaves out fillets, the nose and the hole); contacts stay parametric.
-  if (s.belt.block_mesh == "parametric") {
+  // With mesh contact the pieces give the contacts and the mass. Otherwise a block mesh in the
+  // scenario carries the real block's mass, centre of mass and inertia (the parametric outline
+  // leaves out fillets, the nose and the hole) and the contacts stay parametric.
+  const bool mesh_contact = s.belt.block_contact == "mesh";
+  const BlockContactFeatures f = mesh_contact ? load_block_contact(s, s.source)
+                                              : parametric_contact_features(b.geom, s.contact.flank_points, s.contact.flank_rows,
+                                                                            s.contact.saddle_points, b.geom.pack_center_z());
+  if (mesh_contact) {
+    b.mass_props = f.mass;
+    b.mass_source = s.belt.block_mesh == "parametric" ? "the reference block's convex pieces (belt.block.contact: mesh)"
+                                                      : "the convex pieces of " + s.belt.block_mesh + " (belt.block.contact: mesh)";
+  } else if (s.belt.block_mesh == "parametric") {
     b.mass_props = block_mass_properties(b.geom);
     b.mass_source = "parametric";
   } else {
@@ -68,33 +77,30 @@ BlockModel make_block(const Scenario& s) {
   b.axial_axis = b.R_gb.transpose() * Vec3::UnitZ();
 
   // One row: each level's point slides along the running axis to where the flat flank meets the
-  // cone. Several rows: fixed points across the thickness, so the flank resists pitch.
-  const int rows = s.contact.flank_rows;
-  b.flank_shift = rows == 1;
-  const FlankPoints f = flank_sample_points(b.geom, s.contact.flank_points, rows);
-  const std::size_t half = f.points.size() / 2;
-  for (std::size_t i = 0; i < f.points.size(); ++i) {
-    const Vec3& g = f.points[i];
-    b.flank_points.push_back(b.body_point(g));
+  // cone (within the flank's reach along the thickness). Several rows: fixed points across the
+  // thickness, so the flank resists pitch.
+  b.flank_shift = s.contact.flank_rows == 1;
+  const std::size_t half = f.flank.points.size() / 2;
+  for (std::size_t i = 0; i < f.flank.points.size(); ++i) {
+    b.flank_points.push_back(b.body_point(f.flank.points[i]));
     b.flank_side.push_back(i < half ? +1 : -1);
-    b.flank_back.push_back(b.flank_shift ? -b.geom.thickness - g.x() : 0.0);
-    b.flank_front.push_back(b.flank_shift ? b.geom.front_x(g.y()) - g.x() : 0.0);
+    b.flank_back.push_back(b.flank_shift ? f.flank_back[i] : 0.0);
+    b.flank_front.push_back(b.flank_shift ? f.flank_front[i] : 0.0);
   }
-  const auto front = front_face_points(b.geom);
-  for (int i = 0; i < 4; ++i) b.front_points[i] = b.body_point(front[i]);
-  b.back_plane_point = b.body_point(Vec3(-b.geom.thickness, 0.0, 0.0));
-  const double pack_z = 0.5 * (0.5 * b.geom.neck_width + b.geom.flank_half_width(b.geom.saddle_height));
+  for (int i = 0; i < 4; ++i) b.front_points[i] = b.body_point(f.front[i]);
+  b.back_plane_point = b.body_point(Vec3(f.back_x, 0.0, 0.0));
   b.saddle_per_pack = s.contact.saddle_points;
   for (int p = 0; p < 2; ++p) {
-    const double z = p == 0 ? pack_z : -pack_z;
-    for (const Vec3& g : saddle_sample_points(b.geom, z, b.saddle_per_pack)) b.saddle_points.push_back(b.body_point(g));
-    b.head_points[p] = b.body_point(Vec3(-0.5 * b.geom.thickness, b.geom.head_bottom_y(), z));
+    for (const Vec3& g : f.saddle[p]) b.saddle_points.push_back(b.body_point(g));
+    b.head_points[p] = b.body_point(f.head[p]);
   }
   b.nose_point = b.body_point(Vec3(0.5 * b.geom.nose_length, b.geom.nose_y(), 0.0));
   b.hole_axis_point = b.body_point(Vec3(-b.geom.thickness, b.geom.nose_y(), 0.0));
 
-  b.count = block_count(s.belt.length, s.belt.play, b.geom.thickness);
-  b.play = s.belt.length - b.count * b.geom.thickness;
+  b.edge_height = f.front[0].y();
+  const double edge_loop = s.belt.length + 2.0 * pi * b.edge_height;
+  b.count = block_count(edge_loop, s.belt.play, b.geom.thickness);
+  b.play = edge_loop - b.count * b.geom.thickness;
   return b;
 }
 
@@ -139,8 +145,7 @@ RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path
   r.youngs_modulus = in.youngs_modulus;
   r.density = in.density;
   r.EA = in.youngs_modulus * in.thickness * in.width;
-  r.pack_z = {0.5 * (0.5 * b.geom.neck_width + b.geom.flank_half_width(b.geom.saddle_height)),
-              -0.5 * (0.5 * b.geom.neck_width + b.geom.flank_half_width(b.geom.saddle_height))};
+  r.pack_z = {b.geom.pack_center_z(), -b.geom.pack_center_z()};
   r.assembly_tension = assembly_tension(s, path);
   const double strain = r.assembly_tension / (r.packs * r.layers * r.EA);
   for (int k = 0; k < r.layers; ++k) {

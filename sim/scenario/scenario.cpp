@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "belt/belt_path.hpp"
 #include "belt/block_mesh_file.hpp"
 #include "contact/restitution.hpp"
 #include "sim/core/csv.hpp"
@@ -390,7 +391,15 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     const std::string leaf = problem.substr(0, problem.find(' '));
     fail("belt.block." + leaf, problem.substr(leaf.size() + 1), "see docs/scenario.md, belt.block");
   }
-  if (s.belt.block_mesh != "parametric") {
+  if (s.belt.block_contact == "mesh") {
+    // The mesh's front face is the rocking edge: a cylinder put on it would hide it.
+    if (s.belt.rocking_edge_radius > 0) {
+      fail("belt.block.rocking_edge_radius", "a convex rocking edge of the keys cannot be laid over the mesh's own front face",
+           "0 with belt.block.contact: mesh (model the edge's shape in the mesh)");
+    }
+    const Entry& e = entries.at(s.belt.block_mesh == "parametric" ? "belt.block.contact" : "belt.block.mesh");
+    load_block_contact(s, e.file, e.line);  // InputError when unusable
+  } else if (s.belt.block_mesh != "parametric") {
     const Entry& e = entries.at("belt.block.mesh");
     load_block_mesh(s.belt.block_mesh, s.belt.block, e.file, e.line);  // InputError when unusable
   }
@@ -647,10 +656,11 @@ unsigned disabled_parts(const std::string& value, const std::string& file, int l
   return bits;
 }
 
-BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geometry, const std::string& file, int line) {
-  // Only an existing regular file below the size limit goes to the mesh reader: a FIFO would block
-  // it, a device feed it without end. A missing file is the reader's to report.
-  const std::string path = resolve_block_mesh_path(value, file);
+namespace {
+
+// Only an existing regular file below the size limit goes to the mesh reader: a FIFO would block
+// it, a device feed it without end. A missing file is the reader's to report.
+void check_mesh_file_kind(const std::string& path, const std::string& file, int line) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
     const char* kind = S_ISREG(st.st_mode) ? nullptr : S_ISDIR(st.st_mode) ? "a directory" : S_ISFIFO(st.st_mode) ? "a FIFO" : "a device or special file";
@@ -658,6 +668,48 @@ BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geo
     if (kind) throw InputError(file, line, "belt.block.mesh", "'" + excerpt(path) + "' is " + kind + ", not a regular file", allowed);
     if (std::size_t(st.st_size) > max_input_file_bytes) throw InputError(file, line, "belt.block.mesh", "'" + excerpt(path) + "' is too large", allowed);
   }
+}
+
+}  // namespace
+
+BlockContactFeatures load_block_contact(const Scenario& s, const std::string& file, int line) {
+  const bool from_file = s.belt.block_mesh != "parametric";
+  const std::string key = from_file ? "belt.block.mesh" : "belt.block.contact";
+  const std::string path = from_file ? resolve_block_mesh_path(s.belt.block_mesh, file) : "the reference block's pieces";
+  std::vector<NamedMesh> parts;
+  if (from_file) {
+    check_mesh_file_kind(path, file, line);
+    try {
+      parts = load_named_meshes(path);
+    } catch (const MeshFileError& e) {
+      throw InputError(file, line, key, e.what(), "a mesh file (OBJ, STL, glTF) of named convex pieces, docs/block_mesh.md");
+    }
+    for (const NamedMesh& p : parts) {
+      for (const Eigen::Vector3d& v : p.mesh.vertices) {
+        if (!(v.cwiseAbs().maxCoeff() <= block_mesh_max_extent)) {
+          throw InputError(file, line, key, "'" + excerpt(path) + "' piece '" + excerpt(p.name) + "' reaches beyond " +
+                                                short_number(block_mesh_max_extent) + " m of the block's origin (is it in millimetres?)",
+                           "coordinates in metres in the block frame");
+        }
+      }
+    }
+  } else {
+    parts = reference_block_pieces(s.belt.block);
+  }
+  try {
+    const BlockPieces pieces = make_block_pieces(parts, path);
+    const double seat = belt_path_for_ratio(s.variator_dims(), s.operation.ratio).Rp;
+    return block_contact_features(pieces, s.belt.block, s.contact.flank_points, s.contact.flank_rows, s.contact.saddle_points,
+                                  s.belt.block.pack_center_z(), seat, s.variator.wedge_angle);
+  } catch (const BlockMeshError& e) {
+    const std::string problem = e.problem().rfind("'" + path + "'", 0) == 0 ? e.problem() : "'" + excerpt(path) + "' " + e.problem();
+    throw InputError(file, line, key, problem, e.allowed());
+  }
+}
+
+BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geometry, const std::string& file, int line) {
+  const std::string path = resolve_block_mesh_path(value, file);
+  check_mesh_file_kind(path, file, line);
   try {
     return load_block_mesh_file(value, geometry, file);
   } catch (const BlockMeshError& e) {

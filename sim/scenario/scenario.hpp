@@ -13,6 +13,7 @@
 
 #include "belt/block_geometry.hpp"
 #include "belt/block_mesh_file.hpp"
+#include "belt/block_pieces.hpp"
 #include "contact/friction.hpp"
 #include "pulleys/sheave_deflection.hpp"
 #include "pulleys/variator_geometry.hpp"
@@ -71,7 +72,8 @@ struct Scenario {
     double length = 0;  // pitch length L [m]
     double play = 0;    // total play between the blocks of the unloaded belt [m]
     BlockGeometry block;      // the belt.block.* keys (belt/block_geometry.hpp)
-    std::string block_mesh;   // "parametric" or a mesh file for the block's mass properties
+    std::string block_mesh;   // "parametric" or a mesh file for the block's mass properties (or its pieces)
+    std::string block_contact = "parametric";  // "parametric" or "mesh": where the contact geometry comes from
     double rocking_edge_radius = 0;  // convex rocking edge [m]; 0: sharp
     struct Rings {
       int layers = 0;                  // layers per pack
@@ -244,5 +246,10 @@ unsigned disabled_parts(const std::string& value, const std::string& file = {}, 
 // The block mesh a scenario names (belt.block.mesh), loaded and checked; an unusable one throws
 // InputError naming `file` and `line` (where the key was written) and the key.
 BlockMeshFile load_block_mesh(const std::string& value, const BlockGeometry& geometry, const std::string& file, int line = 0);
+
+// With belt.block.contact: mesh, the block's contact features read off its convex pieces (the file
+// belt.block.mesh, or the reference pieces of the belt.block.* keys; belt/block_pieces.hpp); an
+// unusable pieces file throws InputError naming `file`, `line` and the key.
+BlockContactFeatures load_block_contact(const Scenario& s, const std::string& file, int line = 0);
 
 }  // namespace pushbelt

@@ -314,8 +314,13 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.belt.block.saddle_crown_radius; }, 1e-3);
   t.real("belt.block.density", "kg/m^3", positive(), "Density of the block steel.",
          [](Scenario& s) -> double& { return s.belt.block.density; });
-  t.text("belt.block.mesh", "", "'parametric' (mass properties from the keys above) or a closed triangle mesh file (OBJ, STL, glTF) in the block frame, metres: the simulated block then takes its mass, centre of mass and inertia from the mesh (contacts stay on the parametric outline; summary.json block_mass_source compares the two).",
+  t.text("belt.block.mesh", "", "'parametric' (mass properties from the keys above) or a closed triangle mesh file (OBJ, STL, glTF) in the block frame, metres: the simulated block then takes its mass, centre of mass and inertia from the mesh (contacts stay on the parametric outline; summary.json block_mass_source compares the two). With belt.block.contact: mesh, a file of named convex pieces (docs/block_mesh.md) that gives both the mass and the contacts.",
          [](Scenario& s) -> std::string& { return s.belt.block_mesh; });
+  t.text("belt.block.contact", "parametric|mesh",
+         "Where the block's contact geometry comes from. 'parametric': the flank levels, rocking edge, saddles and heads of the keys above. "
+         "'mesh': read off the block's convex pieces (flanks, head, others; docs/block_mesh.md): those of the file belt.block.mesh, or, "
+         "with belt.block.mesh: parametric, the reference block's pieces from the keys above (what pushbelt mesh --part block-pieces writes).",
+         [](Scenario& s) -> std::string& { return s.belt.block_contact; });
   t.real("belt.block.rocking_edge_radius", "m", closed_interval(0, 0.05),
          "Radius of a convex rocking edge: the front face near the edge is a cylinder along the block's axial direction, "
          "spanning the taper angle, so neighbours roll on each other and their contact height changes with their relative pitch "

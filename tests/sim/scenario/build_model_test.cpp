@@ -11,7 +11,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "belt/block_pieces.hpp"
+#include "contact/mesh_io.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "tests/support/dem_fixture.hpp"
 #include "tests/support/process.hpp"
 
@@ -165,6 +168,93 @@ TEST(Model, BlockMeshGivesTheBlockItsMassAndInertia) {
   EXPECT_NE(m.block.mass_source.find("pushbelt_box_block.obj"), std::string::npos) << m.block.mass_source;
   EXPECT_EQ(parametric.block.mass_source, "parametric");
   std::filesystem::remove(path);
+}
+
+// belt.block.contact: mesh with the reference block's pieces, generated from the keys or read
+// from the asset file, builds the parametric block's contact model: to rounding when generated, to
+// assimp's single precision (1e-7 of a coordinate, 1e-9 m) when read.
+TEST(Model, MeshContactOfTheReferencePiecesIsTheParametricModel) {
+  const Model parametric = test::reference_model();
+  const std::string asset = std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_pieces.obj";
+  struct Case {
+    std::vector<Override> overrides;
+    double position, mass;  // tolerances [m], [-]
+  };
+  for (const Case& c : {Case{{{"belt.block.contact", "mesh"}}, 1e-11, 1e-9},
+                        Case{{{"belt.block.contact", "mesh"}, {"belt.block.mesh", asset}}, 2e-9, 1e-6}}) {
+    const Model m = test::reference_model(c.overrides);
+    const double tol = c.position;
+    const BlockModel &a = parametric.block, &b = m.block;
+    EXPECT_NEAR(b.mass, a.mass, c.mass * a.mass);
+    EXPECT_LT((b.principal_inertia - a.principal_inertia).norm(), 10 * c.mass * a.principal_inertia.norm());
+    // Compared where they are on the block (geometry frame): the principal axes of the two mass
+    // models, equal to 1e-12, may turn the body frame by 1e-8 rad.
+    auto same = [&](const Vec3& pb, const Vec3& pa) { return ((b.R_gb * pb + b.com_geom) - (a.R_gb * pa + a.com_geom)).norm() < tol; };
+    ASSERT_EQ(b.flank_points.size(), a.flank_points.size());
+    for (std::size_t i = 0; i < a.flank_points.size(); ++i) {
+      EXPECT_TRUE(same(b.flank_points[i], a.flank_points[i])) << i;
+      EXPECT_EQ(b.flank_side[i], a.flank_side[i]);
+      EXPECT_NEAR(b.flank_back[i], a.flank_back[i], tol);
+      EXPECT_NEAR(b.flank_front[i], a.flank_front[i], tol);
+    }
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(same(b.front_points[k], a.front_points[k])) << k;
+    EXPECT_TRUE(same(b.back_plane_point, a.back_plane_point));
+    for (std::size_t k = 0; k < a.saddle_points.size(); ++k) EXPECT_TRUE(same(b.saddle_points[k], a.saddle_points[k])) << k;
+    for (int k = 0; k < 2; ++k) EXPECT_TRUE(same(b.head_points[k], a.head_points[k])) << k;
+    EXPECT_NE(b.mass_source.find("convex pieces"), std::string::npos) << b.mass_source;
+  }
+}
+
+// A rocking edge 1 mm further in: the blocks push one another on a loop 2 pi mm shorter than the
+// pitch line, so the belt holds as many fewer blocks as that takes (with the same play left).
+TEST(Model, MovedRockingEdgeSetsTheBlockCountOnItsLoop) {
+  const Model parametric = test::reference_model();
+  const Model m = test::reference_model(
+      {{"belt.block.contact", "mesh"}, {"belt.block.mesh", std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_edge_down_1mm.obj"}});
+  EXPECT_NEAR(m.block.edge_height, -1e-3, 1e-9);
+  EXPECT_EQ(parametric.block.edge_height, 0.0);
+  const Scenario s = load_scenario(std::nullopt, {});
+  const double loop = s.belt.length - 2 * M_PI * 1e-3;
+  EXPECT_EQ(m.block.count, int(std::floor((loop - s.belt.play) / s.belt.block.thickness)));
+  EXPECT_LT(m.block.count, parametric.block.count);
+  EXPECT_NEAR(m.block.play, loop - m.block.count * s.belt.block.thickness, 1e-9);
+  EXPECT_GE(m.block.play, s.belt.play - 1e-9);
+}
+
+// Piece files that cannot be a block: each refused with exit 2, the key and what is wrong.
+TEST(Model, BadBlockPieceFilesAreRefused) {
+  const BlockGeometry g = load_scenario(std::nullopt, {}).belt.block;
+  const std::vector<NamedMesh> good = reference_block_pieces(g);
+  auto refused = [&](std::vector<NamedMesh> parts, const std::string& expected, const std::string& name) {
+    const std::string path = testing::TempDir() + "/pushbelt_bad_pieces_" + name + ".obj";
+    write_named_obj(parts, path);
+    const auto r = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.mesh=" + path);
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_NE(r.err.find("belt.block.mesh"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << name << ": " << r.err;
+    std::filesystem::remove(path);
+  };
+  std::vector<NamedMesh> open = good;
+  open[2].mesh.triangles.pop_back();
+  refused(open, "piece 'neck' is not a closed surface", "open");
+  std::vector<NamedMesh> inverted = good;
+  for (auto& t : inverted[0].mesh.triangles) std::swap(t[1], t[2]);
+  refused(inverted, "piece 'flank_pz' encloses no positive volume", "inverted");
+  std::vector<NamedMesh> unnamed = good;
+  unnamed[1].name = "wing";
+  refused(unnamed, "has no flank piece on the -z side", "no_flank");
+  std::vector<NamedMesh> wide = good;
+  for (auto& v : wide[0].mesh.vertices) v.z() += 2e-4;
+  refused(wide, "falls outside the groove: its +z flank stands", "outside_groove");
+  // The single-surface block mesh has no named pieces at all.
+  const auto r = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.mesh=" + std::string(PUSHBELT_SOURCE_DIR) +
+                                    "/assets/meshes/block_p811.obj");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("has no flank piece"), std::string::npos) << r.err;
+  // A convex rocking edge of the keys cannot be laid over a mesh's front face.
+  const auto e = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.rocking_edge_radius=0.005");
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("belt.block.rocking_edge_radius"), std::string::npos) << e.err;
 }
 
 TEST(Model, RunCommandNeedsAnOutputDirectory) {

@@ -1,0 +1,8 @@
+# The P811 reference with the rocking edge 1 mm further in: the front face is flat down to 1 mm
+# below the pitch line and tapers below that to the same bottom thickness
+# (pushbelt mesh --part block-pieces --rocking-edge-shift-mm -1; docs/block_mesh.md). The blocks
+# push one another on a circle 1 mm inside the one their flanks run on.
+belt:
+  block:
+    mesh: ../meshes/block_p811_edge_down_1mm.obj
+    contact: mesh
