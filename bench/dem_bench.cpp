@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "sim/engine/belt_assembly.hpp"
 #include "sim/engine/model.hpp"
@@ -73,6 +74,24 @@ void BM_DeformableSheavesStep(benchmark::State& state) {
   state.counters["sheave_faces"] = 4;
 }
 BENCHMARK(BM_DeformableSheavesStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
+
+// The reference belt with its contacts read off the block's convex pieces (belt.block.contact:
+// mesh, docs/block_mesh.md), and the crowned-flank variant with its eight flank levels: against
+// BM_ReferenceStep, what mesh contact costs per step (the issue's bound: 2.5 times).
+void BM_MeshContactStep(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(0)));
+  const bool crowned = state.range(1) != 0;
+  std::vector<Override> o = {{"belt.block.contact", "mesh"}};
+  if (crowned) {
+    o.push_back({"belt.block.mesh", std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_crowned_flank.obj"});
+    o.push_back({"contact.flank_points", "8"});
+  }
+  const Model m = reference_model(o);
+  timed_steps(state, m);
+  state.counters["flank_points"] = double(m.block.flank_points.size());
+  state.counters["dt_us"] = m.opt.dt * 1e6;
+}
+BENCHMARK(BM_MeshContactStep)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
 
 // The step as the physics issue would leave it if every feature it added became the default:
 // deformable sheaves, two flank rows and two saddle points, a 5 mm rocking edge, one ring node per
