@@ -87,5 +87,16 @@ TEST(RenderCli, GeneratedBlockMeshIsAcceptedAsTheScenarioBlock) {
   fs::remove(out);
 }
 
+// A block whose contacts come from its pieces is drawn from them: the edge-moved block's picture
+// renders (its pieces touch one another, so they are drawn each closed, not merged into one).
+TEST(RenderCli, MeshContactBlockIsDrawnFromItsPieces) {
+  const std::string out = temp_path("pushbelt_cli_pieces.png");
+  const auto r = run_pushbelt("render " + std::string(PUSHBELT_SOURCE_DIR) + "/assets/scenarios/p811_mesh_edge_down_1mm.yaml --out " + out +
+                              " --width 64 --height 48");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out));
+  fs::remove(out);
+}
+
 }  // namespace
 }  // namespace pushbelt
