@@ -30,6 +30,12 @@ btTransform bullet_pose(const Eigen::Matrix3d& r, const Eigen::Vector3d& t) {
 ConvexPiece make_convex_piece(const std::string& name, const TriangleMesh& mesh) {
   auto fail = [&](const std::string& what) { throw ConvexPieceError("piece '" + name + "' " + what); };
   if (mesh.triangles.size() < 4 || mesh.vertices.size() < 4) fail("has fewer than 4 triangles: not a solid");
+  // The convexity check below compares every vertex with every face: bounded, so a hostile file
+  // cannot make it run for hours.
+  if (mesh.vertices.size() > max_piece_vertices) {
+    fail("has " + std::to_string(mesh.vertices.size()) + " vertices, more than the " + std::to_string(max_piece_vertices) +
+         " a convex piece may have (simplify it)");
+  }
   if (!is_closed(mesh)) fail("is not a closed surface (some edge is not shared by exactly two triangles of opposite direction)");
   const double volume = mesh_mass_properties(mesh, 1.0).volume;
   if (!(volume > 0)) fail("encloses no positive volume (are its triangles inward-facing?)");

@@ -46,6 +46,7 @@ struct ConvexPiece {
 // convex_tolerance in front of any triangle's plane). Throws ConvexPieceError naming the piece and
 // the fault.
 inline constexpr double convex_tolerance = 1e-8;  // [m]
+inline constexpr std::size_t max_piece_vertices = 20000;
 ConvexPiece make_convex_piece(const std::string& name, const TriangleMesh& mesh);
 
 // The corner of the hull farthest along `direction` (Bullet's support mapping).

@@ -54,6 +54,10 @@ TEST(ConvexPiece, RefusesAPieceThatIsNotAConvexSolid) {
   TriangleMesh inverted = box({0, 0, 0}, {1e-3, 1e-3, 1e-3});
   for (auto& t : inverted.triangles) std::swap(t[1], t[2]);
   EXPECT_THROW(make_convex_piece("inverted", inverted), ConvexPieceError);
+  // More vertices than a piece may have (unused ones count: the check is on the file's size).
+  TriangleMesh many = box({0, 0, 0}, {1e-3, 1e-3, 1e-3});
+  many.vertices.resize(max_piece_vertices + 1, Eigen::Vector3d::Zero());
+  EXPECT_THROW(make_convex_piece("many", many), ConvexPieceError);
   // Open: one triangle missing.
   TriangleMesh open = box({0, 0, 0}, {1e-3, 1e-3, 1e-3});
   open.triangles.pop_back();
