@@ -44,7 +44,6 @@ ConvexPiece make_convex_piece(const std::string& name, const TriangleMesh& mesh)
   p.name = name;
   p.mesh = mesh;
   p.volume = volume;
-  p.vertices = mesh.vertices;
   Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
   for (const Eigen::Vector3d& v : mesh.vertices) {
     lo = lo.cwiseMin(v);
@@ -74,7 +73,7 @@ ConvexPiece make_convex_piece(const std::string& name, const TriangleMesh& mesh)
 
   // Bullet's support mapping over the corners, built once.
   auto shape = std::make_shared<btConvexHullShape>();
-  for (const Eigen::Vector3d& v : p.vertices) shape->addPoint(to_bullet(v), false);
+  for (const Eigen::Vector3d& v : mesh.vertices) shape->addPoint(to_bullet(v), false);
   shape->recalcLocalAabb();
   shape->setMargin(0.0);
   p.shape = std::move(shape);

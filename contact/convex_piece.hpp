@@ -36,7 +36,6 @@ struct HullFace {
 struct ConvexPiece {
   std::string name;
   TriangleMesh mesh;                      // as given (closed, outward)
-  std::vector<Eigen::Vector3d> vertices;  // the mesh's vertices
   std::vector<HullFace> faces;            // the plane of every triangle with an area
   double volume = 0;
   std::shared_ptr<const btConvexHullShape> shape;  // Bullet's hull, zero margin, micrometres

@@ -142,6 +142,12 @@ std::vector<NamedMesh> load_named_meshes(const std::string& path) {
   return parts;
 }
 
+TriangleMesh joined(const std::vector<NamedMesh>& parts) {
+  TriangleMesh whole;
+  for (const NamedMesh& p : parts) whole.append(p.mesh);
+  return whole;
+}
+
 void write_named_obj(const std::vector<NamedMesh>& parts, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw MeshFileError("cannot write '" + path + "'");

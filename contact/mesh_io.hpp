@@ -33,6 +33,10 @@ struct NamedMesh {
 // coincident vertices merged. Throws MeshFileError as load_mesh does.
 std::vector<NamedMesh> load_named_meshes(const std::string& path);
 
+// The parts as one mesh, each still closed on its own (no vertices merged across parts): for mass
+// properties and pictures.
+TriangleMesh joined(const std::vector<NamedMesh>& parts);
+
 // Writes the parts as one OBJ file, each an object of its name.
 void write_named_obj(const std::vector<NamedMesh>& parts, const std::string& path);
 

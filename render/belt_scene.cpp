@@ -78,11 +78,7 @@ std::vector<PulleyDrawing> pulley_drawings(const Scenario& s) {
 TriangleMesh scenario_block_mesh(const Scenario& s) {
   // With mesh contact the picture shows the pieces the contacts were read off, each closed on its own.
   if (s.belt.block_contact == "mesh") {
-    const std::vector<NamedMesh> parts = s.belt.block_mesh == "parametric" ? reference_block_pieces(s.belt.block)
-                                                                             : load_named_meshes(s.belt.block_mesh);
-    TriangleMesh whole;
-    for (const NamedMesh& p : parts) whole.append(p.mesh);
-    return whole;
+    return joined(s.belt.block_mesh == "parametric" ? reference_block_pieces(s.belt.block) : load_named_meshes(s.belt.block_mesh));
   }
   if (s.belt.block_mesh == "parametric") return block_surface_mesh(s.belt.block);
   return load_block_mesh(s.belt.block_mesh, s.belt.block, s.source).mesh;

@@ -60,9 +60,7 @@ int write_block_pieces(const MeshOptions& o, const Scenario& sc) {
   } catch (const MeshFileError& e) {
     bad_option("--out", e.what(), "a writable path ending in .obj");
   }
-  TriangleMesh whole;
-  for (const NamedMesh& p : pieces) whole.append(p.mesh);
-  const MassProperties m = mesh_mass_properties(whole, g.density);
+  const MassProperties m = mesh_mass_properties(joined(pieces), g.density);
   std::printf("Wrote %s: %zu convex pieces (", o.out.c_str(), pieces.size());
   for (std::size_t i = 0; i < pieces.size(); ++i) std::printf("%s%s", i ? ", " : "", pieces[i].name.c_str());
   std::printf("), volume %.6g m^3, mass %.6g kg at %.0f kg/m^3\n", m.volume, m.mass, g.density);

@@ -20,7 +20,7 @@ TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
 
 TEST(ConvexPiece, BoxHullHasItsCornersFacesAndVolume) {
   const ConvexPiece p = make_convex_piece("box", box({-1e-3, -2e-3, -3e-3}, {1e-3, 2e-3, 3e-3}));
-  EXPECT_EQ(p.vertices.size(), 8u);
+  EXPECT_EQ(p.mesh.vertices.size(), 8u);
   EXPECT_EQ(p.faces.size(), 12u);  // one plane per triangle
   EXPECT_NEAR(p.volume, 2e-3 * 4e-3 * 6e-3, 1e-20);
   EXPECT_TRUE(support_point(p, {1, 1, 1}).isApprox(Eigen::Vector3d(1e-3, 2e-3, 3e-3), 1e-12));
