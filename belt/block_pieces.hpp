@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,7 @@ struct BlockPieceShape {
   // Flank crowned over its height: an arc of this radius across the flank, touching the flat flank
   // at the crown height and receding from it above and below. 0: flat.
   double flank_crown_radius = 0;  // [m]
-  double flank_crown_height = 0;  // geometry y of the crown's top [m]; NaN: the flank's mid-height
+  double flank_crown_height = std::numeric_limits<double>::quiet_NaN();  // geometry y of the crown's top [m]; NaN: the flank's mid-height
   int crown_facets = 24;          // flat facets over the flank's height of a crowned flank
   // The rocking edge moved radially (outward > 0): the front face is flat above it and tapers
   // below it, down to the same bottom thickness.

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include <cmath>
-#include <limits>
+#include <optional>
 
 #include "belt/block_pieces.hpp"
 #include "belt/block_surface_mesh.hpp"
@@ -23,7 +23,7 @@ struct MeshOptions {
   std::string out;
   int segments = 120;
   double crown_radius_mm = 0;
-  double crown_height_mm = std::numeric_limits<double>::quiet_NaN();
+  std::optional<double> crown_height_mm;  // not given: the flank's middle
   double rocking_edge_shift_mm = 0;
 };
 
@@ -39,11 +39,11 @@ int write_block_pieces(const MeshOptions& o, const Scenario& sc) {
   }
   shape.flank_crown_radius = o.crown_radius_mm * 1e-3;
   const double y0 = g.bottom_y() * 1e3, y1 = g.saddle_height * 1e3;
-  if (!std::isnan(o.crown_height_mm) && !(o.crown_height_mm >= y0 && o.crown_height_mm <= y1)) {
-    bad_option("--crown-height-mm", std::to_string(o.crown_height_mm) + " is not on the flank",
+  if (o.crown_height_mm && !(*o.crown_height_mm >= y0 && *o.crown_height_mm <= y1)) {
+    bad_option("--crown-height-mm", std::to_string(*o.crown_height_mm) + " is not on the flank",
                std::to_string(y0) + " <= value <= " + std::to_string(y1) + " (block frame, the rocking edge at 0)");
   }
-  shape.flank_crown_height = o.crown_height_mm * 1e-3;
+  if (o.crown_height_mm) shape.flank_crown_height = *o.crown_height_mm * 1e-3;
   if (!(o.rocking_edge_shift_mm > y0 && o.rocking_edge_shift_mm < y1)) {
     bad_option("--rocking-edge-shift-mm", std::to_string(o.rocking_edge_shift_mm) + " moves the edge off the flank",
                std::to_string(y0) + " < value < " + std::to_string(y1) + " (bottom to saddle)");
@@ -74,7 +74,7 @@ int run_mesh(const MeshOptions& o) {
     bad_option("--part", "unknown part '" + o.part + "'", part_choices);
   }
   if (o.segments < 8 || o.segments > 4096) bad_option("--segments", std::to_string(o.segments) + " is out of range", "8 <= value <= 4096");
-  const bool variant = o.crown_radius_mm != 0 || !std::isnan(o.crown_height_mm) || o.rocking_edge_shift_mm != 0;
+  const bool variant = o.crown_radius_mm != 0 || o.crown_height_mm || o.rocking_edge_shift_mm != 0;
   if (variant && o.part != "block-pieces") bad_option("--part", "the crown and rocking-edge options shape the block's pieces", "--part block-pieces with them");
   const Scenario sc = o.scenario.load();
   if (o.part == "block-pieces") return write_block_pieces(o, sc);

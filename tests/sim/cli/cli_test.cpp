@@ -73,6 +73,7 @@ TEST(Cli, BlockPiecesAreTheAssetsAndBadVariantsAreRefused) {
   expect_refused("mesh --part block-pieces --crown-radius-mm 5 --crown-height-mm 1.2 --out " + out, "--crown-radius-mm");  // the arc ends above the bottom
   expect_refused("mesh --part block-pieces --rocking-edge-shift-mm 9 --out " + out, "--rocking-edge-shift-mm");
   expect_refused("mesh --part block-pieces --crown-height-mm 5 --crown-radius-mm 500 --out " + out, "--crown-height-mm");
+  expect_refused("mesh --part block-pieces --crown-height-mm nan --crown-radius-mm 500 --out " + out, "--crown-height-mm");
   expect_refused("mesh --part block-pieces --out " + testing::TempDir() + "/pieces.stl", "--out");
   expect_refused("mesh --part block --crown-radius-mm 500 --out " + out, "--part");
 }
