@@ -2,7 +2,7 @@
 """Draws the figures of a `pushbelt validate` report from the case's CSV tables.
 
 Usage: validation_plots.py KIND CASE_DIR     (KIND: psi, distribution, traction, play, efficiency, wear,
-       slip_control: the directory of `pushbelt experiment slip-control`)
+       block_shape, slip_control: the directory of `pushbelt experiment slip-control`)
 
 Reads CASE_DIR/*.csv as `pushbelt validate` writes them (wear: the run's results.h5 that
 CASE_DIR/source.txt names, with h5py) and writes CASE_DIR/KIND.png. Run with
@@ -198,6 +198,30 @@ def plot_wear(plt, d):
     return fig
 
 
+def plot_block_shape(plt, d):
+    """The flank pressure over the height, flat against crowned flank (issue 18)."""
+    rows = read(os.path.join(d, "flank_pressure.csv"))
+    with open(os.path.join(d, "crown.txt")) as f:
+        top = float(f.read().strip())
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    for name, style in (("flat", "o-"), ("crowned", "s-")):
+        pts = sorted((r for r in rows if r["block"] == name), key=lambda r: float(r["height"]))
+        h = [1e3 * float(r["height"]) for r in pts]
+        f = [float(r["normal_force"]) for r in pts]
+        total = sum(f)
+        centre = sum(x * y for x, y in zip(h, f)) / total if total > 0 else float("nan")
+        line, = ax.plot(f, h, style, label="%s flank (centre of pressure %.2f mm)" % (name, centre))
+        ax.axhline(centre, color=line.get_color(), linestyle=":", linewidth=1)
+    ax.axhline(1e3 * top, color="k", linestyle="--", linewidth=1, label="crown's top (%.2f mm)" % (1e3 * top))
+    ax.set_xlabel("normal force per contact level, mean block in a groove, both pulleys and flanks [N]")
+    ax.set_ylabel("height above the rocking edge [mm]")
+    ax.set_title("MED: flank pressure over the height")
+    ax.set_xlim(left=0)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small", loc="lower right")
+    return fig
+
+
 def not_in_part(ax, what):
     """An empty panel of a part of the plan says so, instead of empty axes."""
     ax.text(0.5, 0.5, "%s: not in this part of the plan" % what, ha="center", va="center", transform=ax.transAxes, color="0.4")
@@ -291,7 +315,7 @@ def plot_slip_control(plt, d):
 
 
 PLOTS = {"wear": plot_wear, "psi": plot_psi, "distribution": plot_distribution, "traction": plot_traction, "play": plot_play, "efficiency": plot_efficiency,
-         "slip_control": plot_slip_control}
+         "slip_control": plot_slip_control, "block_shape": plot_block_shape}
 
 
 def main():

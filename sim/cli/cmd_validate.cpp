@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include "sim/cli/cli.hpp"
@@ -91,7 +92,12 @@ int validate_command(const ValidateOptions& o) {
   rc.run_missing = !o.report_only;
   rc.label = "validate" + mpi.label();
   std::vector<RunRequest> requests, mine;
-  for (const OperatingPoint& p : plan.points) requests.push_back({p.id, joined(plan.common, p.sets), p.end_time});
+  // The block-shape points read pieces files the case writes from the scenario's block.
+  std::map<std::string, std::vector<Override>> point_sets;
+  for (const OperatingPoint& p : plan.points) {
+    point_sets[p.id] = joined(joined(plan.common, p.sets), block_shape_mesh_sets(base, p, o.out));
+    requests.push_back({p.id, point_sets[p.id], p.end_time});
+  }
   // Under mpirun each rank runs every size-th point; rank 0 then reads them all and reports.
   for (std::size_t i = std::size_t(mpi.rank()); i < requests.size(); i += std::size_t(mpi.size())) mine.push_back(requests[i]);
   std::vector<RunOutcome> outcomes = run_points(rc, mine, std::cerr);
@@ -130,7 +136,7 @@ int validate_command(const ValidateOptions& o) {
       c.results.emplace(r.id, missing);
       continue;
     }
-    const Scenario ps = load_scenario(file, joined(user_sets, joined(plan.common, p.sets)));
+    const Scenario ps = load_scenario(file, joined(user_sets, point_sets.at(p.id)));
     c.results.emplace(r.id, read_point_result(ps, p, r.dir));
   }
 
@@ -146,6 +152,7 @@ int validate_command(const ValidateOptions& o) {
   if (plan.has(ValidationCase::efficiency)) sections.push_back(validate_efficiency(c));
   if (plan.has(ValidationCase::shifting)) sections.push_back(validate_shifting(c));
   if (plan.has(ValidationCase::slip_control)) sections.push_back(validate_slip_control(c));
+  if (plan.has(ValidationCase::block_shape)) sections.push_back(validate_block_shape(c));
 
   ReportFacts facts;
   facts.scenario_source = base.source;
@@ -184,7 +191,7 @@ Command add_validate_command(CLI::App& parent) {
   app->add_flag("--list", o->list, "Print the plan's runs and exit");
   app->add_flag("--report-only", o->report_only,
                 "Write the report from the runs finished so far; the others are listed as not run (a partial report of a long plan)");
-  app->add_option("--cases", o->cases, "Comma-separated cases: psi, distribution, traction, play, efficiency, shifting, slip-control (default: all)");
+  app->add_option("--cases", o->cases, "Comma-separated cases: psi, distribution, traction, play, efficiency, shifting, slip-control, block-shape (default: all)");
   return {app, [o] { return validate_command(*o); }};
 }
 

@@ -82,6 +82,23 @@ ReportSection validate_shifting(ValidationContext& c);
 // Case 8 reads the slip-control experiment in DIR/slip-control (make validate-slip-control, and its
 // quick plan in make validate-quick); without one, a section that says so.
 ReportSection validate_slip_control(ValidationContext& c);
+// Case 9: the block's convex pieces against the parametric contact, and a crowned flank's pressure
+// over its height (block_shape.cpp).
+ReportSection validate_block_shape(ValidationContext& c);
+// The keys a block-shape point adds to its sets: the pieces file it names (OperatingPoint::
+// block_pieces), written from the scenario's block into DIR/block-shape/; none for other points.
+std::vector<Override> block_shape_mesh_sets(const Scenario& s, const OperatingPoint& p, const std::string& out_dir);
+
+// The flank pressure of a block over its height: the normal forces of the points at one height
+// summed into a level, levels by height, with the force-weighted centre and spread.
+struct FlankPressureProfile {
+  std::vector<double> heights;  // [m], increasing
+  std::vector<double> forces;   // [N]
+  double total = 0;             // [N]
+  double centre = 0, spread = 0;  // [m]; 0 when no force
+};
+// heights and forces of the same points (any order; heights equal to 1 nm form one level).
+FlankPressureProfile flank_pressure_profile(const std::vector<double>& heights, const std::vector<double>& forces);
 
 // Shared by the case files: mass of the belt per unit length (blocks and rings) [kg/m], for the
 // centrifugal tension m' v^2 the thesis's models leave out.

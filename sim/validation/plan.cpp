@@ -15,6 +15,9 @@ namespace {
 // Primary speeds: about 10 m/s of belt speed at each ratio, so a revolution takes about 60 ms
 // everywhere (the run length is what the element-level simulator costs). The second speed of
 // the traction curves doubles it (thesis fig 3.2 spans 150-300 rad/s at OD).
+// The block-shape case's torque at MED (issue 18's operating point) [N m].
+constexpr double shape_torque = 80.0;
+
 double base_speed(const std::string& ratio) {
   if (ratio == "low") return 300.0;
   if (ratio == "med") return 200.0;
@@ -124,7 +127,7 @@ OperatingPoint speed_point(const NamedRatio& r, double speed, double slip, doubl
 const std::vector<ValidationCase>& all_validation_cases() {
   static const std::vector<ValidationCase> all = {ValidationCase::psi,  ValidationCase::distribution, ValidationCase::traction,
                                                   ValidationCase::play, ValidationCase::efficiency,   ValidationCase::shifting,
-                                                  ValidationCase::slip_control};
+                                                  ValidationCase::slip_control, ValidationCase::block_shape};
   return all;
 }
 
@@ -137,6 +140,7 @@ std::string validation_case_name(ValidationCase c) {
     case ValidationCase::efficiency: return "efficiency";
     case ValidationCase::shifting: return "shifting";
     case ValidationCase::slip_control: return "slip-control";
+    case ValidationCase::block_shape: return "block-shape";
   }
   return "?";
 }
@@ -232,7 +236,28 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
     const NamedRatio med = validation_ratios()[1];
     for (double nu : g.play_slips) add_point(plan, speed_point(med, base_speed(med.name), nu, s.belt.block.thickness), ValidationCase::play);
   }
-  for (OperatingPoint& p : plan.points) finish_point(s, quick, p);
+  // The block's own shape at MED and 80 N m (or, for a weaker variator, half its capacity): the
+  // parametric contact, its convex pieces and crowned pieces, eight levels per flank each. A
+  // rolling rocking edge has no pieces yet, so all three pivot on the sharp edge.
+  if (plan.has(ValidationCase::block_shape)) {
+    const NamedRatio med = validation_ratios()[1];
+    for (const std::string pieces : {"", "reference", "crowned_flank"}) {
+      OperatingPoint p = torque_point(s, med, 0.0);
+      p.primary_torque = std::min(shape_torque, 0.5 * p.torque_capacity);
+      p.tau = p.primary_torque / p.torque_capacity;
+      p.block_pieces = pieces;
+      p.id = "shape_med_" + (pieces.empty() ? std::string("parametric") : pieces);
+      add_point(plan, p, ValidationCase::block_shape);
+    }
+  }
+  for (OperatingPoint& p : plan.points) {
+    finish_point(s, quick, p);
+    if (p.used_by == std::vector<ValidationCase>{ValidationCase::block_shape}) {
+      p.sets.push_back({"belt.block.contact", p.block_pieces.empty() ? "parametric" : "mesh"});
+      p.sets.push_back({"contact.flank_points", "8"});
+      p.sets.push_back({"belt.block.rocking_edge_radius", "0"});
+    }
+  }
   return plan;
 }
 

@@ -20,7 +20,7 @@
 namespace pushbelt {
 
 // The cases, in the order of the report.
-enum class ValidationCase { psi, distribution, traction, play, efficiency, shifting, slip_control };
+enum class ValidationCase { psi, distribution, traction, play, efficiency, shifting, slip_control, block_shape };
 const std::vector<ValidationCase>& all_validation_cases();
 std::string validation_case_name(ValidationCase c);
 // "psi,traction" -> cases; InputError naming --cases for an unknown name.
@@ -54,6 +54,9 @@ struct OperatingPoint {
   double end_time = 0;         // cap of the run (it stops earlier once steady) [s]
   double average_length = 0;   // the validation averages the time series over the run's last stretch this long [s]
   std::vector<Override> sets;  // what the run sets on top of the researcher's scenario
+  // Block-shape case: the convex pieces the run reads ("reference", "crowned_flank"), a file the
+  // case writes from the scenario's block (block_shape_mesh_sets); empty: the scenario's contact.
+  std::string block_pieces;
   std::vector<ValidationCase> used_by;
 };
 
