@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -50,25 +51,65 @@ ConvexPiece make_convex_piece(const std::string& name, const TriangleMesh& mesh)
     hi = hi.cwiseMax(v);
   }
   const double size = (hi - lo).maxCoeff();
-  // Every triangle of a closed convex surface lies in a supporting plane: no vertex is in front of
-  // it. A dent or a notch (an L-shaped piece) puts vertices in front of some triangle's plane.
-  // Triangles with no area (a fan over corners in a line) have no plane and are skipped. 10 nm of
-  // tolerance forgives the rounding of a file's coordinates (float32 STL: 1 nm on a block), a
-  // hundredth of a contact's micrometre penetrations.
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    if (!(n.norm() > 1e-12 * size * size)) continue;
-    const HullFace f{n.normalized(), n.normalized().dot(a)};
+  // The faces: triangles that lie in one plane make one face, its plane fitted to all of them (the
+  // area-weighted normal, the mean offset of their corners). A sliver's own plane is not good
+  // enough: a file's float32 corners (2 nm on a block) tilt a 40 um wide, 2 mm long triangle by
+  // 5e-5 rad, and its plane then misses the face's far end by half a micrometre. Larger triangles
+  // first, so they set the planes; a triangle joins a face when its corners lie within a quarter
+  // of the tolerance of the face's plane and it faces the same way. Triangles with no area (a fan
+  // over corners in a line) have no plane and are skipped.
+  struct Group {
+    Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero();  // area-weighted (twice the area)
+    HullFace plane;
+    Eigen::Vector3d corner_sum = Eigen::Vector3d::Zero();
+    int corners = 0;
+  };
+  std::vector<std::pair<double, std::size_t>> by_area;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    if (n.norm() > 1e-12 * size * size) by_area.push_back({n.norm(), i});
+  }
+  std::sort(by_area.begin(), by_area.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const double join = 0.25 * (convex_tolerance + 1e-9 * size);
+  std::vector<Group> groups;
+  for (const auto& [area, i] : by_area) {
+    const auto& t = mesh.triangles[i];
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    Group* home = nullptr;
+    for (Group& g : groups) {
+      if (g.plane.normal.dot(n) <= 0.99 * area) continue;
+      bool in_plane = true;
+      for (int k = 0; k < 3; ++k) in_plane = in_plane && std::fabs(g.plane.normal.dot(mesh.vertices[t[k]]) - g.plane.offset) <= join;
+      if (in_plane) {
+        home = &g;
+        break;
+      }
+    }
+    if (!home) {
+      groups.emplace_back();
+      home = &groups.back();
+    }
+    home->normal_sum += n;
+    for (int k = 0; k < 3; ++k) home->corner_sum += mesh.vertices[t[k]];
+    home->corners += 3;
+    home->plane.normal = home->normal_sum.normalized();
+    home->plane.offset = home->plane.normal.dot(home->corner_sum) / home->corners;
+  }
+  // Every face of a closed convex surface lies in a supporting plane: no vertex is in front of it.
+  // A dent or a notch (an L-shaped piece) puts vertices in front of some face's plane. 10 nm of
+  // tolerance forgives the rounding of a file's coordinates, a hundredth of a contact's
+  // micrometre penetrations.
+  for (const Group& g : groups) {
     double worst = 0;
-    for (const Eigen::Vector3d& v : mesh.vertices) worst = std::max(worst, f.normal.dot(v) - f.offset);
+    for (const Eigen::Vector3d& v : mesh.vertices) worst = std::max(worst, g.plane.normal.dot(v) - g.plane.offset);
     if (worst > convex_tolerance + 1e-9 * size) {
       char text[200];
       std::snprintf(text, sizeof text, "is not convex: a vertex stands %.3g mm in front of one of its faces (split it into convex pieces)",
                     worst * 1e3);
       fail(text);
     }
-    p.faces.push_back(f);
+    p.faces.push_back(g.plane);
   }
 
   // Bullet's support mapping over the corners, built once.

@@ -36,7 +36,7 @@ struct HullFace {
 struct ConvexPiece {
   std::string name;
   TriangleMesh mesh;                      // as given (closed, outward)
-  std::vector<HullFace> faces;            // the plane of every triangle with an area
+  std::vector<HullFace> faces;            // the plane of every face (its triangles in one plane, fitted together)
   double volume = 0;
   std::shared_ptr<const btConvexHullShape> shape;  // Bullet's hull, zero margin, micrometres
 };

@@ -18,10 +18,30 @@ TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
                {0, 0, hi.z() - lo.z()});
 }
 
+// A box lofted through closely spaced sections (slivers 10 um wide, 30 mm long on its sides), its
+// corners rounded to float32 as a file read back has them: each side is one face, its plane
+// fitted to all its slivers, so the box stays convex and its faces stay where they are.
+TEST(ConvexPiece, SliversOfOneFaceRoundedToFloatMakeOnePlane) {
+  std::vector<std::vector<Eigen::Vector3d>> sections;
+  for (int k = 0; k <= 40; ++k) {
+    const double y = k < 40 ? 1e-5 * k : 5e-3;
+    sections.push_back({{-1.8e-3, y, -15e-3}, {0.0, y, -15e-3}, {0.0, y, 15e-3}, {-1.8e-3, y, 15e-3}});
+  }
+  TriangleMesh m = lofted_sections(sections);
+  if (mesh_mass_properties(m, 1.0).volume < 0) {
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  }
+  for (Eigen::Vector3d& v : m.vertices) v = v.cast<float>().cast<double>();
+  const ConvexPiece p = make_convex_piece("slivers", m);
+  EXPECT_EQ(p.faces.size(), 6u);
+  // The front face (x = 0) at its far end, 5 mm from the slivers: within the rounding.
+  EXPECT_NEAR(*ray_exit(p, {-0.9e-3, 4.9e-3, 14e-3}, {1, 0, 0}), 0.9e-3, 5e-9);
+}
+
 TEST(ConvexPiece, BoxHullHasItsCornersFacesAndVolume) {
   const ConvexPiece p = make_convex_piece("box", box({-1e-3, -2e-3, -3e-3}, {1e-3, 2e-3, 3e-3}));
   EXPECT_EQ(p.mesh.vertices.size(), 8u);
-  EXPECT_EQ(p.faces.size(), 12u);  // one plane per triangle
+  EXPECT_EQ(p.faces.size(), 6u);  // one plane per face, of its two triangles
   EXPECT_NEAR(p.volume, 2e-3 * 4e-3 * 6e-3, 1e-20);
   EXPECT_TRUE(support_point(p, {1, 1, 1}).isApprox(Eigen::Vector3d(1e-3, 2e-3, 3e-3), 1e-12));
   EXPECT_TRUE(support_point(p, {-1, 0.1, -0.1}).isApprox(Eigen::Vector3d(-1e-3, 2e-3, -3e-3), 1e-12));
