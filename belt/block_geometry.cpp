@@ -1,5 +1,6 @@
 #include "belt/block_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -169,8 +170,17 @@ Eigen::Vector2d RockingEdge::center() const { return {-radius * std::cos(referen
 // The nearest point of a convex cylinder to a plane is where its normal is opposite the plane's,
 // here along the neighbour's running axis; clamping the direction, not the angle, needs no trig.
 Eigen::Vector2d rocking_edge_contact(const RockingEdge& e, const Eigen::Vector2d& neighbour_running) {
-  if (e.radius == 0) return Eigen::Vector2d::Zero();
   const Eigen::Vector2d& u = neighbour_running;
+  if (!e.profile.empty()) {
+    // Pitched up, or facing away: the flat face's end of the profile.
+    const double theta = u.y() >= 0 || !(u.x() > 0) ? 0.0 : std::atan2(u.y(), u.x());
+    const int n = int(e.profile.size());
+    if (n == 1) return e.profile.front();
+    const double s = std::clamp(-theta / e.phi * n - 0.5, 0.0, double(n - 1));
+    const int i = std::min(int(s), n - 2);
+    return e.profile[i] + (s - i) * (e.profile[i + 1] - e.profile[i]);
+  }
+  if (e.radius == 0) return Eigen::Vector2d::Zero();
   Eigen::Vector2d n;
   if (u.y() >= 0) {
     n = Eigen::Vector2d(1.0, 0.0);  // pitched up: the top of the cylinder, where the flat face begins

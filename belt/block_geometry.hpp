@@ -108,11 +108,21 @@ struct RockingEdge {
   double radius = 0;           // [m]; 0: the sharp edge at the origin
   double phi = 0;              // taper angle [rad]
   double reference_pitch = 0;  // [rad], >= 0
+  // A mesh's own edge (belt.block.contact: mesh) instead of the cylinder: the geometry (x, y)
+  // where its front profile touches a plane whose normal is pitched by theta_k = -phi (k + 0.5) / n,
+  // k = 0 .. n - 1 (edge_profile_pitch); empty for a sharp edge or the cylinder.
+  std::vector<Eigen::Vector2d> profile;
   Eigen::Vector2d center() const;  // geometry (x, y)
+  // The contact point moves with the neighbour's pitch: a cylinder or a mesh's curved edge.
+  bool rolls() const { return radius > 0 || !profile.empty(); }
 };
+// The pitch of sample k of n of a mesh edge's profile over the taper angle phi.
+inline double edge_profile_pitch(double phi, int k, int n) { return -phi * (k + 0.5) / n; }
 RockingEdge rocking_edge(const BlockGeometry& g, double radius, double reference_pitch);
 
-// Where the rocking edge touches the neighbour's back plane: the cylinder point nearest to it,
+// Where the rocking edge touches the neighbour's back plane. A mesh's profile: interpolated
+// linearly in the pitch between its samples, held at the end samples beyond them. Else the
+// cylinder point nearest to it,
 // i.e. centre + radius * u, u the neighbour's running axis in this block's geometry (x, y) plane
 // (its pitch theta relative to this block is atan2(u_y, u_x); on an arc theta < 0). theta is
 // limited to the cylinder's extent [-phi, 0]: beyond it the flat face or the taper would touch,

@@ -13,6 +13,10 @@
 namespace pushbelt {
 namespace {
 
+// Samples of a curved rocking edge's profile over the taper's pitches: between them the contact
+// runs on the chord, inside a 5 mm arc over the reference taper (7.1 deg) by r dtheta^2 / 8 = 10 nm.
+constexpr int edge_profile_samples = 32;
+
 constexpr const char* pieces_allowed =
     "closed, outward-oriented convex pieces in metres in the block frame, named flank_pz*, flank_mz*, head* and any others "
     "(pushbelt mesh --part block-pieces writes the reference block so)";
@@ -20,11 +24,27 @@ constexpr const char* pieces_allowed =
 double lerp(double a, double b, double s) { return a + (b - a) * s; }
 
 // The front face with its rocking edge at height s: flat above it, tapering below it to the
-// bottom thickness at the bottom.
-double front_x(const BlockGeometry& g, double s, double y) {
-  if (y >= s) return 0.0;
-  return -(g.thickness - g.bottom_thickness) * (s - y) / (s - g.bottom_y());
-}
+// bottom thickness at the bottom; rounded, an arc of radius r tangent to both. The arc's centre is
+// r behind the flat face, level with its upper tangent point s + r tan(phi / 2); the lower one is
+// r sin(phi) further down (phi the taper's angle from the vertical).
+struct FrontProfile {
+  double s = 0, r = 0, slope = 0, phi = 0, y_upper = 0, y_lower = 0;
+  FrontProfile(const BlockGeometry& g, double edge, double radius)
+      : s(edge), r(radius), slope((g.thickness - g.bottom_thickness) / (edge - g.bottom_y())), phi(std::atan(slope)),
+        y_upper(edge + radius * std::tan(0.5 * phi)), y_lower(y_upper - radius * std::sin(phi)) {}
+  double x(double y) const {
+    if (y >= y_upper) return 0.0;
+    if (y >= y_lower) return -r + std::sqrt(std::max(0.0, r * r - (y - y_upper) * (y - y_upper)));
+    return -slope * (s - y);
+  }
+  // Where the outline changes: the ridge, or the ends of the arc's facets (their corners on the arc).
+  std::vector<double> heights(int facets) const {
+    if (!(r > 0)) return {s};
+    std::vector<double> h;
+    for (int j = facets; j >= 0; --j) h.push_back(y_upper - r * std::sin(phi * j / facets));
+    return h;
+  }
+};
 
 // How far a crowned flank recedes along its normal at height y: an arc of radius r whose top
 // touches the flat flank at yc.
@@ -50,10 +70,12 @@ std::vector<Eigen::Vector3d> section(double x_back, double x_front, double y, do
   return {{x_back, y, z0}, {x_front, y, z0}, {x_front, y, z1}, {x_back, y, z1}};
 }
 
-// Heights at which a piece's outline changes: its ends and the rocking edge between them.
-std::vector<double> outline_heights(double y0, double y1, double ridge) {
+// Heights at which a piece's outline changes: its ends and the rocking edge's between them.
+std::vector<double> outline_heights(double y0, double y1, const std::vector<double>& edge) {
   std::vector<double> h = {y0};
-  if (ridge > y0 && ridge < y1) h.push_back(ridge);
+  for (double y : edge) {
+    if (y > y0 && y < y1) h.push_back(y);
+  }
   h.push_back(y1);
   return h;
 }
@@ -110,10 +132,16 @@ std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const Bloc
                                 " from its top)");
   }
   const double cos_b = std::cos(g.flank_angle);
+  const FrontProfile front(g, s, shape.rocking_edge_radius);
+  if (!(shape.rocking_edge_radius >= 0) || !(front.y_lower > yb) || !(front.y_upper < ys)) {
+    throw std::invalid_argument("a rocking edge of radius " + mm(shape.rocking_edge_radius) + " does not fit between the bottom and the saddle (its arc spans " +
+                                mm(front.y_lower) + " to " + mm(front.y_upper) + ")");
+  }
+  const std::vector<double> edge = front.heights(shape.edge_facets);
 
   // Flanks: at every height the outline across the thickness, from the neck to the flank, the
   // flank receded by the crown (along its normal, so by recess / cos b across the belt).
-  std::vector<double> heights = outline_heights(yb, ys, s);
+  std::vector<double> heights = outline_heights(yb, ys, edge);
   if (rc > 0) {
     for (int k = 1; k < shape.crown_facets; ++k) heights.push_back(lerp(yb, ys, double(k) / shape.crown_facets));
     heights.push_back(yc);
@@ -127,13 +155,13 @@ std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const Bloc
     for (double y : heights) {
       const double z_out = g.flank_half_width(y) - crown_recess(rc, yc, y) / cos_b;
       if (!(z_out > neck)) throw std::invalid_argument("the crown cuts the flank back to the neck at height " + mm(y));
-      sections.push_back(section(-t, front_x(g, s, y), y, side * neck, side * z_out));
+      sections.push_back(section(-t, front.x(y), y, side * neck, side * z_out));
     }
     out.push_back(lofted_piece(side > 0 ? "flank_pz" : "flank_mz", sections));
   }
   // The neck: the column between the flanks, from the bottom up to the head.
   std::vector<std::vector<Eigen::Vector3d>> neck_sections;
-  for (double y : outline_heights(yb, yh, s)) neck_sections.push_back(section(-t, front_x(g, s, y), y, -neck, neck));
+  for (double y : outline_heights(yb, yh, edge)) neck_sections.push_back(section(-t, front.x(y), y, -neck, neck));
   out.push_back(lofted_piece("neck", neck_sections));
   // The head over both packs.
   const double head = 0.5 * g.head_width;
@@ -223,6 +251,30 @@ BlockContactFeatures block_contact_features(const BlockPieces& b, const BlockGeo
     f.front[2 + k] = Eigen::Vector3d(top.x(), top.y(), 0.8 * top.z());
   }
   f.back_x = support_of(b, all, -Eigen::Vector3d::UnitX()).x();
+  // The edge's profile over the pitches of the mesh's own taper: a plane pitched down further than
+  // the taper's normal touches the taper's foot, one pitched less the edge; the angle between is
+  // found by bisection. One ridge for all the pitches between is a sharp edge.
+  const auto pitched = [&](double theta) { return support_of(b, all, Eigen::Vector3d(std::cos(theta), std::sin(theta), 0.0)); };
+  const Eigen::Vector3d foot = pitched(-0.25 * std::acos(-1.0));
+  const auto at_foot = [&](double theta) { return (pitched(theta) - foot).head<2>().norm() < 1e-9; };
+  if (!at_foot(-0.25 * std::acos(-1.0) + 1e-6) || at_foot(-1e-9)) {
+    throw BlockMeshError("the front face has no taper below its rocking edge between 0 and 45 deg", pieces_allowed);
+  }
+  double steep = -0.25 * std::acos(-1.0), flat = -1e-9;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (steep + flat);
+    (at_foot(mid) ? steep : flat) = mid;
+  }
+  const double phi = -flat;
+  f.edge_profile_phi = phi;
+  double roll = 0;
+  for (int k = 0; k < edge_profile_samples; ++k) {
+    const double theta = edge_profile_pitch(phi, k, edge_profile_samples);
+    const Eigen::Vector3d p = support_of(b, all, Eigen::Vector3d(std::cos(theta), std::sin(theta), 0.0));
+    f.edge_profile.emplace_back(p.x(), p.y());
+    roll = std::max(roll, (f.edge_profile.back() - f.edge_profile.front()).norm());
+  }
+  if (roll < 1e-9) f.edge_profile.clear();
 
   // Saddles: from below, where a ray up through the pack's flank pieces leaves them. Heads: from
   // above, where a ray down through the head leaves it.

@@ -38,6 +38,12 @@ struct BlockPieceShape {
   // The rocking edge moved radially (outward > 0): the front face is flat above it and tapers
   // below it, down to the same bottom thickness.
   double rocking_edge_shift = 0;  // [m]
+  // The rocking edge rounded: an arc of this radius tangent to the flat front face and to the
+  // taper, in edge_facets flat facets (16 over the reference taper keep every facet corner 0.3 um
+  // inside its neighbours' planes at 5 mm, well beyond the float32 rounding of a file read back).
+  // 0: sharp.
+  double rocking_edge_radius = 0;  // [m]
+  int edge_facets = 16;
 };
 
 // The reference block's pieces, closed and convex, in the block's geometry frame (metres).
@@ -50,6 +56,11 @@ struct BlockContactFeatures {
   FlankPoints flank;                        // as flank_sample_points: the +z flank first
   std::vector<double> flank_back, flank_front;  // how far each flank point's row may move along x
   std::array<Eigen::Vector3d, 4> front;     // as front_face_points: rocking-edge points, head-top points
+  // A curved or faceted rocking edge: where the front profile touches at the pitches of
+  // edge_profile_pitch over the mesh's own taper angle (block_geometry.hpp RockingEdge::profile); empty
+  // when every pitch finds the same ridge (a sharp edge).
+  std::vector<Eigen::Vector2d> edge_profile;
+  double edge_profile_phi = 0;              // the taper's angle the profile spans [rad]
   double back_x = 0;                        // the back face's x
   std::array<std::vector<Eigen::Vector3d>, 2> saddle;  // per pack (+z, -z): as saddle_sample_points
   std::array<Eigen::Vector3d, 2> head;      // per pack: the head's underside over the pack centre

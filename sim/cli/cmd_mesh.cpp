@@ -25,6 +25,7 @@ struct MeshOptions {
   double crown_radius_mm = 0;
   std::optional<double> crown_height_mm;  // not given: the flank's middle
   double rocking_edge_shift_mm = 0;
+  double rocking_edge_radius_mm = 0;
 };
 
 constexpr const char* part_choices = "block, block-pieces, primary-sheave, secondary-sheave";
@@ -49,11 +50,18 @@ int write_block_pieces(const MeshOptions& o, const Scenario& sc) {
                std::to_string(y0) + " < value < " + std::to_string(y1) + " (bottom to saddle)");
   }
   shape.rocking_edge_shift = o.rocking_edge_shift_mm * 1e-3;
+  // The keys' own range for a cylinder edge (belt.block.rocking_edge_radius), from a tenth of a
+  // millimetre: below it the arc's facets are shorter than a micrometre.
+  if (!(o.rocking_edge_radius_mm == 0 || (o.rocking_edge_radius_mm >= 0.1 && o.rocking_edge_radius_mm <= 50))) {
+    bad_option("--rocking-edge-radius-mm", std::to_string(o.rocking_edge_radius_mm) + " is out of range", "0 (sharp) or 0.1 <= value <= 50");
+  }
+  shape.rocking_edge_radius = o.rocking_edge_radius_mm * 1e-3;
   std::vector<NamedMesh> pieces;
   try {
     pieces = reference_block_pieces(g, shape);
   } catch (const std::invalid_argument& e) {
-    bad_option(shape.flank_crown_radius > 0 ? "--crown-radius-mm" : "--rocking-edge-shift-mm", e.what(), "a crown and an edge that leave the flank a flank");
+    const char* option = shape.flank_crown_radius > 0 ? "--crown-radius-mm" : shape.rocking_edge_radius > 0 ? "--rocking-edge-radius-mm" : "--rocking-edge-shift-mm";
+    bad_option(option, e.what(), "a crown and an edge that leave the flank a flank");
   }
   try {
     write_named_obj(pieces, o.out);
@@ -66,6 +74,7 @@ int write_block_pieces(const MeshOptions& o, const Scenario& sc) {
   std::printf("), volume %.6g m^3, mass %.6g kg at %.0f kg/m^3\n", m.volume, m.mass, g.density);
   if (shape.flank_crown_radius > 0) std::printf("  flanks crowned: radius %.6g mm\n", o.crown_radius_mm);
   if (shape.rocking_edge_shift != 0) std::printf("  rocking edge moved %+.6g mm radially\n", o.rocking_edge_shift_mm);
+  if (shape.rocking_edge_radius > 0) std::printf("  rocking edge rounded: radius %.6g mm in %d facets\n", o.rocking_edge_radius_mm, shape.edge_facets);
   return 0;
 }
 
@@ -74,7 +83,7 @@ int run_mesh(const MeshOptions& o) {
     bad_option("--part", "unknown part '" + o.part + "'", part_choices);
   }
   if (o.segments < 8 || o.segments > 4096) bad_option("--segments", std::to_string(o.segments) + " is out of range", "8 <= value <= 4096");
-  const bool variant = o.crown_radius_mm != 0 || o.crown_height_mm || o.rocking_edge_shift_mm != 0;
+  const bool variant = o.crown_radius_mm != 0 || o.crown_height_mm || o.rocking_edge_shift_mm != 0 || o.rocking_edge_radius_mm != 0;
   if (variant && o.part != "block-pieces") bad_option("--part", "the crown and rocking-edge options shape the block's pieces", "--part block-pieces with them");
   const Scenario sc = o.scenario.load();
   if (o.part == "block-pieces") return write_block_pieces(o, sc);
@@ -113,6 +122,8 @@ Command add_mesh_command(CLI::App& parent) {
   app->add_option("--crown-radius-mm", o->crown_radius_mm, "block-pieces: flanks crowned over their height with this radius (default 0: flat)");
   app->add_option("--crown-height-mm", o->crown_height_mm, "block-pieces: height of the crown's top in the block frame (default: the flank's middle)");
   app->add_option("--rocking-edge-shift-mm", o->rocking_edge_shift_mm, "block-pieces: the rocking edge moved radially, outward > 0 (default 0)");
+  app->add_option("--rocking-edge-radius-mm", o->rocking_edge_radius_mm,
+                  "block-pieces: the rocking edge rounded to an arc of this radius, tangent to the front face and the taper (default 0: sharp)");
   return {app, [o] { return run_mesh(*o); }};
 }
 

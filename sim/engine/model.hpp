@@ -53,8 +53,9 @@ struct BlockModel {
   // The blocks push one another on the loop at this offset from the pitch line, so the belt holds
   // as many blocks as that loop's length allows (belt.length + 2 pi edge_height less the play).
   double edge_height = 0;
-  // Convex rocking edge (radius 0: the sharp edge of front_points[0, 1]); the contact point's
-  // geometry (x, y) follows the neighbour's pitch, z that of front_points[0, 1].
+  // Convex rocking edge (a cylinder of the keys, or a mesh's own curved edge; neither: the sharp
+  // edge of front_points[0, 1]); the contact point's geometry (x, y) follows the neighbour's
+  // pitch, z that of front_points[0, 1].
   RockingEdge rocking_edge;
   Vec3 back_plane_point;           // a point of the back face (geometry x = -thickness)
   // Saddle surface points, saddle_per_pack per pack across the thickness at the pack centre:

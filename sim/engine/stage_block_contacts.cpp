@@ -177,10 +177,11 @@ void stage_block_pairs(const Model& m, Data& d) {
     // Front-face points of b against the back-face plane of a; the contact pushes b backwards.
     const Vec3 n = -(Ra * m.block.running_axis);
     const Vec3 plane = pa + Ra * m.block.back_plane_point;
-    // A convex rocking edge touches where its cylinder is nearest a's back plane: a's running
-    // axis in b's geometry frame sets the point (belt/block_geometry.hpp rocking_edge_contact).
+    // A convex rocking edge (a cylinder, or a mesh's curved edge) touches where it is nearest a's
+    // back plane: a's running axis in b's geometry frame sets the point (belt/block_geometry.hpp
+    // rocking_edge_contact).
     std::array<Vec3, 2> edge = {m.block.front_points[0], m.block.front_points[1]};
-    if (m.block.rocking_edge.radius > 0) {
+    if (m.block.rocking_edge.rolls()) {
       const Vec3 u = m.block.R_gb * (Rb.transpose() * -n);
       const Eigen::Vector2d c = rocking_edge_contact(m.block.rocking_edge, Eigen::Vector2d(u.x(), u.y()));
       for (int j = 0; j < 2; ++j) {

@@ -89,6 +89,8 @@ BlockModel make_block(const Scenario& s) {
   }
   for (int i = 0; i < 4; ++i) b.front_points[i] = b.body_point(f.front[i]);
   b.back_plane_point = b.body_point(Vec3(f.back_x, 0.0, 0.0));
+  b.rocking_edge.profile = f.edge_profile;
+  b.rocking_edge.phi = f.edge_profile_phi;
   b.saddle_per_pack = s.contact.saddle_points;
   for (int p = 0; p < 2; ++p) {
     for (const Vec3& g : f.saddle[p]) b.saddle_points.push_back(b.body_point(g));
@@ -380,7 +382,12 @@ Model build_model(const Scenario& s) {
     const double t = m.block.geom.thickness;
     const double reference = t * (m.path.wrap_primary + m.path.wrap_secondary) /
                              (m.path.wrap_primary * m.path.Rp + m.path.wrap_secondary * m.path.Rs);
+    const RockingEdge mesh_edge = m.block.rocking_edge;  // a mesh's own edge, with its own taper
     m.block.rocking_edge = rocking_edge(m.block.geom, s.belt.rocking_edge_radius, reference);
+    if (!mesh_edge.profile.empty()) {
+      m.block.rocking_edge.profile = mesh_edge.profile;
+      m.block.rocking_edge.phi = mesh_edge.phi;
+    }
   }
   if (m.block.count < 10 || m.block.play < 0) {
     throw InputError(s.source, 0, "belt.play", "the belt cannot be assembled: " + std::to_string(m.block.count) + " blocks",

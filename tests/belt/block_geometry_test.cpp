@@ -183,4 +183,28 @@ TEST(BlockGeometry, RockingEdgeContactRollsOnTheCylinderWithinTheTaperAngle) {
 }
 
 }  // namespace
+// A mesh's edge as a profile of samples over the taper's pitches: the contact runs linearly in the
+// pitch from sample to sample (here the samples of a straight line, so the contact is exact), is
+// held at the end samples beyond them, and is the flat face's end when pitched up.
+TEST(BlockGeometry, RockingEdgeProfileIsInterpolatedInThePitchAndHeldAtItsEnds) {
+  const BlockGeometry g = reference_block();
+  RockingEdge e = rocking_edge(g, 0.0, 0.0);
+  const double phi = e.phi;
+  const int n = 8;
+  const auto line = [](double theta) { return Eigen::Vector2d(2e-4 * theta, 3e-3 * theta); };
+  for (int k = 0; k < n; ++k) e.profile.push_back(line(edge_profile_pitch(phi, k, n)));
+  EXPECT_TRUE(e.rolls());
+  for (double share : {0.1, 0.37, 0.5, 0.81}) {
+    const double theta = -share * phi;
+    const Eigen::Vector2d c = rocking_edge_contact(e, 2.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta)));
+    EXPECT_LT((c - line(theta)).norm(), 1e-15) << share;
+  }
+  EXPECT_EQ(rocking_edge_contact(e, {std::cos(0.02), std::sin(0.02)}), e.profile.front());
+  EXPECT_EQ(rocking_edge_contact(e, {std::cos(1e-4), -std::sin(1e-4)}), e.profile.front());
+  EXPECT_EQ(rocking_edge_contact(e, {std::cos(phi + 0.1), -std::sin(phi + 0.1)}), e.profile.back());
+  EXPECT_EQ(rocking_edge_contact(e, {-1.0, -0.1}), e.profile.front());
+  EXPECT_FALSE(rocking_edge(g, 0.0, 0.0).rolls());
+  EXPECT_TRUE(rocking_edge(g, 0.005, 0.0).rolls());
+}
+
 }  // namespace pushbelt

@@ -73,6 +73,9 @@ TEST(BlockPieces, MovedRockingEdgeIsWhereTheNeighbourPushes) {
     shape.rocking_edge_shift = shift;
     const BlockPieces b = make_block_pieces(reference_block_pieces(g, shape), "moved edge");
     const BlockContactFeatures f = block_contact_features(b, g, 5, 1, 1, pack_z(g), seat, g.flank_angle);
+    // Still sharp over its own taper, steeper or shallower than the keys' one.
+    EXPECT_TRUE(f.edge_profile.empty()) << shift;
+    EXPECT_NEAR(f.edge_profile_phi, std::atan((g.thickness - g.bottom_thickness) / (shift - g.bottom_y())), 1e-12) << shift;
     for (int k = 0; k < 2; ++k) {
       EXPECT_NEAR(f.front[k].y(), shift, 1e-12);
       EXPECT_NEAR(f.front[k].x(), 0.0, 1e-15);
@@ -169,4 +172,37 @@ TEST(BlockPieces, RefusesPiecesThatCannotBeABlock) {
 }
 
 }  // namespace
+// A rounded rocking edge: an arc of radius r tangent to the flat front face and to the taper, its
+// centre r behind the face at height r tan(phi / 2). The profile read off the pieces is where a
+// plane pitched by theta touches that arc, c + r (cos theta, sin theta), to the facets' half-angle
+// (the support is the facet corner nearest the direction); the sharp reference has none.
+TEST(BlockPieces, RoundedRockingEdgeProfileFollowsItsArc) {
+  const BlockGeometry g = reference_block();
+  const BlockContactFeatures sharp =
+      block_contact_features(make_block_pieces(reference_block_pieces(g), "sharp"), g, 5, 1, 1, pack_z(g), seat, g.flank_angle);
+  EXPECT_TRUE(sharp.edge_profile.empty());
+  for (double r : {0.002, 0.005}) {
+    BlockPieceShape shape;
+    shape.rocking_edge_radius = r;
+    const BlockPieces b = make_block_pieces(reference_block_pieces(g, shape), "rounded edge");
+    const BlockContactFeatures f = block_contact_features(b, g, 5, 1, 1, pack_z(g), seat, g.flank_angle);
+    const double phi = taper_angle(g);
+    const Eigen::Vector2d centre(-r, r * std::tan(0.5 * phi));
+    // The profile spans the taper's angle, found on the mesh.
+    EXPECT_NEAR(f.edge_profile_phi, phi, 1e-9);
+    const double facet_error = r * 0.5 * phi / shape.edge_facets + 1e-12;
+    ASSERT_FALSE(f.edge_profile.empty()) << r;
+    const int n = int(f.edge_profile.size());
+    for (int k = 0; k < n; ++k) {
+      const double theta = edge_profile_pitch(f.edge_profile_phi, k, n);
+      const Eigen::Vector2d arc = centre + r * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+      EXPECT_LT((f.edge_profile[k] - arc).norm(), facet_error) << r << " sample " << k;
+    }
+    // From the first sample's pitch to the last's, the contact travels the arc between them: its
+    // chord 2 r sin(dtheta / 2).
+    const double dtheta = f.edge_profile_phi * (n - 1) / n;
+    EXPECT_NEAR((f.edge_profile.front() - f.edge_profile.back()).norm(), 2 * r * std::sin(0.5 * dtheta), 2 * facet_error);
+  }
+}
+
 }  // namespace pushbelt

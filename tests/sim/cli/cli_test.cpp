@@ -55,7 +55,8 @@ TEST(Cli, BlockPiecesAreTheAssetsAndBadVariantsAreRefused) {
     std::string options, asset;
   };
   for (const Variant& v : {Variant{"", "block_p811_pieces.obj"}, Variant{"--crown-radius-mm 500", "block_p811_crowned_flank.obj"},
-                           Variant{"--rocking-edge-shift-mm -1", "block_p811_edge_down_1mm.obj"}}) {
+                           Variant{"--rocking-edge-shift-mm -1", "block_p811_edge_down_1mm.obj"},
+                           Variant{"--rocking-edge-radius-mm 5", "block_p811_rounded_edge_5mm.obj"}}) {
     const std::string out = testing::TempDir() + "/pushbelt_pieces_" + v.asset;
     const auto r = run_pushbelt("mesh --part block-pieces " + v.options + " --out " + out);
     ASSERT_EQ(r.status, 0) << r.err;
@@ -72,6 +73,9 @@ TEST(Cli, BlockPiecesAreTheAssetsAndBadVariantsAreRefused) {
   expect_refused("mesh --part block-pieces --crown-radius-mm 1 --out " + out, "--crown-radius-mm");
   expect_refused("mesh --part block-pieces --crown-radius-mm 5 --crown-height-mm 1.2 --out " + out, "--crown-radius-mm");  // the arc ends above the bottom
   expect_refused("mesh --part block-pieces --rocking-edge-shift-mm 9 --out " + out, "--rocking-edge-shift-mm");
+  expect_refused("mesh --part block-pieces --rocking-edge-radius-mm 0.05 --out " + out, "--rocking-edge-radius-mm");
+  expect_refused("mesh --part block-pieces --rocking-edge-radius-mm nan --out " + out, "--rocking-edge-radius-mm");
+  expect_refused("mesh --part block-pieces --rocking-edge-radius-mm 50 --out " + out, "does not fit");  // its arc runs past the saddle
   expect_refused("mesh --part block-pieces --crown-height-mm 5 --crown-radius-mm 500 --out " + out, "--crown-height-mm");
   expect_refused("mesh --part block-pieces --crown-height-mm nan --crown-radius-mm 500 --out " + out, "--crown-height-mm");
   expect_refused("mesh --part block-pieces --out " + testing::TempDir() + "/pieces.stl", "--out");

@@ -221,6 +221,32 @@ TEST(Model, MovedRockingEdgeSetsTheBlockCountOnItsLoop) {
   EXPECT_GE(m.block.play, s.belt.play - 1e-9);
 }
 
+// A rounded rocking edge in the mesh (5 mm, assets/): the model's edge rolls on the mesh's profile
+// over the mesh's taper, where the sharp reference pieces keep the one ridge.
+TEST(Model, RoundedRockingEdgeOfTheMeshRollsOnItsProfile) {
+  const std::string assets = std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/";
+  const Model sharp = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.mesh", assets + "block_p811_pieces.obj"}});
+  EXPECT_FALSE(sharp.block.rocking_edge.rolls());
+  const Model m = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.mesh", assets + "block_p811_rounded_edge_5mm.obj"}});
+  const RockingEdge& e = m.block.rocking_edge;
+  ASSERT_TRUE(e.rolls());
+  EXPECT_EQ(e.radius, 0.0);
+  const double phi = taper_angle(m.block.geom), r = 5e-3;
+  EXPECT_NEAR(e.phi, phi, 1e-6);
+  // Each sample on the arc about (-r, r tan(phi / 2)), to the facets' half-angle and the file's
+  // single-precision coordinates.
+  const int n = int(e.profile.size());
+  for (int k = 0; k < n; k += n - 1) {
+    const double theta = edge_profile_pitch(e.phi, k, n);
+    const Eigen::Vector2d arc(-r + r * std::cos(theta), r * std::tan(0.5 * phi) + r * std::sin(theta));
+    EXPECT_LT((e.profile[k] - arc).norm(), r * 0.5 * phi / 16 + 1e-8) << k;
+  }
+  // The pitch line of the pushing runs through the edge's point a quarter down the taper's
+  // pitches: on the arc, above the sharp edge's line and below the arc's top.
+  EXPECT_GT(m.block.edge_height, 0.0);
+  EXPECT_LT(m.block.edge_height, r * std::tan(0.5 * phi));
+}
+
 // Piece files that cannot be a block: each refused with exit 2, the key and what is wrong.
 TEST(Model, BadBlockPieceFilesAreRefused) {
   const BlockGeometry g = load_scenario(std::nullopt, {}).belt.block;
