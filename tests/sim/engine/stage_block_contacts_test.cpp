@@ -104,5 +104,42 @@ TEST(BlockBlock, NoForceBeforeContactAndMomentumKeptThroughTheImpact) {
   EXPECT_EQ(d.acc.block_force[2].norm(), 0.0);  // parked blocks never took part
 }
 
+// A mesh's rounded rocking edge (5 mm, assets/) rolls: with the block ahead pitched by theta, the
+// pair stage presses where the edge's profile touches a plane of that pitch (block_geometry.hpp
+// rocking_edge_contact), moving down the edge as theta grows, not on one ridge.
+TEST(BlockBlock, RoundedMeshEdgeTouchesWhereItsProfileMeetsThePitchedNeighbour) {
+  const Model m = test::reference_model({{"belt.block.contact", "mesh"},
+                                         {"belt.block.mesh", std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_rounded_edge_5mm.obj"}});
+  ASSERT_TRUE(m.block.rocking_edge.rolls());
+  const double t = m.block.geom.thickness, depth = 0.2e-6;
+  double previous_y = 1;
+  for (double theta : {0.02, 0.06, 0.1}) {
+    Data d = make_data(m);
+    test::park_everything(m, d);
+    d.capture.on = true;
+    d.capture.face.assign(d.face.size(), ContactDetail{});
+    d.capture.nose.assign(d.nose.size(), ContactDetail{});
+    const Vec3 origin(0.0, 0.5, 0.0);
+    test::place_block(m, d, 0, origin, Mat3::Identity());
+    // The block ahead pitched down by theta, its back face depth behind the expected contact.
+    const Eigen::Vector2d u(std::cos(theta), -std::sin(theta));
+    const Eigen::Vector2d c = rocking_edge_contact(m.block.rocking_edge, u);
+    const Mat3 frame = Eigen::AngleAxisd(-theta, Vec3::UnitZ()).toRotationMatrix();
+    const Vec3 u3(u.x(), u.y(), 0.0);
+    test::place_block(m, d, 1, origin + Vec3(c.x(), c.y(), 0.0) + (t - depth) * u3, frame);
+    stage_clear(m, d);
+    stage_block_pairs(m, d);
+    for (int j = 0; j < 2; ++j) {
+      ASSERT_GT(d.face[std::size_t(j)].normal_force, 0.0) << theta;
+      const Vec3 g = d.capture.face[std::size_t(j)].at - origin;
+      EXPECT_NEAR(g.x(), c.x(), 1e-12) << theta;
+      EXPECT_NEAR(g.y(), c.y(), 1e-12) << theta;
+    }
+    // Down the edge by about r dtheta from one pitch to the next (0.2 mm at 0.04 rad).
+    if (previous_y < 1) EXPECT_LT(c.y(), previous_y - 0.5 * 5e-3 * 0.04) << theta;
+    previous_y = c.y();
+  }
+}
+
 }  // namespace
 }  // namespace pushbelt
