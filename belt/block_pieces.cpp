@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -255,12 +256,13 @@ BlockContactFeatures block_contact_features(const BlockPieces& b, const BlockGeo
   // the taper's normal touches the taper's foot, one pitched less the edge; the angle between is
   // found by bisection. One ridge for all the pitches between is a sharp edge.
   const auto pitched = [&](double theta) { return support_of(b, all, Eigen::Vector3d(std::cos(theta), std::sin(theta), 0.0)); };
-  const Eigen::Vector3d foot = pitched(-0.25 * std::acos(-1.0));
+  const double steepest = -0.25 * std::numbers::pi;
+  const Eigen::Vector3d foot = pitched(steepest);
   const auto at_foot = [&](double theta) { return (pitched(theta) - foot).head<2>().norm() < 1e-9; };
-  if (!at_foot(-0.25 * std::acos(-1.0) + 1e-6) || at_foot(-1e-9)) {
+  if (!at_foot(steepest + 1e-6) || at_foot(-1e-9)) {
     throw BlockMeshError("the front face has no taper below its rocking edge between 0 and 45 deg", pieces_allowed);
   }
-  double steep = -0.25 * std::acos(-1.0), flat = -1e-9;
+  double steep = steepest, flat = -1e-9;
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (steep + flat);
     (at_foot(mid) ? steep : flat) = mid;
@@ -269,8 +271,7 @@ BlockContactFeatures block_contact_features(const BlockPieces& b, const BlockGeo
   f.edge_profile_phi = phi;
   double roll = 0;
   for (int k = 0; k < edge_profile_samples; ++k) {
-    const double theta = edge_profile_pitch(phi, k, edge_profile_samples);
-    const Eigen::Vector3d p = support_of(b, all, Eigen::Vector3d(std::cos(theta), std::sin(theta), 0.0));
+    const Eigen::Vector3d p = pitched(edge_profile_pitch(phi, k, edge_profile_samples));
     f.edge_profile.emplace_back(p.x(), p.y());
     roll = std::max(roll, (f.edge_profile.back() - f.edge_profile.front()).norm());
   }

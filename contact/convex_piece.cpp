@@ -64,18 +64,22 @@ ConvexPiece make_convex_piece(const std::string& name, const TriangleMesh& mesh)
     Eigen::Vector3d corner_sum = Eigen::Vector3d::Zero();
     int corners = 0;
   };
-  std::vector<std::pair<double, std::size_t>> by_area;
+  struct Triangle {
+    Eigen::Vector3d n;  // twice the area along the normal
+    std::size_t index;
+  };
+  std::vector<Triangle> by_area;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const auto& t = mesh.triangles[i];
     const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
-    if (n.norm() > 1e-12 * size * size) by_area.push_back({n.norm(), i});
+    if (n.norm() > 1e-12 * size * size) by_area.push_back({n, i});
   }
-  std::sort(by_area.begin(), by_area.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(by_area.begin(), by_area.end(), [](const Triangle& a, const Triangle& b) { return a.n.norm() > b.n.norm(); });
   const double join = 0.25 * (convex_tolerance + 1e-9 * size);
   std::vector<Group> groups;
-  for (const auto& [area, i] : by_area) {
+  for (const auto& [n, i] : by_area) {
     const auto& t = mesh.triangles[i];
-    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    const double area = n.norm();
     Group* home = nullptr;
     for (Group& g : groups) {
       if (g.plane.normal.dot(n) <= 0.99 * area) continue;

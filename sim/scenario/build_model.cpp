@@ -382,12 +382,8 @@ Model build_model(const Scenario& s) {
     const double t = m.block.geom.thickness;
     const double reference = t * (m.path.wrap_primary + m.path.wrap_secondary) /
                              (m.path.wrap_primary * m.path.Rp + m.path.wrap_secondary * m.path.Rs);
-    const RockingEdge mesh_edge = m.block.rocking_edge;  // a mesh's own edge, with its own taper
-    m.block.rocking_edge = rocking_edge(m.block.geom, s.belt.rocking_edge_radius, reference);
-    if (!mesh_edge.profile.empty()) {
-      m.block.rocking_edge.profile = mesh_edge.profile;
-      m.block.rocking_edge.phi = mesh_edge.phi;
-    }
+    // A mesh's own rolling edge (make_block) stays; else the keys' edge, sharp or a cylinder.
+    if (m.block.rocking_edge.profile.empty()) m.block.rocking_edge = rocking_edge(m.block.geom, s.belt.rocking_edge_radius, reference);
   }
   if (m.block.count < 10 || m.block.play < 0) {
     throw InputError(s.source, 0, "belt.play", "the belt cannot be assembled: " + std::to_string(m.block.count) + " blocks",

@@ -15,14 +15,14 @@ namespace {
 // Primary speeds: about 10 m/s of belt speed at each ratio, so a revolution takes about 60 ms
 // everywhere (the run length is what the element-level simulator costs). The second speed of
 // the traction curves doubles it (thesis fig 3.2 spans 150-300 rad/s at OD).
-// The block-shape case's torque at MED (issue 18's operating point) [N m].
-constexpr double shape_torque = 80.0;
-
 double base_speed(const std::string& ratio) {
   if (ratio == "low") return 300.0;
   if (ratio == "med") return 200.0;
   return 150.0;
 }
+
+// The block-shape case's torque at MED (issue 18's operating point) [N m].
+constexpr double shape_torque = 80.0;
 
 // How long the runs are, in belt revolutions (see the header): the load ramps up over the first
 // part, the steady-state check compares windows after it, and the averages of the validation
@@ -237,8 +237,8 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
     for (double nu : g.play_slips) add_point(plan, speed_point(med, base_speed(med.name), nu, s.belt.block.thickness), ValidationCase::play);
   }
   // The block's own shape at MED and 80 N m (or, for a weaker variator, half its capacity): the
-  // parametric contact, its convex pieces and crowned pieces, eight levels per flank each. A
-  // rolling rocking edge has no pieces yet, so all three pivot on the sharp edge.
+  // parametric contact, its convex pieces and crowned pieces, eight levels per flank each. The
+  // keys' cylinder edge cannot be laid over pieces, so all three have the sharp edge.
   if (plan.has(ValidationCase::block_shape)) {
     const NamedRatio med = validation_ratios()[1];
     for (const std::string pieces : {"", "reference", "crowned_flank"}) {
