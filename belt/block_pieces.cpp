@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <Eigen/Cholesky>
+
 #include "belt/block_mesh_file.hpp"
 
 namespace pushbelt {
@@ -17,6 +19,10 @@ namespace {
 // Samples of a curved rocking edge's profile over the taper's pitches: between them the contact
 // runs on the chord, inside a 5 mm arc over the reference taper (7.1 deg) by r dtheta^2 / 8 = 10 nm.
 constexpr int edge_profile_samples = 32;
+// Facets of a crowned saddle from the flank to the neck: at a 100 mm crown a facet's chord over the
+// reference's saddle stays c^2 / 8R = 25 nm inside its arc (16 facets would leave 0.4 um, and bias
+// the radius read back by 0.2 %).
+constexpr int saddle_crown_facets = 64;
 
 constexpr const char* pieces_allowed =
     "closed, outward-oriented convex pieces in metres in the block frame, named flank_pz*, flank_mz*, head* and any others "
@@ -54,6 +60,33 @@ double crown_recess(double r, double yc, double y) {
   const double d = y - yc;
   return r - std::sqrt(r * r - d * d);
 }
+
+// A crowned saddle across the belt (z, y), on the +z side: the arc y = ys - sag(z - z_pack) from
+// where it meets the flank's outer edge to the neck, its top a facet corner under the pack centre;
+// the flank piece ends at y_cut, the lower of the arc's two ends, and `outline` is the crowned
+// piece's section: the cut's corners (where the arc's end stands above it) and the arc.
+struct SaddleCrown {
+  double y_cut = 0;
+  std::vector<Eigen::Vector2d> outline;
+  template <class Outer>
+  SaddleCrown(const BlockGeometry& g, const Outer& z_outer) {
+    const double r = g.saddle_crown_radius, ys = g.saddle_height, zp = g.pack_center_z(), neck = 0.5 * g.neck_width;
+    y_cut = ys;
+    if (!(r > 0)) return;
+    const auto arc = [&](double z) { return ys - crown_recess(r, zp, z); };
+    // The outer end: where the arc crosses the flank's edge (a slope of tan b against the arc's
+    // w / 2r: a few fixed-point steps reach the nanometre).
+    double z_end = z_outer(ys);
+    for (int i = 0; i < 20; ++i) z_end = z_outer(arc(z_end));
+    y_cut = std::min(arc(neck), arc(z_end));
+    if (arc(neck) - y_cut > 1e-9) outline.emplace_back(neck, y_cut);
+    if (arc(z_end) - y_cut > 1e-9) outline.emplace_back(z_outer(y_cut), y_cut);
+    const int half = saddle_crown_facets / 2;
+    for (int j = 0; j < half; ++j) outline.emplace_back(lerp(z_end, zp, double(j) / half), arc(lerp(z_end, zp, double(j) / half)));
+    for (int j = 0; j <= half; ++j) outline.emplace_back(lerp(zp, neck, double(j) / half), arc(lerp(zp, neck, double(j) / half)));
+  }
+  bool crowned() const { return !outline.empty(); }
+};
 
 // A piece as a stack of sections across the heights (each a quadrilateral, corners in the same
 // order), outward whichever way the corners turn.
@@ -114,6 +147,102 @@ std::string mm(double metres) {
   return text;
 }
 
+std::string um(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g um", metres * 1e6);
+  return text;
+}
+
+// The crown of one saddle across the belt (side +1: the +z pack's): its top's height at 17 lateral
+// positions over the middle 90 % of the saddle's nominal width, where rays up through the side's
+// flank pieces leave them at mid-thickness, read as a circle. A top within 10 nm of level is flat
+// (0). Refused: a top that is not a circle to 1 um, a hollow one, a crown whose top line is more
+// than 10 um beside the pack centre, and one tighter than the saddle is wide (as the key).
+double saddle_crown_of(const BlockPieces& b, const BlockGeometry& g, int side, double pack_z, double below) {
+  const std::vector<int>& which = side > 0 ? b.flank_plus : b.flank_minus;
+  const double z0 = 0.5 * g.neck_width, z1 = g.flank_half_width(g.saddle_height), margin = 0.05 * (z1 - z0);
+  const char* name = side > 0 ? "+z" : "-z";
+  constexpr int samples = 17;
+  std::vector<Eigen::Vector2d> top;  // (lateral from the pack centre, height), on the +z side's sense
+  for (int i = 0; i < samples; ++i) {
+    const double z = lerp(z0 + margin, z1 - margin, double(i) / (samples - 1));
+    const std::optional<double> up = farthest_exit(b, which, Eigen::Vector3d(-0.5 * g.thickness, below, side * z), Eigen::Vector3d::UnitY());
+    if (!up) throw BlockMeshError(std::string("the ") + name + " saddle has no flank piece under it at z = " + mm(side * z), pieces_allowed);
+    top.emplace_back(z - pack_z, below + *up);
+  }
+  double lo = top[0].y(), hi = top[0].y();
+  for (const Eigen::Vector2d& q : top) lo = std::min(lo, q.y()), hi = std::max(hi, q.y());
+  if (hi - lo < 1e-8) return 0.0;
+  // A straight top that is not level: tilted, with no crown to centre.
+  Eigen::Matrix2d line_n = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d line_r = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& q : top) {
+    const Eigen::Vector2d a(1.0, q.x());
+    line_n += a * a.transpose();
+    line_r += a * q.y();
+  }
+  const Eigen::Vector2d line = line_n.ldlt().solve(line_r);
+  double line_dev = 0;
+  for (const Eigen::Vector2d& q : top) line_dev = std::max(line_dev, std::fabs(line(0) + line(1) * q.x() - q.y()));
+  if (line_dev < 1e-8) {
+    throw BlockMeshError(std::string("the ") + name + " saddle's top is straight but tilted across the belt (" + um(hi - lo) +
+                             " from end to end): a saddle must be level or crowned about the pack centre",
+                         pieces_allowed);
+  }
+  // The circle z^2 + y^2 + D z + E y + F = 0 by linear least squares (Kasa), about the top's middle.
+  const Eigen::Vector2d o(0.0, hi);
+  Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector2d& q : top) {
+    const Eigen::Vector2d d = q - o;
+    const Eigen::Vector3d a(d.x(), d.y(), 1.0);
+    n += a * a.transpose();
+    r -= a * d.squaredNorm();
+  }
+  const Eigen::Vector3d c = n.ldlt().solve(r);
+  const Eigen::Vector2d centre = o - 0.5 * c.head<2>();
+  const double radius = std::sqrt(std::max(0.0, 0.25 * c.head<2>().squaredNorm() - c(2)));
+  double dev = 0;
+  for (const Eigen::Vector2d& q : top) dev = std::max(dev, std::fabs((q - centre).norm() - radius));
+  const std::string which_saddle = std::string("the ") + name + " saddle's top ";
+  if (!(dev <= 1e-6)) {
+    throw BlockMeshError(which_saddle + "is neither level nor a circular crown across the belt: it departs from its best circle by " + um(dev) +
+                             " (allowed 1 um)",
+                         pieces_allowed);
+  }
+  if (!(centre.y() < hi)) throw BlockMeshError(which_saddle + "is hollow across the belt (a crown must be convex)", pieces_allowed);
+  if (!(std::fabs(centre.x()) <= 1e-5)) {
+    throw BlockMeshError(which_saddle + "is crowned about a line " + um(std::fabs(centre.x())) +
+                             " beside the pack centre (allowed 10 um: the crown's top line lies under the pack centre, as belt.block.saddle_crown_radius_mm)",
+                         pieces_allowed);
+  }
+  if (!(radius >= g.saddle_width())) {
+    throw BlockMeshError(which_saddle + "is crowned to " + mm(radius) + ", tighter than the saddle is wide (" + mm(g.saddle_width()) + ")",
+                         pieces_allowed);
+  }
+  return radius;
+}
+
+// The back face is read as the plane through the pieces' rearmost point: the next block's rocking
+// edge and head press on it at the heights and lateral positions of this block's own front points,
+// so there it must lie in that plane, to 1 um.
+void check_back_face(const BlockPieces& b, const std::vector<int>& all, const BlockContactFeatures& f) {
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d& q = f.front[k];
+    // From mid-thickness (1 um under the head's top edge) back through the block.
+    const Eigen::Vector3d origin(0.5 * (f.back_x + q.x()), k < 2 ? q.y() : q.y() - 1e-6, q.z());
+    const std::optional<double> back = farthest_exit(b, all, origin, -Eigen::Vector3d::UnitX());
+    const double x = back ? origin.x() - *back : std::numeric_limits<double>::infinity();
+    if (!(x - f.back_x <= 1e-6)) {
+      throw BlockMeshError("the back face is not flat where the next block's " + std::string(k < 2 ? "rocking edge" : "head") +
+                               " touches it: at y = " + mm(q.y()) + ", z = " + mm(q.z()) +
+                               (back ? " it stands " + um(x - f.back_x) + " in front of" : " no piece reaches") + " the back face's plane x = " +
+                               mm(f.back_x) + " (the element level takes the back face as the plane through its rearmost point; allowed 1 um)",
+                           pieces_allowed);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const BlockPieceShape& shape) {
@@ -139,22 +268,34 @@ std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const Bloc
                                 mm(front.y_lower) + " to " + mm(front.y_upper) + ")");
   }
   const std::vector<double> edge = front.heights(shape.edge_facets);
+  // The flank's outer edge across the belt at height y, receded by the crown (along its normal,
+  // so by recess / cos b across the belt).
+  const auto z_outer = [&](double y) { return g.flank_half_width(y) - crown_recess(rc, yc, y) / cos_b; };
+  if (g.saddle_crown_radius > 0 && !(g.saddle_crown_radius >= g.saddle_width())) {
+    throw std::invalid_argument("a saddle crown of radius " + mm(g.saddle_crown_radius) + " is tighter than the saddle is wide (" + mm(g.saddle_width()) + ")");
+  }
+  const SaddleCrown saddle(g, z_outer);
+  if (saddle.crowned() && !(saddle.y_cut > front.y_upper)) {
+    throw std::invalid_argument("a saddle crown of radius " + mm(g.saddle_crown_radius) + " cuts the saddle's ends down to " + mm(saddle.y_cut) +
+                                ", below the rocking edge's top at " + mm(front.y_upper));
+  }
 
-  // Flanks: at every height the outline across the thickness, from the neck to the flank, the
-  // flank receded by the crown (along its normal, so by recess / cos b across the belt).
-  std::vector<double> heights = outline_heights(yb, ys, edge);
+  // Flanks: at every height the outline across the thickness, from the neck to the flank, up to
+  // the crowned saddle's lower end.
+  std::vector<double> heights = outline_heights(yb, saddle.y_cut, edge);
   if (rc > 0) {
     for (int k = 1; k < shape.crown_facets; ++k) heights.push_back(lerp(yb, ys, double(k) / shape.crown_facets));
     heights.push_back(yc);
     std::sort(heights.begin(), heights.end());
     // Heights closer than a nanometre are one (the crown's top on a facet's end, to rounding).
     heights.erase(std::unique(heights.begin(), heights.end(), [](double a, double b) { return b - a < 1e-9; }), heights.end());
+    heights.erase(std::remove_if(heights.begin(), heights.end(), [&](double y) { return y > saddle.y_cut; }), heights.end());
   }
   std::vector<NamedMesh> out;
   for (int side : {+1, -1}) {
     std::vector<std::vector<Eigen::Vector3d>> sections;
     for (double y : heights) {
-      const double z_out = g.flank_half_width(y) - crown_recess(rc, yc, y) / cos_b;
+      const double z_out = z_outer(y);
       if (!(z_out > neck)) throw std::invalid_argument("the crown cuts the flank back to the neck at height " + mm(y));
       sections.push_back(section(-t, front.x(y), y, side * neck, side * z_out));
     }
@@ -167,6 +308,18 @@ std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const Bloc
   // The head over both packs.
   const double head = 0.5 * g.head_width;
   out.push_back(lofted_piece("head", {section(-t, 0.0, yh, -head, head), section(-t, 0.0, yt, -head, head)}));
+  // The crowned saddles: a prism through the thickness over the crown's outline (the front face
+  // is flat above the rocking edge).
+  if (saddle.crowned()) {
+    for (int side : {+1, -1}) {
+      std::vector<Eigen::Vector3d> back, fore;
+      for (const Eigen::Vector2d& q : saddle.outline) {
+        back.emplace_back(-t, q.y(), side * q.x());
+        fore.emplace_back(0.0, q.y(), side * q.x());
+      }
+      out.push_back(lofted_piece(side > 0 ? "flank_pz_saddle" : "flank_mz_saddle", {back, fore}));
+    }
+  }
   return out;
 }
 
@@ -292,6 +445,15 @@ BlockContactFeatures block_contact_features(const BlockPieces& b, const BlockGeo
     if (!down) throw BlockMeshError("no head piece lies over the ring pack at z = " + mm(z), pieces_allowed);
     f.head[k] = Eigen::Vector3d(-0.5 * g.thickness, above - *down, z);
   }
+  // The crown across the belt; the two saddles must agree, as the one key describes both.
+  const double crown_plus = saddle_crown_of(b, g, +1, pack_z, below), crown_minus = saddle_crown_of(b, g, -1, pack_z, below);
+  if ((crown_plus > 0) != (crown_minus > 0) || std::fabs(crown_plus - crown_minus) > 0.01 * std::max(crown_plus, crown_minus)) {
+    throw BlockMeshError("the two saddles differ: the +z one is " + (crown_plus > 0 ? "crowned to " + mm(crown_plus) : std::string("level")) +
+                             ", the -z one " + (crown_minus > 0 ? "crowned to " + mm(crown_minus) : std::string("level")) + " (allowed: within 1 %)",
+                         pieces_allowed);
+  }
+  f.saddle_crown_radius = 0.5 * (crown_plus + crown_minus);
+  check_back_face(b, all, f);
 
   // The groove: each flank must meet its sheave where the parametric flank does.
   const std::array<double, 2> fit = groove_fit(b, g, seat_radius, wedge_angle);
@@ -321,6 +483,7 @@ BlockContactFeatures parametric_contact_features(const BlockGeometry& g, int lev
   }
   f.front = front_face_points(g);
   f.back_x = -g.thickness;
+  f.saddle_crown_radius = g.saddle_crown_radius;
   for (int k = 0; k < 2; ++k) {
     const double z = k == 0 ? pack_z : -pack_z;
     f.saddle[k] = saddle_sample_points(g, z, saddle_points);

@@ -46,7 +46,11 @@ struct BlockPieceShape {
   int edge_facets = 16;
 };
 
-// The reference block's pieces, closed and convex, in the block's geometry frame (metres).
+// The reference block's pieces, closed and convex, in the block's geometry frame (metres). A
+// saddle crown of the geometry (saddle_crown_radius: a cylinder about the running axis whose top
+// line lies under the pack centre at the saddle height) is cut into the flank pieces' tops: each
+// flank piece ends where the crown's lower end meets it, and a piece of its own name
+// (flank_pz_saddle, flank_mz_saddle) carries the crown in flat facets.
 std::vector<NamedMesh> reference_block_pieces(const BlockGeometry& g, const BlockPieceShape& shape = {});
 
 // The contact features the element level reads off the pieces, in the geometry frame, sampled where
@@ -63,6 +67,9 @@ struct BlockContactFeatures {
   double edge_profile_phi = 0;              // the taper's angle the profile spans [rad]
   double back_x = 0;                        // the back face's x
   std::array<std::vector<Eigen::Vector3d>, 2> saddle;  // per pack (+z, -z): as saddle_sample_points
+  // The saddles' crown across the belt, a circle fitted to the +z saddle's top: as
+  // belt.block.saddle_crown_radius (0: flat).
+  double saddle_crown_radius = 0;  // [m]
   std::array<Eigen::Vector3d, 2> head;      // per pack: the head's underside over the pack centre
   MassProperties mass;                      // of the pieces at the block's density
 };
@@ -77,8 +84,9 @@ BlockPieces make_block_pieces(const std::vector<NamedMesh>& parts, const std::st
 
 // The contact features. `levels`, `rows`, `saddle_points` are the contact.* sampling keys;
 // `pack_z` the packs' centre (geometry z of the +z pack); `seat_radius` the rocking edge's radius
-// for the groove check (groove_fit). Throws BlockMeshError when a sample misses its pieces or a
-// flank does not fit the groove.
+// for the groove check (groove_fit). Throws BlockMeshError when a sample misses its pieces, a
+// flank does not fit the groove, a saddle's top is neither flat nor a crown centred under its pack,
+// or the back face is not flat where the neighbour's front points touch it.
 BlockContactFeatures block_contact_features(const BlockPieces& pieces, const BlockGeometry& g, int levels, int rows,
                                             int saddle_points, double pack_z, double seat_radius, double wedge_angle);
 

@@ -175,10 +175,15 @@ double signed_distance(const ConvexPiece& piece, const Eigen::Matrix3d& rotation
   const btTransform pose = bullet_pose(rotation, translation);
   const btVector3 guess(0, 0, cone.side > 0 ? 1.0 : -1.0);
   if (btGjkEpaSolver2::Distance(piece.shape.get(), pose, &solid, at, guess, r)) return r.distance * bullet_unit;
-  if (!btGjkEpaSolver2::Penetration(piece.shape.get(), pose, &solid, at, guess, r)) {
-    throw ConvexPieceError("piece '" + piece.name + "': Bullet's GJK/EPA found neither a distance nor a depth against the sheave");
-  }
-  return -(r.witnesses[0] - r.witnesses[1]).norm() * bullet_unit;
+  if (btGjkEpaSolver2::Penetration(piece.shape.get(), pose, &solid, at, guess, r)) return -(r.witnesses[0] - r.witnesses[1]).norm() * bullet_unit;
+  // A piece that touches the face along an edge, to rounding, is neither apart nor inside, and EPA
+  // finds no polytope to expand. Drawn back from the face by 1 um, GJK measures the gap; the piece
+  // stood that much less the draw along the face's normal (cos b of it) off the face.
+  const double draw = 1e-6;
+  const double cos_b = 1.0 / std::sqrt(1.0 + cone.tan_beta * cone.tan_beta);
+  const btTransform drawn = bullet_pose(rotation, translation - Eigen::Vector3d(0, 0, cone.side * draw));
+  if (btGjkEpaSolver2::Distance(piece.shape.get(), drawn, &solid, at, guess, r)) return r.distance * bullet_unit - draw * cos_b;
+  throw ConvexPieceError("piece '" + piece.name + "': Bullet's GJK/EPA found neither a distance nor a depth against the sheave");
 }
 
 }  // namespace pushbelt

@@ -61,6 +61,9 @@ int write_block_pieces(const MeshOptions& o, const Scenario& sc) {
     pieces = reference_block_pieces(g, shape);
   } catch (const std::invalid_argument& e) {
     const char* option = shape.flank_crown_radius > 0 ? "--crown-radius-mm" : shape.rocking_edge_radius > 0 ? "--rocking-edge-radius-mm" : "--rocking-edge-shift-mm";
+    if (std::string(e.what()).rfind("a saddle crown", 0) == 0) {
+      bad_option("belt.block.saddle_crown_radius_mm", e.what(), "a crown whose ends stay above the rocking edge");
+    }
     bad_option(option, e.what(), "a crown and an edge that leave the flank a flank");
   }
   try {
@@ -73,6 +76,7 @@ int write_block_pieces(const MeshOptions& o, const Scenario& sc) {
   for (std::size_t i = 0; i < pieces.size(); ++i) std::printf("%s%s", i ? ", " : "", pieces[i].name.c_str());
   std::printf("), volume %.6g m^3, mass %.6g kg at %.0f kg/m^3\n", m.volume, m.mass, g.density);
   if (shape.flank_crown_radius > 0) std::printf("  flanks crowned: radius %.6g mm\n", o.crown_radius_mm);
+  if (g.saddle_crown_radius > 0) std::printf("  saddles crowned across the belt: radius %.6g mm (belt.block.saddle_crown_radius_mm)\n", g.saddle_crown_radius * 1e3);
   if (shape.rocking_edge_shift != 0) std::printf("  rocking edge moved %+.6g mm radially\n", o.rocking_edge_shift_mm);
   if (shape.rocking_edge_radius > 0) std::printf("  rocking edge rounded: radius %.6g mm in %d facets\n", o.rocking_edge_radius_mm, shape.edge_facets);
   return 0;

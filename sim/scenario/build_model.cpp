@@ -58,6 +58,7 @@ BlockModel make_block(const Scenario& s) {
                                               : parametric_contact_features(b.geom, s.contact.flank_points, s.contact.flank_rows,
                                                                             s.contact.saddle_points, b.geom.pack_center_z());
   if (mesh_contact) {
+    b.geom.saddle_crown_radius = f.saddle_crown_radius;
     b.mass_props = f.mass;
     b.mass_source = s.belt.block_mesh == "parametric" ? "the reference block's convex pieces (belt.block.contact: mesh)"
                                                       : "the convex pieces of " + s.belt.block_mesh + " (belt.block.contact: mesh)";

@@ -398,7 +398,15 @@ void check_consistency(const Scenario& s, const Entries& entries) {
            "0 with belt.block.contact: mesh (model the edge's shape in the mesh)");
     }
     const Entry& e = entries.at(s.belt.block_mesh == "parametric" ? "belt.block.contact" : "belt.block.mesh");
-    load_block_contact(s, e.file, e.line);  // InputError when unusable
+    const BlockContactFeatures f = load_block_contact(s, e.file, e.line);  // InputError when unusable
+    // The mesh is the block's shape: a saddle crown of the key that the mesh does not have would
+    // be silently dropped.
+    const double key = s.belt.block.saddle_crown_radius, mesh = f.saddle_crown_radius;
+    if ((key > 0) != (mesh > 0) || std::fabs(key - mesh) > 0.01 * std::max(key, mesh)) {
+      const auto crown = [](double r) { return r > 0 ? "crowned to " + short_number(r * 1e3) + " mm" : std::string("level"); };
+      fail("belt.block.saddle_crown_radius_mm", "the key says " + crown(key) + ", the saddles of the mesh are " + crown(mesh),
+           "the mesh's own crown, " + short_number(mesh * 1e3) + " mm (within 1 %), with belt.block.contact: mesh (pushbelt mesh --part block-pieces writes the key's crown)");
+    }
   } else if (s.belt.block_mesh != "parametric") {
     const Entry& e = entries.at("belt.block.mesh");
     load_block_mesh(s.belt.block_mesh, s.belt.block, e.file, e.line);  // InputError when unusable

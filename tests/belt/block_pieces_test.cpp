@@ -171,6 +171,90 @@ TEST(BlockPieces, RefusesPiecesThatCannotBeABlock) {
   EXPECT_NE(error_of(narrow, g).find("off the sheave"), std::string::npos) << error_of(narrow, g);
 }
 
+
+// A saddle crowned across the belt: a cylinder of radius R about the running axis, its top line
+// under the pack centre at the saddle height. The pieces cut it into the flanks' tops; reading it
+// back gives R and the saddle points on the crown's top, and the solid loses the circle segment
+// over each saddle: the integral of the sag R - sqrt(R^2 - e^2) over the saddle's width, times the
+// thickness (the flank's slope makes the segment's outer end differ by 0.2 % of it).
+TEST(BlockPieces, CrownedSaddleIsReadBackAsItsCircle) {
+  BlockGeometry g = reference_block();
+  const BlockPieces flat = make_block_pieces(reference_block_pieces(g), "flat");
+  EXPECT_EQ(block_contact_features(flat, g, 5, 1, 3, pack_z(g), seat, g.flank_angle).saddle_crown_radius, 0.0);
+  const double R = 0.1;
+  g.saddle_crown_radius = R;
+  const std::vector<NamedMesh> parts = reference_block_pieces(g);
+  ASSERT_EQ(parts.size(), 6u);
+  EXPECT_EQ(parts[4].name, "flank_pz_saddle");
+  EXPECT_EQ(parts[5].name, "flank_mz_saddle");
+  const BlockPieces b = make_block_pieces(parts, "crowned");
+  const BlockContactFeatures f = block_contact_features(b, g, 5, 1, 3, pack_z(g), seat, g.flank_angle);
+  EXPECT_NEAR(f.saddle_crown_radius, R, 1e-3 * R);
+  // The crown's outer end touches the sheave's face along the flank's top edge, where EPA finds no
+  // depth: the pieces still meet the groove exactly at the rocking edge.
+  const std::array<double, 2> fit = groove_fit(b, g, seat, g.flank_angle);
+  EXPECT_NEAR(fit[0], 0.0, 1e-8);
+  EXPECT_NEAR(fit[1], 0.0, 1e-8);
+  for (int k = 0; k < 2; ++k) {
+    const auto nominal = saddle_sample_points(g, k == 0 ? pack_z(g) : -pack_z(g), 3);
+    for (std::size_t i = 0; i < nominal.size(); ++i) EXPECT_LT((f.saddle[k][i] - nominal[i]).norm(), 1e-10) << k << " " << i;
+  }
+  const double z0 = 0.5 * g.neck_width, z1 = g.flank_half_width(g.saddle_height);
+  double segment = 0;  // Simpson over the saddle's width
+  const int n = 200;
+  for (int i = 0; i <= n; ++i) {
+    const double e = z0 + (z1 - z0) * i / n - pack_z(g);
+    segment += (i == 0 || i == n ? 1 : i % 2 ? 4 : 2) * (R - std::sqrt(R * R - e * e));
+  }
+  segment *= (z1 - z0) / (3.0 * n);
+  const double lost = block_mass_properties(g).volume - f.mass.volume;
+  EXPECT_NEAR(lost, 2.0 * g.thickness * segment, 0.01 * lost);
+  // A crown tighter than the saddle is wide is no crown the contact can read.
+  g.saddle_crown_radius = 0.5 * g.saddle_width();
+  EXPECT_THROW(reference_block_pieces(g), std::invalid_argument);
+}
+
+// What the contact cannot read is refused, each with its reason: a saddle top that is tilted, one
+// that is not a circle, a crown beside the pack centre, two saddles that differ, and a back face
+// that is not flat where the next block touches it.
+TEST(BlockPieces, RefusesSaddlesAndBackFacesTheContactCannotRead) {
+  BlockGeometry g = reference_block();
+  const std::vector<NamedMesh> flat = reference_block_pieces(g);
+  const double ys = g.saddle_height, zp = pack_z(g), w = g.saddle_width();
+  std::vector<NamedMesh> tilted = flat;
+  for (auto& v : tilted[0].mesh.vertices) {
+    if (std::fabs(v.y() - ys) < 1e-12) v.y() += 2e-5 * (v.z() - zp) / w;
+  }
+  EXPECT_NE(error_of(tilted, g).find("the +z saddle's top is straight but tilted"), std::string::npos) << error_of(tilted, g);
+  g.saddle_crown_radius = 0.1;
+  const std::vector<NamedMesh> crowned = reference_block_pieces(g);
+  // A roof of two flat halves instead of the arc, through the same top and ends.
+  std::vector<NamedMesh> roof = crowned;
+  double y_low = ys;
+  for (const auto& v : roof[4].mesh.vertices) y_low = std::min(y_low, v.y());
+  for (auto& v : roof[4].mesh.vertices) {
+    if (v.y() > y_low + 1e-9) v.y() = ys - 0.5 * (ys - y_low) * std::fabs(v.z() - zp) / (0.5 * w);
+  }
+  EXPECT_NE(error_of(roof, g).find("the +z saddle's top is neither level nor a circular crown"), std::string::npos) << error_of(roof, g);
+  std::vector<NamedMesh> beside = crowned;
+  for (auto& v : beside[4].mesh.vertices) v.z() += 1e-4;
+  for (auto& v : beside[0].mesh.vertices) {
+    if (v.z() > 0.5 * g.neck_width + 1e-9) v.z() += 1e-4;  // the flank under it goes along, so the crown still sits on it
+  }
+  EXPECT_NE(error_of(beside, g).find("beside the pack centre"), std::string::npos) << error_of(beside, g);
+  std::vector<NamedMesh> one_crowned = crowned;
+  one_crowned[1] = flat[1];
+  one_crowned.pop_back();
+  g.saddle_crown_radius = 0;
+  EXPECT_NE(error_of(one_crowned, g).find("the two saddles differ"), std::string::npos) << error_of(one_crowned, g);
+  std::vector<NamedMesh> head_forward = flat;
+  for (auto& v : head_forward[3].mesh.vertices) {
+    if (std::fabs(v.x() + g.thickness) < 1e-12) v.x() += 1e-4;
+  }
+  EXPECT_NE(error_of(head_forward, g).find("the back face is not flat where the next block's head touches it"), std::string::npos)
+      << error_of(head_forward, g);
+}
+
 }  // namespace
 // A rounded rocking edge: an arc of radius r tangent to the flat front face and to the taper, its
 // centre r behind the face at height r tan(phi / 2). The profile read off the pieces is where a

@@ -80,6 +80,12 @@ TEST(Cli, BlockPiecesAreTheAssetsAndBadVariantsAreRefused) {
   expect_refused("mesh --part block-pieces --crown-height-mm nan --crown-radius-mm 500 --out " + out, "--crown-height-mm");
   expect_refused("mesh --part block-pieces --out " + testing::TempDir() + "/pieces.stl", "--out");
   expect_refused("mesh --part block --crown-radius-mm 500 --out " + out, "--part");
+  // A saddle crown whose ends would cut below the rocking edge (it passes the key's own check).
+  expect_refused("mesh --part block-pieces --set belt.block.saddle_crown_radius_mm=10.3 --out " + out, "below the rocking edge's top");
+  const auto crowned = run_pushbelt("mesh --part block-pieces --set belt.block.saddle_crown_radius_mm=150 --out " + out);
+  ASSERT_EQ(crowned.status, 0) << crowned.err;
+  EXPECT_NE(crowned.out.find("6 convex pieces (flank_pz, flank_mz, neck, head, flank_pz_saddle, flank_mz_saddle)"), std::string::npos) << crowned.out;
+  std::filesystem::remove(out);
 }
 
 TEST(Cli, ScenarioErrorsExitWithStatusTwo) {

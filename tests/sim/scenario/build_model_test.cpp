@@ -247,6 +247,30 @@ TEST(Model, RoundedRockingEdgeOfTheMeshRollsOnItsProfile) {
   EXPECT_LT(m.block.edge_height, r * std::tan(0.5 * phi));
 }
 
+// A crowned saddle: the key's crown goes into the reference pieces and comes back out of them, and
+// out of a file of them read back in single precision; a key that the mesh's saddles do not have
+// is refused, as it would be dropped silently.
+TEST(Model, SaddleCrownOfTheMeshIsTheModels) {
+  const Model reference = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.saddle_crown_radius_mm", "150"}});
+  EXPECT_NEAR(reference.block.geom.saddle_crown_radius, 0.15, 1e-3 * 0.15);
+  BlockGeometry g = load_scenario(std::nullopt, {}).belt.block;
+  g.saddle_crown_radius = 0.15;
+  const std::string path = testing::TempDir() + "/pushbelt_crowned_saddle.obj";
+  write_named_obj(reference_block_pieces(g), path);
+  const Model file = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.mesh", path}, {"belt.block.saddle_crown_radius_mm", "150"}});
+  EXPECT_NEAR(file.block.geom.saddle_crown_radius, 0.15, 1e-3 * 0.15);
+  // The same file with the key left level, and the flat reference file with a crowned key.
+  const auto level = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.mesh=" + path);
+  EXPECT_EQ(level.status, 2);
+  EXPECT_NE(level.err.find("belt.block.saddle_crown_radius_mm"), std::string::npos) << level.err;
+  EXPECT_NE(level.err.find("the key says level, the saddles of the mesh are crowned to 150"), std::string::npos) << level.err;
+  const auto crowned = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.saddle_crown_radius_mm=150 --set belt.block.mesh=" +
+                                          std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_pieces.obj");
+  EXPECT_EQ(crowned.status, 2);
+  EXPECT_NE(crowned.err.find("the key says crowned to 150 mm, the saddles of the mesh are level"), std::string::npos) << crowned.err;
+  std::filesystem::remove(path);
+}
+
 // Piece files that cannot be a block: each refused with exit 2, the key and what is wrong.
 TEST(Model, BadBlockPieceFilesAreRefused) {
   const BlockGeometry g = load_scenario(std::nullopt, {}).belt.block;
