@@ -20,7 +20,7 @@ namespace {
 // runs on the chord, inside a 5 mm arc over the reference taper (7.1 deg) by r dtheta^2 / 8 = 10 nm.
 constexpr int edge_profile_samples = 32;
 // Facets of a crowned saddle from the flank to the neck: at a 100 mm crown a facet's chord over the
-// reference's saddle stays c^2 / 8R = 25 nm inside its arc (16 facets would leave 0.4 um, and bias
+// reference's 10.2 mm saddle stays c^2 / 8R = 32 nm inside its arc (16 facets would leave 0.5 um, and bias
 // the radius read back by 0.2 %).
 constexpr int saddle_crown_facets = 64;
 
