@@ -72,6 +72,21 @@ OperatingPoint& add_point(ValidationPlan& plan, OperatingPoint p, ValidationCase
   return plan.points.back();
 }
 
+// The full plan's parametric and reference-pieces runs of the block-shape case: 20 revolutions
+// with the last 15 averaged, not stopped at a steady state. Their slips differ by a few percent
+// over one revolution (a nanometre of the file's rounding moves a run that is still settling);
+// over 15 revolutions the standard error of the difference falls to about 1.3 % (measured at MED,
+// 200 rad/s, 80 N m: 0.387 % against 0.392 %), so the 2 % check can tell.
+constexpr double shape_revolutions = 20.0, shape_averaged = 15.0;
+void resolve_slip(OperatingPoint& p) {
+  p.end_time = shape_revolutions * p.revolution_time;
+  p.average_length = shape_averaged * p.revolution_time;
+  for (Override& o : p.sets) {
+    if (o.key == "simulation.end_time") o.value = text(p.end_time);
+  }
+  p.sets.push_back({"simulation.stop_at_steady_state", "false"});
+}
+
 // Run control and operating keys of one point.
 void finish_point(const Scenario& s, bool quick, OperatingPoint& p) {
   const BeltPath path = belt_path_for_ratio(s.variator_dims(), p.ratio);
@@ -256,6 +271,7 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
       p.sets.push_back({"belt.block.contact", p.block_pieces.empty() ? "parametric" : "mesh"});
       p.sets.push_back({"contact.flank_points", "8"});
       p.sets.push_back({"belt.block.rocking_edge_radius", "0"});
+      if (!quick && p.block_pieces != "crowned_flank") resolve_slip(p);
     }
   }
   return plan;

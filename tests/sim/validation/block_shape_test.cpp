@@ -46,6 +46,20 @@ TEST(BlockShapeCase, PlanRunsParametricPiecesAndCrownAtTheSameOperatingPoint) {
     }
     EXPECT_EQ(pts[1]->block_pieces, "reference");
     EXPECT_EQ(pts[2]->block_pieces, "crowned_flank");
+    // The full plan resolves the 2 % on slip: the parametric and reference runs go 20 belt
+    // revolutions, the last 15 averaged, without stopping when steady; the crown's pressure needs no
+    // more than the other cases' 3. The quick plan keeps its 1.75 for all three.
+    for (int k = 0; k < 3; ++k) {
+      const OperatingPoint& p = *pts[k];
+      std::vector<Override> sets = plan.common;  // as pushbelt validate runs it: the plan's common keys, then the point's
+      sets.insert(sets.end(), p.sets.begin(), p.sets.end());
+      const Scenario ps = load_scenario(std::nullopt, sets);
+      const bool long_run = !quick && k < 2;
+      EXPECT_NEAR(p.end_time, (long_run ? 20.0 : quick ? 1.75 : 3.0) * p.revolution_time, 1e-12) << p.id;
+      EXPECT_NEAR(ps.simulation.end_time, p.end_time, 1e-9 * p.end_time) << p.id;
+      if (long_run) EXPECT_NEAR(p.average_length, 15.0 * p.revolution_time, 1e-12) << p.id;
+      EXPECT_EQ(ps.simulation.stop_at_steady_state, !long_run) << p.id;
+    }
   }
 }
 
