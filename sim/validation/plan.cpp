@@ -75,8 +75,8 @@ OperatingPoint& add_point(ValidationPlan& plan, OperatingPoint p, ValidationCase
 // The full plan's parametric and reference-pieces runs of the block-shape case: 20 revolutions
 // with the last 15 averaged, not stopped at a steady state. Their slips differ by a few percent
 // over one revolution (a nanometre of the file's rounding moves a run that is still settling);
-// over 15 revolutions the standard error of the difference falls to about 1.3 % (measured at MED,
-// 200 rad/s, 80 N m: 0.387 % against 0.392 %), so the 2 % check can tell.
+// over 15 revolutions each run's time average has a standard error of about 1.3 % and the two
+// differ by 1.4 % (measured at MED, 200 rad/s, 80 N m: 0.387 % against 0.392 %).
 constexpr double shape_revolutions = 20.0, shape_averaged = 15.0;
 void resolve_slip(OperatingPoint& p) {
   p.end_time = shape_revolutions * p.revolution_time;
