@@ -52,7 +52,8 @@ test-sanitize: deps
 	  ctest --output-on-failure -j $(JOBS) --timeout 900 -LE '^validation$$' -E '$(SANITIZE_SKIP)'
 
 # Benchmarks: each step benchmark 3 times (medians in the table), the lean baseline kernel before
-# and after them, one revolution beside the baseline; build/bench-results/*.json and table.md.
+# and after them, one revolution beside the baseline, the revolutions the reference run takes to a
+# steady state; build/bench-results/*.json and table.md.
 BENCH_REPETITIONS ?= 3
 bench: build
 	@mkdir -p $(BUILD)/bench-results
@@ -65,6 +66,7 @@ bench: build
 	done
 	@./scripts/bench_baseline.sh $(BUILD) after
 	@./scripts/bench_revolution.sh $(BUILD)
+	@./scripts/bench_steady.sh $(BUILD)
 	@/usr/bin/python3 scripts/bench_table.py $(BUILD)/bench-results
 
 # The validation report (docs/validation.md): element level against the reduced models. Resumes

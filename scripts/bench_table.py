@@ -4,8 +4,9 @@ docs/performance.md and the performance issue's notes.
 
 Reads DIR/dem_bench.json (Google Benchmark, with repetitions: the medians are used, the spread is
 the least and largest repetition), DIR/baseline_before.json and baseline_after.json (the lean
-kernel, scripts/bench_baseline.sh) and DIR/revolution.json (scripts/bench_revolution.sh). A
-missing file leaves its part out with a line that says so.
+kernel, scripts/bench_baseline.sh), DIR/revolution.json (scripts/bench_revolution.sh) and
+DIR/steady.json (scripts/bench_steady.sh). A missing file leaves its part out with a line that
+says so.
 """
 import json
 import os
@@ -59,6 +60,7 @@ def main():
     before = load(os.path.join(out_dir, "baseline_before.json"))
     after = load(os.path.join(out_dir, "baseline_after.json"))
     revolution = load(os.path.join(out_dir, "revolution.json"))
+    steady = load(os.path.join(out_dir, "steady.json"))
     lines = []
     runs_of = {t: baseline_runs(before, after, t) for t in (1, 2)}
     base = {t: statistics.median(v) if v else None for t, v in runs_of.items()}
@@ -131,6 +133,16 @@ def main():
                 lines.append("| %d | %.1f | %.0f | %s | %s |" % (t, e["wall_seconds"], e["us_per_step"],
                                                            "%.0f" % e["baseline_kernel_us_per_step"] if "baseline_kernel_us_per_step" in e else "",
                                                            "%.2f" % e["ratio_to_baseline"] if "ratio_to_baseline" in e else ""))
+    if steady is None:
+        lines.append("\nNo steady.json: the revolutions to a steady state left out.")
+    elif steady["revolutions_to_steady"] is None:
+        lines.append("\nThe reference run was not steady within %.2f revolutions (%s, drift %.4f)."
+                     % (steady["sim_seconds"] / steady["revolution_sim_seconds"], steady["status"], steady["drift_at_stop"]))
+    else:
+        lines.append("\nTo a steady state, the reference run on 2 threads: steady after %.3f s simulated, %.2f revolutions; "
+                     "the windows' drift %.4f when it stopped one window later; %.3f s simulated in %.1f s wall."
+                     % (steady["steady_since_seconds"], steady["revolutions_to_steady"], steady["drift_at_stop"],
+                        steady["sim_seconds"], steady["wall_seconds"]))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(out_dir, "table.md"), "w") as f:
         f.write(text)
