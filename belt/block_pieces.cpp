@@ -81,9 +81,10 @@ struct SaddleCrown {
     y_cut = std::min(arc(neck), arc(z_end));
     if (arc(neck) - y_cut > 1e-9) outline.emplace_back(neck, y_cut);
     if (arc(z_end) - y_cut > 1e-9) outline.emplace_back(z_outer(y_cut), y_cut);
+    const auto on_arc = [&](double z) { outline.emplace_back(z, arc(z)); };
     const int half = saddle_crown_facets / 2;
-    for (int j = 0; j < half; ++j) outline.emplace_back(lerp(z_end, zp, double(j) / half), arc(lerp(z_end, zp, double(j) / half)));
-    for (int j = 0; j <= half; ++j) outline.emplace_back(lerp(zp, neck, double(j) / half), arc(lerp(zp, neck, double(j) / half)));
+    for (int j = 0; j < half; ++j) on_arc(lerp(z_end, zp, double(j) / half));
+    for (int j = 0; j <= half; ++j) on_arc(lerp(zp, neck, double(j) / half));
   }
   bool crowned() const { return !outline.empty(); }
 };
@@ -447,9 +448,9 @@ BlockContactFeatures block_contact_features(const BlockPieces& b, const BlockGeo
   }
   // The crown across the belt; the two saddles must agree, as the one key describes both.
   const double crown_plus = saddle_crown_of(b, g, +1, pack_z, below), crown_minus = saddle_crown_of(b, g, -1, pack_z, below);
-  if ((crown_plus > 0) != (crown_minus > 0) || std::fabs(crown_plus - crown_minus) > 0.01 * std::max(crown_plus, crown_minus)) {
-    throw BlockMeshError("the two saddles differ: the +z one is " + (crown_plus > 0 ? "crowned to " + mm(crown_plus) : std::string("level")) +
-                             ", the -z one " + (crown_minus > 0 ? "crowned to " + mm(crown_minus) : std::string("level")) + " (allowed: within 1 %)",
+  if (!same_saddle_crown(crown_plus, crown_minus)) {
+    const auto crown = [](double r) { return r > 0 ? "crowned to " + mm(r) : std::string("level"); };
+    throw BlockMeshError("the two saddles differ: the +z one is " + crown(crown_plus) + ", the -z one " + crown(crown_minus) + " (allowed: within 1 %)",
                          pieces_allowed);
   }
   f.saddle_crown_radius = 0.5 * (crown_plus + crown_minus);

@@ -17,7 +17,9 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -98,6 +100,10 @@ BlockContactFeatures parametric_contact_features(const BlockGeometry& g, int lev
 // faces pass through the parametric flanks at that line (Bullet's GJK/EPA against each sheave's
 // cone solid).
 std::array<double, 2> groove_fit(const BlockPieces& pieces, const BlockGeometry& g, double radius, double wedge_angle);
+// Two saddle crowns are the same when both are level (0) or both crowned to within 1 %: the
+// tolerance between a mesh's two saddles, and between a mesh's crown and the scenario's key.
+inline bool same_saddle_crown(double a, double b) { return (a > 0) == (b > 0) && std::fabs(a - b) <= 0.01 * std::max(a, b); }
+
 // A flank may stand off or into the groove by at most this: the belt path and the ring packs are
 // laid out for the parametric block's width at the rocking edge (belt.block.width).
 inline constexpr double groove_fit_tolerance = 25e-6;  // [m]

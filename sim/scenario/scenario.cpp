@@ -402,7 +402,7 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     // The mesh is the block's shape: a saddle crown of the key that the mesh does not have would
     // be silently dropped.
     const double key = s.belt.block.saddle_crown_radius, mesh = f.saddle_crown_radius;
-    if ((key > 0) != (mesh > 0) || std::fabs(key - mesh) > 0.01 * std::max(key, mesh)) {
+    if (!same_saddle_crown(key, mesh)) {
       const auto crown = [](double r) { return r > 0 ? "crowned to " + short_number(r * 1e3) + " mm" : std::string("level"); };
       fail("belt.block.saddle_crown_radius_mm", "the key says " + crown(key) + ", the saddles of the mesh are " + crown(mesh),
            "the mesh's own crown, " + short_number(mesh * 1e3) + " mm (within 1 %), with belt.block.contact: mesh (pushbelt mesh --part block-pieces writes the key's crown)");

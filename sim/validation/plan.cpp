@@ -31,6 +31,15 @@ struct RunLength {
   double ramp = 0, window = 0, cap = 0, average = 0;
 };
 RunLength run_length(bool quick) { return quick ? RunLength{0.75, 0.25, 1.75, 0.5} : RunLength{1.0, 0.25, 3.0, 1.0}; }
+// The full plan's parametric and reference-pieces runs of the block-shape case: 20 revolutions
+// with the last 15 averaged, not stopped at a steady state. Their slips differ by a few percent
+// over one revolution (a nanometre of the file's rounding moves a run that is still settling);
+// over 15 revolutions each run's time average has a standard error of about 1.3 % and the two
+// differ by 1.4 % (measured at MED, 200 rad/s, 80 N m: 0.387 % against 0.392 %).
+constexpr RunLength shape_slip_length{1.0, 0.25, 20.0, 15.0};
+bool resolves_shape_slip(const OperatingPoint& p, bool quick) {
+  return !quick && p.used_by == std::vector<ValidationCase>{ValidationCase::block_shape} && p.block_pieces != "crowned_flank";
+}
 
 // The grids of each case. Full: the thesis's figures point by point; quick: the points that carry
 // each check (both torque directions and zero, micro- and macro-slip, both speeds at OD).
@@ -72,26 +81,10 @@ OperatingPoint& add_point(ValidationPlan& plan, OperatingPoint p, ValidationCase
   return plan.points.back();
 }
 
-// The full plan's parametric and reference-pieces runs of the block-shape case: 20 revolutions
-// with the last 15 averaged, not stopped at a steady state. Their slips differ by a few percent
-// over one revolution (a nanometre of the file's rounding moves a run that is still settling);
-// over 15 revolutions each run's time average has a standard error of about 1.3 % and the two
-// differ by 1.4 % (measured at MED, 200 rad/s, 80 N m: 0.387 % against 0.392 %).
-constexpr double shape_revolutions = 20.0, shape_averaged = 15.0;
-void resolve_slip(OperatingPoint& p) {
-  p.end_time = shape_revolutions * p.revolution_time;
-  p.average_length = shape_averaged * p.revolution_time;
-  for (Override& o : p.sets) {
-    if (o.key == "simulation.end_time") o.value = text(p.end_time);
-  }
-  p.sets.push_back({"simulation.stop_at_steady_state", "false"});
-}
-
 // Run control and operating keys of one point.
-void finish_point(const Scenario& s, bool quick, OperatingPoint& p) {
+void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
   const BeltPath path = belt_path_for_ratio(s.variator_dims(), p.ratio);
   p.revolution_time = s.belt.length / (p.primary_speed * path.Rp);
-  const RunLength len = run_length(quick);
   p.ramp_time = len.ramp * p.revolution_time;
   p.end_time = len.cap * p.revolution_time;
   p.average_length = len.average * p.revolution_time;
@@ -266,12 +259,12 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
     }
   }
   for (OperatingPoint& p : plan.points) {
-    finish_point(s, quick, p);
+    finish_point(s, resolves_shape_slip(p, quick) ? shape_slip_length : run_length(quick), p);
     if (p.used_by == std::vector<ValidationCase>{ValidationCase::block_shape}) {
       p.sets.push_back({"belt.block.contact", p.block_pieces.empty() ? "parametric" : "mesh"});
       p.sets.push_back({"contact.flank_points", "8"});
       p.sets.push_back({"belt.block.rocking_edge_radius", "0"});
-      if (!quick && p.block_pieces != "crowned_flank") resolve_slip(p);
+      if (resolves_shape_slip(p, quick)) p.sets.push_back({"simulation.stop_at_steady_state", "false"});
     }
   }
   return plan;

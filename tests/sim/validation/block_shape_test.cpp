@@ -57,7 +57,9 @@ TEST(BlockShapeCase, PlanRunsParametricPiecesAndCrownAtTheSameOperatingPoint) {
       const bool long_run = !quick && k < 2;
       EXPECT_NEAR(p.end_time, (long_run ? 20.0 : quick ? 1.75 : 3.0) * p.revolution_time, 1e-12) << p.id;
       EXPECT_NEAR(ps.simulation.end_time, p.end_time, 1e-9 * p.end_time) << p.id;
-      if (long_run) EXPECT_NEAR(p.average_length, 15.0 * p.revolution_time, 1e-12) << p.id;
+      if (long_run) {
+        EXPECT_NEAR(p.average_length, 15.0 * p.revolution_time, 1e-12) << p.id;
+      }
       EXPECT_EQ(ps.simulation.stop_at_steady_state, !long_run) << p.id;
     }
   }
