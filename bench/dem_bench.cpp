@@ -15,6 +15,8 @@
 #include "sim/engine/belt_assembly.hpp"
 #include "sim/engine/model.hpp"
 #include "sim/engine/step.hpp"
+#include "sim/scenario/build_model.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "tests/support/scenes.hpp"
 
 namespace pushbelt {
@@ -93,24 +95,16 @@ void BM_MeshContactStep(benchmark::State& state) {
 }
 BENCHMARK(BM_MeshContactStep)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond)->MinTime(3.0)->UseRealTime();
 
-// The step as the physics issue would leave it if every feature it added became the default:
-// deformable sheaves, two flank rows and two saddle points, a 5 mm rocking edge, one ring node per
-// block with the implicit axial update (and the layer contact per node scaled to the same
-// stiffness per length of belt, docs/element_model.md), the neck walls, ring-ring normals across
-// the blocks and stick creep on the flanks. Against BM_ReferenceStep, what those features cost per step and what
-// the implicit ring gives back in the time step (dt_us).
+// The step as the physics issue would leave it if every feature it added became the default
+// (assets/scenarios/p811_all_features.yaml): deformable sheaves, two flank rows and two saddle
+// points, a 5 mm rocking edge, one ring node per block with the implicit axial update (and the
+// layer contact per node scaled to the same stiffness per length of belt, docs/element_model.md),
+// the neck walls, ring-ring normals across the blocks and stick creep on the flanks. Against
+// BM_ReferenceStep, what those features cost per step and what the implicit ring gives back in the
+// time step (dt_us).
 void BM_AllFeaturesStep(benchmark::State& state) {
   omp_set_num_threads(int(state.range(0)));
-  const Model m = scenes::deformable_model({{"contact.flank_rows", "2"},
-                                            {"contact.saddle_points", "2"},
-                                            {"belt.block.rocking_edge_radius", "0.005"},
-                                            {"belt.rings.node_placement", "per_block"},
-                                            {"belt.rings.axial_integration", "implicit"},
-                                            {"contact.ring_ring.stiffness", "7.5e6"},
-                                            {"contact.ring_ring.tangential_stiffness", "5e6"},
-                                            {"contact.ring_pillar.enabled", "true"},
-                                            {"contact.ring_ring_normal", "blocks"},
-                                            {"contact.block_pulley.stick_relaxation_time", "3e-5"}});
+  const Model m = build_model(load_scenario(std::string(PUSHBELT_SOURCE_DIR) + "/assets/scenarios/p811_all_features.yaml"));
   timed_steps(state, m);
   state.counters["ring_nodes"] = m.ring.node_count();
   state.counters["dt_us"] = m.opt.dt * 1e6;

@@ -53,6 +53,26 @@ TEST(Scenario, RatioVariantsLoad) {
   EXPECT_DOUBLE_EQ(load_scenario(scenarios + "p811.yaml").operation.ratio, 1.0);
 }
 
+// The scenario the benchmarks time as every physics feature on: each of them on, the rest the
+// reference's.
+TEST(Scenario, AllFeaturesScenarioTurnsEveryFeatureOn) {
+  const Scenario s = load_scenario(scenarios + "p811_all_features.yaml");
+  EXPECT_EQ(s.variator.primary.sheave.model, "plate");
+  EXPECT_EQ(s.variator.secondary.sheave.model, "plate");
+  EXPECT_DOUBLE_EQ(s.belt.rocking_edge_radius, 0.005);
+  EXPECT_EQ(s.belt.rings.node_placement, "per_block");
+  EXPECT_EQ(s.belt.rings.axial_integration, "implicit");
+  EXPECT_EQ(s.contact.flank_rows, 2);
+  EXPECT_EQ(s.contact.saddle_points, 2);
+  EXPECT_DOUBLE_EQ(s.contact.block_pulley.stick_relaxation_time, 3.0e-5);
+  EXPECT_DOUBLE_EQ(s.contact.ring_ring.stiffness, 7.5e6);
+  EXPECT_DOUBLE_EQ(s.contact.ring_ring.tangential_stiffness, 5.0e6);
+  EXPECT_TRUE(s.contact.ring_pillar_enabled);
+  EXPECT_EQ(s.contact.ring_ring_normal, "blocks");
+  EXPECT_DOUBLE_EQ(s.operation.ratio, 1.0);
+  EXPECT_DOUBLE_EQ(s.operation.primary_torque, 80.0);
+}
+
 TEST(Scenario, FileOverlaysReferenceAndSetOverridesFile) {
   TempFile f("operation:\n  ratio: 2.0\n  primary_torque: -20\n");
   const Scenario s = load_scenario(f.path(), {{"operation.ratio", "0.6"}});
