@@ -53,7 +53,8 @@ test-sanitize: deps
 
 # Benchmarks: each step benchmark 3 times (medians in the table), the lean baseline kernel before
 # and after them, one revolution beside the baseline, the revolutions the reference run takes to a
-# steady state; build/bench-results/*.json and table.md.
+# steady state with the elastic and with the creeping stick and with every physics feature on
+# (STEADY_RUNS picks them: about 20 min for all three); build/bench-results/*.json and table.md.
 BENCH_REPETITIONS ?= 3
 bench: build
 	@mkdir -p $(BUILD)/bench-results

@@ -135,14 +135,16 @@ def main():
                                                            "%.2f" % e["ratio_to_baseline"] if "ratio_to_baseline" in e else ""))
     if steady is None:
         lines.append("\nNo steady.json: the revolutions to a steady state left out.")
-    elif steady["revolutions_to_steady"] is None:
-        lines.append("\nThe reference run was not steady within %.2f revolutions (%s, drift %.4f)."
-                     % (steady["sim_seconds"] / steady["revolution_sim_seconds"], steady["status"], steady["drift_at_stop"]))
     else:
-        lines.append("\nTo a steady state, the reference run on 2 threads: steady after %.3f s simulated, %.2f revolutions; "
-                     "the windows' drift %.4f when it stopped one window later; %.3f s simulated in %.1f s wall."
-                     % (steady["steady_since_seconds"], steady["revolutions_to_steady"], steady["drift_at_stop"],
-                        steady["sim_seconds"], steady["wall_seconds"]))
+        lines.append("\nTo a steady state on 2 threads (a revolution is %.4f s simulated):\n" % steady["revolution_sim_seconds"])
+        lines.append("| run | status | steady after, s | revolutions | drift at the stop | simulated s | wall s |")
+        lines.append("|---|---|---|---|---|---|---|")
+        for r in steady["runs"]:
+            steady_at = r["steady_since_seconds"]
+            lines.append("| %s | %s | %s | %s | %.4f | %.3f | %.1f |"
+                         % (r["name"], r["status"], "%.3f" % steady_at if steady_at is not None else "-",
+                            "%.2f" % r["revolutions_to_steady"] if steady_at is not None else "-", r["drift_at_stop"],
+                            r["sim_seconds"], r["wall_seconds"]))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(out_dir, "table.md"), "w") as f:
         f.write(text)
