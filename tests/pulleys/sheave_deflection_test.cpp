@@ -243,7 +243,9 @@ TEST(SheaveDeflection, LargestDeflectionBoundsTheFieldEverywhere) {
     const Eigen::Vector3d p = f.axis + Eigen::Vector3d(r * std::cos(t), r * std::sin(t), z);
     const SheaveContact skipped = sheave_contact(f, p), full = sheave_contact(g, p);
     EXPECT_EQ(skipped.gap > 0, full.gap > 0) << above;
-    if (above > 1.0) EXPECT_GT(full.gap, 0.0) << above;
+    if (above > 1.0) {
+      EXPECT_GT(full.gap, 0.0) << above;
+    }
   }
 }
 
