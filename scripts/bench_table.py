@@ -52,6 +52,15 @@ def label(name):
     return parts[0].removeprefix("BM_"), parts[1] if len(parts) > 1 and parts[1][0].isdigit() else ""
 
 
+def head(*columns):
+    # A Markdown table's header line and the separator line under it.
+    return ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+
+
+def row(*cells):
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: bench_table.py DIR")
@@ -74,8 +83,7 @@ def main():
         lines.append("No dem_bench.json: step benchmarks left out.\n")
     else:
         runs = step_runs(bench)
-        lines.append("| benchmark | arg | us/step (median) | repetitions min-max | dt us | s per revolution | / baseline |")
-        lines.append("|---|---|---|---|---|---|---|")
+        lines += head("benchmark", "arg", "us/step (median)", "repetitions min-max", "dt us", "s per revolution", "/ baseline")
         stage_rows = []
         for name, r in runs.items():
             m = r["median"]
@@ -103,8 +111,7 @@ def main():
             lines.append("")
             lines.append("Cost against size, 1 thread: linear when each doubling adds the same cost per added block "
                          "(ring nodes held) or per added ring node (blocks held).\n")
-            lines.append("| benchmark | blocks | ring nodes | us/step | us per added block or node |")
-            lines.append("|---|---|---|---|---|")
+            lines += head("benchmark", "blocks", "ring nodes", "us/step", "us per added block or node")
             previous = {}
             for what, m in scaling:
                 size = "blocks" if what == "StepPerBlock" else "ring_nodes"
@@ -117,16 +124,14 @@ def main():
             lines.append("")
             lines.append("Stages, us per step (median run; the master thread's laps, so with 2 threads a stage also "
                          "holds its wait at the barrier that ends it):\n")
-            lines.append("| benchmark | threads | " + " | ".join(names) + " |")
-            lines.append("|---|---|" + "---|" * len(names))
+            lines += head("benchmark", "threads", *names)
             for what, arg, stages in stage_rows:
                 lines.append("| %s | %s | " % (what, arg) + " | ".join("%.0f" % stages.get(n, 0) for n in names) + " |")
     if revolution is None:
         lines.append("\nNo revolution.json: the whole-run timing left out.")
     else:
         lines.append("\nOne revolution (%.4f s simulated), whole run:\n" % revolution["revolution_sim_seconds"])
-        lines.append("| threads | wall s | us/step | baseline us/step (same minute) | ratio |")
-        lines.append("|---|---|---|---|---|")
+        lines += head("threads", "wall s", "us/step", "baseline us/step (same minute)", "ratio")
         for t in (1, 2):
             e = revolution.get("threads_%d" % t)
             if e:
@@ -137,14 +142,12 @@ def main():
         lines.append("\nNo steady.json: the revolutions to a steady state left out.")
     else:
         lines.append("\nTo a steady state on 2 threads (a revolution is %.4f s simulated):\n" % steady["revolution_sim_seconds"])
-        lines.append("| run | status | steady after, s | revolutions | drift at the stop | simulated s | wall s |")
-        lines.append("|---|---|---|---|---|---|---|")
+        lines += head("run", "status", "steady after, s", "revolutions", "drift at the stop", "simulated s", "wall s")
         for r in steady["runs"]:
-            steady_at = r["steady_since_seconds"]
-            lines.append("| %s | %s | %s | %s | %.4f | %.3f | %.1f |"
-                         % (r["name"], r["status"], "%.3f" % steady_at if steady_at is not None else "-",
-                            "%.2f" % r["revolutions_to_steady"] if steady_at is not None else "-", r["drift_at_stop"],
-                            r["sim_seconds"], r["wall_seconds"]))
+            reached = r["steady_since_seconds"] is not None
+            lines.append(row(r["name"], r["status"], "%.3f" % r["steady_since_seconds"] if reached else "-",
+                             "%.2f" % r["revolutions_to_steady"] if reached else "-", "%.4f" % r["drift_at_stop"],
+                             "%.3f" % r["sim_seconds"], "%.1f" % r["wall_seconds"]))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(out_dir, "table.md"), "w") as f:
         f.write(text)
