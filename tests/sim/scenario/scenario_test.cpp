@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "sim/core/input_error.hpp"
+#include "sim/scenario/build_model.hpp"
 #include "sim/scenario/schema.hpp"
 #include "tests/support/process.hpp"
 
@@ -65,8 +66,13 @@ TEST(Scenario, AllFeaturesScenarioTurnsEveryFeatureOn) {
   EXPECT_EQ(s.contact.flank_rows, 2);
   EXPECT_EQ(s.contact.saddle_points, 2);
   EXPECT_DOUBLE_EQ(s.contact.block_pulley.stick_relaxation_time, 3.0e-5);
-  EXPECT_DOUBLE_EQ(s.contact.ring_ring.stiffness, 7.5e6);
-  EXPECT_DOUBLE_EQ(s.contact.ring_ring.tangential_stiffness, 5.0e6);
+  // A layer contact per node at one node per block: the reference's stiffness per length of belt,
+  // k n the same as at its 90 nodes (3e7 N/m and 2e7 N/m per node), to the file's two digits.
+  const Scenario ref = load_scenario(std::nullopt);
+  const double nodes = build_model(s).ring.nodes, ref_nodes = ref.belt.rings.nodes_per_layer;
+  EXPECT_EQ(nodes, build_model(ref).block.count);
+  EXPECT_NEAR(s.contact.ring_ring.stiffness * nodes / (ref.contact.ring_ring.stiffness * ref_nodes), 1.0, 0.01);
+  EXPECT_NEAR(s.contact.ring_ring.tangential_stiffness * nodes / (ref.contact.ring_ring.tangential_stiffness * ref_nodes), 1.0, 0.01);
   EXPECT_TRUE(s.contact.ring_pillar_enabled);
   EXPECT_EQ(s.contact.ring_ring_normal, "blocks");
   EXPECT_DOUBLE_EQ(s.operation.ratio, 1.0);
