@@ -71,12 +71,16 @@ bench: build
 	@/usr/bin/python3 scripts/bench_table.py $(BUILD)/bench-results
 
 # The validation report (docs/validation.md): element level against the reduced models. Resumes
-# from the runs already in the output directory. validate-quick is the CI version (.ci/run, about 6 min on 2 cores).
+# from the runs already in the output directory. A failed check exits 4 unless an ablation
+# (--ablation DIR) shows it to be a reduced-model simplification. validate-quick is the CI version
+# (.ci/run, about 16 min on 2 cores); until the element-level failures of issue 14 are fixed it
+# passes --allow-diagnosed, so that CI stops only on a failure without a measured cause. The report
+# and metrics.json name every failure as one either way.
 validate: build
 	$(BUILD)/pushbelt validate --out $(VALIDATE_OUT) --jobs $(JOBS)
 
 validate-quick: build
-	$(BUILD)/pushbelt validate --quick --out $(VALIDATE_OUT)-quick --jobs $(JOBS)
+	$(BUILD)/pushbelt validate --quick --allow-diagnosed --out $(VALIDATE_OUT)-quick --jobs $(JOBS)
 
 # Creep-mode shifting with deformable sheaves, thesis figs 2.20-2.21 (docs/sheaves.md): the full
 # shift experiment, about 35 min on one core (finished cases are kept: a rerun resumes). A rule

@@ -3,6 +3,7 @@
 // directory per operating point under DIR/runs/). docs/validation.md describes the cases.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -20,7 +21,8 @@
 namespace pushbelt {
 namespace {
 
-// Exit status when the report was written but a check failed without a known cause.
+// Exit status when the report was written but a check failed (docs/validation.md: a failed check
+// passes only as a reduced-model simplification, shown by an ablation).
 constexpr int exit_check_failed = 4;
 
 struct ValidateOptions {
@@ -31,7 +33,34 @@ struct ValidateOptions {
   std::string cases;
   bool list = false;
   bool report_only = false;
+  std::vector<std::string> ablations;
+  bool allow_diagnosed = false;
 };
+
+// The ablations given: each a finished validation of the same plan whose --set overrides switch
+// something off that this one has on. Read before any run, so a wrong directory costs nothing.
+struct AblationInput {
+  std::string dir, switches;
+  AblationMetrics metrics;
+};
+std::vector<AblationInput> read_ablations(const std::vector<std::string>& dirs, bool quick, const std::vector<std::string>& own) {
+  std::vector<AblationInput> out;
+  for (const std::string& dir : dirs) {
+    AblationInput a{dir, "", read_ablation_metrics(dir)};
+    const std::string path = dir + "/metrics.json";
+    if (a.metrics.quick != quick)
+      throw InputError(path, 0, "--ablation", std::string("is a ") + (a.metrics.quick ? "quick" : "full") + " plan's validation",
+                       std::string("a validation of the ") + (quick ? "quick" : "full") + " plan, as this one");
+    for (const std::string& o : a.metrics.overrides) {
+      if (std::find(own.begin(), own.end(), o) == own.end()) a.switches += (a.switches.empty() ? "" : ", ") + o;
+    }
+    if (a.switches.empty())
+      throw InputError(path, 0, "--ablation", "sets nothing this validation does not set: it switches no effect off",
+                       "a validation run with --set keys of its own (for example simulation.disable=...)");
+    out.push_back(std::move(a));
+  }
+  return out;
+}
 
 // --list: the plan's runs, what each sets and how much motion it simulates at most.
 int list_plan(const ValidationPlan& plan) {
@@ -77,6 +106,9 @@ int validate_command(const ValidateOptions& o) {
   const Scenario base = load_scenario(file, user_sets);
   const ValidationPlan plan = make_validation_plan(base, o.quick, cases);
   if (o.list) return list_plan(plan);
+  std::vector<std::string> own_sets;
+  for (const std::string& set : o.scenario.sets) own_sets.push_back(set);
+  const std::vector<AblationInput> ablations = read_ablations(o.ablations, o.quick, own_sets);
   prepare_output_directory(o.out, "the validation");
   // After every input check: under mpirun an exception past this point aborts all ranks, before
   // the message could be printed.
@@ -163,20 +195,25 @@ int validate_command(const ValidateOptions& o) {
   facts.warnings = draw_plots(sections);
   if (plan.has(ValidationCase::psi)) sections.push_back(render_section(c, rc.binary, facts.warnings));
   facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_file(std::filesystem::path(o.out) / "metrics.json", c.metrics.json());
+  for (const AblationInput& a : ablations) c.metrics.add_ablation(a.dir, a.switches, a.metrics.values);
+  write_file(std::filesystem::path(o.out) / "metrics.json", c.metrics.json(own_sets, o.quick));
   write_file(std::filesystem::path(o.out) / "report.md", report_markdown(c, sections, facts));
 
-  const int failed = c.metrics.failed_count(), unexplained = c.metrics.unexplained_count();
-  std::cout << "pushbelt validate: " << (c.metrics.checked_count() - failed) << " of " << c.metrics.checked_count() << " checks pass, "
-            << (failed - unexplained) << " fail with a known modelling difference, " << unexplained << " fail unexplained; " << outcomes.size()
-            << " runs, " << int(facts.wall_time + 0.5) << " s wall\n  report: " << o.out << "/report.md\n  metrics: " << o.out << "/metrics.json\n";
-  for (const Metric& m : c.metrics.all()) {
-    if (m.passed()) continue;
-    std::cout << "  " << (m.explained() ? "FAIL (explained) " : "FAIL ") << m.key << " = " << format_value(m.value) << " (tolerance "
-              << (m.upper ? "<= " + format_value(*m.upper) : ">= " + format_value(*m.lower)) << ")\n";
+  const MetricSet& m = c.metrics;
+  std::cout << "pushbelt validate: " << m.passed_count() << " of " << m.checked_count() << " checks pass, " << m.simplification_count()
+            << " are reduced-model simplifications (shown by an ablation), " << m.failed_count() << " fail (" << m.diagnosed_count()
+            << " with a measured cause); " << outcomes.size() << " runs, " << int(facts.wall_time + 0.5) << " s wall\n  report: " << o.out
+            << "/report.md\n  metrics: " << o.out << "/metrics.json\n";
+  for (const Metric& x : m.all()) {
+    if (x.passed()) continue;
+    std::cout << "  " << (x.simplification() ? "SIMPLIFICATION " : x.diagnosed() ? "FAIL (cause measured) " : "FAIL ") << x.key << " = "
+              << format_value(x.value) << " (tolerance " << (x.upper ? "<= " + format_value(*x.upper) : ">= " + format_value(*x.lower)) << ")\n";
   }
   for (const std::string& w : facts.warnings) std::cerr << "pushbelt validate: warning: " << w << "\n";
-  return mpi.worst(unexplained == 0 ? 0 : exit_check_failed);
+  const int failing = o.allow_diagnosed ? m.failed_count() - m.diagnosed_count() : m.failed_count();
+  if (o.allow_diagnosed && m.diagnosed_count() > 0)
+    std::cout << "  --allow-diagnosed: " << m.diagnosed_count() << " failed check(s) with a measured cause do not set the exit status\n";
+  return mpi.worst(failing == 0 ? 0 : exit_check_failed);
 }
 
 }  // namespace
@@ -191,6 +228,12 @@ Command add_validate_command(CLI::App& parent) {
   app->add_flag("--list", o->list, "Print the plan's runs and exit");
   app->add_flag("--report-only", o->report_only,
                 "Write the report from the runs finished so far; the others are listed as not run (a partial report of a long plan)");
+  app->add_option("--ablation", o->ablations,
+                  "A finished validation of the same plan with an effect switched off (its own --set keys): a failed check whose value "
+                  "there passes is a reduced-model simplification (repeatable)");
+  app->add_flag("--allow-diagnosed", o->allow_diagnosed,
+                "Exit 0 also when the failed checks all have a measured cause (they still show as failures); without it any failure "
+                "that is not a simplification exits 4");
   app->add_option("--cases", o->cases, "Comma-separated cases: psi, distribution, traction, play, efficiency, shifting, slip-control, block-shape (default: all)");
   return {app, [o] { return validate_command(*o); }};
 }

@@ -153,7 +153,7 @@ ReportSection validate_distribution(ValidationContext& c) {
     c.metrics.add({key + ".strand_dQ_excess", dQ_excess, "N", {}, {}, "reported: (Q_A - Q_B) of the element level minus the model's"});
     c.metrics.add({key + ".strand_dS_excess", dS_excess, "N", {}, {}, "reported: (S_A - S_B) of the element level minus the model's"});
     if (!(Q_dev_w <= 0.5 * Q_dev) && std::fabs(dQ_excess - dS_excess) <= 0.5 * std::fabs(dQ_excess)) {
-      c.metrics.explain(key + ".Q_dev_over_tol",
+      c.metrics.diagnose(key + ".Q_dev_over_tol",
                         "the bands carry a different share of the torque than the model's ring-block friction (mu1 over the pack) gives: "
                         "the element level's strand compression difference Q_A - Q_B is " + format_value(dQ_excess) +
                             " N off the model's and its band tension difference S_A - S_B " + format_value(dS_excess) +
@@ -164,7 +164,7 @@ ReportSection validate_distribution(ValidationContext& c) {
     // spreads S by up to half of it about the mean along the wrap.
     const double S_left_by_dS = 0.5 * std::fabs(dS_excess) / S_scale;
     if (!(S_dev_w <= 0.5 * S_dev) && S_dev_w <= S_left_by_dS) {
-      c.metrics.explain(key + ".S_dev_over_tol",
+      c.metrics.diagnose(key + ".S_dev_over_tol",
                         "two measured differences together: the blocks' wedging in the secondary groove (radial friction use " +
                             format_value(use_s) + ", wedge factor " + format_value(k_s) + "; the model at Fs / " + format_value(k_s) +
                             " leaves RMS " + format_value(S_dev_w) + " of the mean S against " + format_value(S_dev) +
@@ -179,7 +179,7 @@ ReportSection validate_distribution(ValidationContext& c) {
     // removes at least half of the RMS difference.
     auto dS_of = [&](const std::string& band_slip) { return band_slip == "slower" ? fsl->tension_a - fsl->tension_b : ff->tension_a - ff->tension_b; };
     if (measured_slip != s.reduced.pushbelt.band_slip && S_dev_ws <= 0.5 * S_dev) {
-      c.metrics.explain(key + ".S_dev_over_tol",
+      c.metrics.diagnose(key + ".S_dev_over_tol",
                         "two measured differences together: the blocks' wedging in the secondary groove (radial friction use " +
                             format_value(use_s) + ", wedge factor " + format_value(k_s) + ") and the band slip direction: the run's strands have "
                             "S_A - S_B = " + format_value(A.band_tension - B.band_tension) + " N, nearer the pushbelt model with the bands " +
@@ -192,7 +192,7 @@ ReportSection validate_distribution(ValidationContext& c) {
     }
     for (const auto& [name, dev, dev_w] : {std::tuple{"S", S_dev, S_dev_w}, std::tuple{"Q", Q_dev, Q_dev_w}}) {
       if (!(dev_w <= 0.5 * dev)) continue;
-      c.metrics.explain(key + "." + name + "_dev_over_tol",
+      c.metrics.diagnose(key + "." + name + "_dev_over_tol",
                         std::string("the blocks' wedging in the secondary groove: its measured radial friction use ") + format_value(use_s) +
                             " (of mu_static N, inward positive) makes the sheave's axial force per radial load " + format_value(k_s) +
                             " times that without radial friction, so the same Fs carries a different radial load; the model at Fs / " +

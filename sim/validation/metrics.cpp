@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
+#include <yaml-cpp/yaml.h>
+
+#include "sim/core/input_error.hpp"
 #include "sim/core/json.hpp"
 
 namespace pushbelt {
@@ -83,11 +87,30 @@ Metric largest_deviation(const std::string& key, const std::vector<double>& devi
   return {key, *std::max_element(deviations.begin(), deviations.end()), "-", {}, 1.0, reason};
 }
 
-bool Metric::passed() const {
-  if (!std::isfinite(value)) return !checked();
-  if (lower && value < *lower) return false;
-  if (upper && value > *upper) return false;
+bool Metric::within(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lower && v < *lower) return false;
+  if (upper && v > *upper) return false;
   return true;
+}
+
+bool Metric::passed() const { return checked() ? within(value) : true; }
+
+bool Metric::simplification() const {
+  if (passed()) return false;
+  return std::any_of(ablations.begin(), ablations.end(), [&](const Ablation& a) { return within(a.value); });
+}
+
+std::string Metric::status() const {
+  if (!checked()) return "reported";
+  return passed() ? "pass" : simplification() ? "simplification" : "fail";
+}
+
+std::string result_label(const Metric& m) {
+  if (!m.checked()) return "-";
+  if (m.passed()) return "pass";
+  if (m.simplification()) return "simplification (ablation within tolerance)";
+  return m.diagnosed() ? "**FAIL** (cause measured)" : "**FAIL**";
 }
 
 void MetricSet::add(Metric m) {
@@ -106,29 +129,54 @@ int MetricSet::checked_count() const {
   return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return m.checked(); }));
 }
 
+int MetricSet::passed_count() const {
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return m.checked() && m.passed(); }));
+}
+
+int MetricSet::simplification_count() const {
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return m.simplification(); }));
+}
+
 int MetricSet::failed_count() const {
-  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return !m.passed(); }));
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return m.failed(); }));
 }
 
-int MetricSet::unexplained_count() const {
-  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return !m.passed() && m.explanation.empty(); }));
+int MetricSet::diagnosed_count() const {
+  return int(std::count_if(metrics_.begin(), metrics_.end(), [](const Metric& m) { return m.failed() && m.diagnosed(); }));
 }
 
-int MetricSet::explain(const std::string& prefix, const std::string& explanation) {
+int MetricSet::diagnose(const std::string& prefix, const std::string& diagnosis) {
   int n = 0;
   for (Metric& m : metrics_) {
     if (m.key.rfind(prefix, 0) == 0 && !m.passed()) {
-      m.explanation = explanation;
+      m.diagnosis = diagnosis;
       ++n;
     }
   }
   return n;
 }
 
-std::string MetricSet::json() const {
+int MetricSet::add_ablation(const std::string& dir, const std::string& switches, const std::map<std::string, double>& values) {
+  int n = 0;
+  for (Metric& m : metrics_) {
+    if (m.passed()) continue;
+    const auto it = values.find(m.key);
+    if (it == values.end()) continue;
+    m.ablations.push_back({dir, switches, it->second});
+    ++n;
+  }
+  return n;
+}
+
+std::string MetricSet::json(const std::vector<std::string>& overrides, std::optional<bool> quick) const {
   JsonWriter j;
   j.begin_object();
-  j.field("checked", checked_count()).field("failed", failed_count()).field("unexplained", unexplained_count());
+  j.field("checked", checked_count()).field("passed", passed_count()).field("simplifications", simplification_count());
+  j.field("failed", failed_count()).field("diagnosed", diagnosed_count());
+  if (quick) j.field("quick", *quick);
+  j.key("overrides").begin_array();
+  for (const std::string& o : overrides) j.value(o);
+  j.end_array();
   j.key("metrics").begin_object();
   for (const Metric& m : metrics_) {
     j.key(m.key).begin_object();
@@ -137,14 +185,49 @@ std::string MetricSet::json() const {
     j.field("unit", m.unit);
     if (m.lower) j.field("lower", *m.lower);
     if (m.upper) j.field("upper", *m.upper);
-    j.field("checked", m.checked()).field("passed", m.passed());
+    j.field("checked", m.checked()).field("passed", m.passed()).field("status", m.status());
     if (!m.reason.empty()) j.field("reason", m.reason);
-    if (!m.explanation.empty()) j.field("explanation", m.explanation);
+    if (!m.diagnosis.empty()) j.field("diagnosis", m.diagnosis);
+    if (!m.ablations.empty()) {
+      j.key("ablations").begin_array();
+      for (const Ablation& a : m.ablations) {
+        j.begin_object().field("dir", a.dir).field("switches", a.switches);
+        if (std::isfinite(a.value)) j.field("value", a.value);
+        j.field("passes", m.within(a.value)).end_object();
+      }
+      j.end_array();
+    }
     j.end_object();
   }
   j.end_object();
   j.end_object();
   return j.str();
+}
+
+AblationMetrics read_ablation_metrics(const std::string& dir) {
+  const std::string path = (std::filesystem::path(dir) / "metrics.json").string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);  // JSON is YAML
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, 0, "--ablation", "cannot be read as a validation's metrics.json (" + std::string(e.what()) + ")",
+                     "the --out directory of a finished `pushbelt validate`");
+  }
+  if (!root.IsMap() || !root["metrics"] || !root["metrics"].IsMap() || !root["overrides"] || !root["overrides"].IsSequence())
+    throw InputError(path, 0, "--ablation", "has no metrics or overrides", "the metrics.json of a `pushbelt validate` of this version");
+  AblationMetrics a;
+  try {
+    for (const YAML::Node& o : root["overrides"]) a.overrides.push_back(o.as<std::string>());
+    a.quick = root["quick"] && root["quick"].as<bool>();
+    for (const auto& kv : root["metrics"]) {
+      const YAML::Node v = kv.second["value"];
+      a.values[kv.first.as<std::string>()] = v ? v.as<double>() : std::nan("");
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, 0, "--ablation", "has a field of the wrong type (" + std::string(e.what()) + ")",
+                     "the metrics.json of a `pushbelt validate` of this version");
+  }
+  return a;
 }
 
 std::string format_value(double v) {
@@ -171,8 +254,7 @@ std::string MetricSet::markdown_table(const std::string& prefix) const {
     } else if (m.lower) {
       tol = ">= " + format_value(*m.lower);
     }
-    const std::string result = !m.checked() ? "-" : m.passed() ? "pass" : m.explained() ? "**FAIL** (explained)" : "**FAIL**";
-    out += "| `" + m.key + "` | " + format_value(m.value) + " | " + m.unit + " | " + tol + " | " + result + " |\n";
+    out += "| `" + m.key + "` | " + format_value(m.value) + " | " + m.unit + " | " + tol + " | " + result_label(m) + " |\n";
   }
   return out;
 }

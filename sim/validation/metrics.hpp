@@ -6,6 +6,7 @@
 // reported otherwise; every tolerance carries the physical reason it has the size it has.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,16 @@ MeanWithError batch_mean(const std::vector<double>& values, int batches = 5);
 // correlation neglected: an upper bound when a and b move together, as Fp and Fs do).
 double ratio_standard_error(const MeanWithError& a, const MeanWithError& b);
 
+// The element level with one effect switched off (a validation run of the same plan with --set
+// overrides, read with --ablation): what a failed check becomes without the effect a reduced model
+// neglects. A failed check whose ablated value passes the same tolerance is a reduced-model
+// simplification; any other failed check is a failure (docs/validation.md).
+struct Ablation {
+  std::string dir;        // the ablation's validation directory
+  std::string switches;   // its --set overrides, "key=value, ..." (what was switched off)
+  double value = 0;       // the same metric there (NaN: the ablation has no number for it)
+};
+
 struct Metric {
   Metric() = default;
   Metric(std::string k, double v, std::string u, std::optional<double> lo, std::optional<double> hi, std::string why)
@@ -49,11 +60,20 @@ struct Metric {
   std::string unit;       // "-" for dimensionless
   std::optional<double> lower, upper;  // the check: lower <= value <= upper (either may be absent)
   std::string reason;     // why the tolerance has this size, or why the metric is not checked
-  std::string explanation;  // for a failed check whose cause is known: the modelling difference (report.md has the evidence)
+  // For a failed check: the cause the runs measured (report.md has the evidence). A diagnosis
+  // says where to look; it does not excuse the failure.
+  std::string diagnosis;
+  std::vector<Ablation> ablations;  // for a failed check: the ablations that have this metric
 
   bool checked() const { return lower.has_value() || upper.has_value(); }
   bool passed() const;    // true for an unchecked metric
-  bool explained() const { return !passed() && !explanation.empty(); }
+  bool within(double v) const;  // v lies inside this metric's tolerance (false for NaN)
+  bool diagnosed() const { return !passed() && !diagnosis.empty(); }
+  // Failed here, but an ablation brings the element level back within the tolerance.
+  bool simplification() const;
+  bool failed() const { return !passed() && !simplification(); }
+  // "reported" (unchecked), "pass", "simplification" or "fail".
+  std::string status() const;
 };
 
 // The metrics of one validation, in the order they were added.
@@ -63,19 +83,37 @@ class MetricSet {
   const std::vector<Metric>& all() const { return metrics_; }
   const Metric* find(const std::string& key) const;
   int checked_count() const;
-  int failed_count() const;
-  int unexplained_count() const;  // failed checks without a known cause: these fail the validation
-  // Attaches `explanation` to every failed check whose key starts with `prefix`; returns how many.
-  int explain(const std::string& prefix, const std::string& explanation);
-  // metrics.json: {"checked": n, "failed": n, "unexplained": n, "metrics": {key: {value, unit, lower, upper,
-  // checked, passed, reason, explanation}}}
-  std::string json() const;
+  int passed_count() const;          // checked and within tolerance
+  int simplification_count() const;  // failed, with an ablation that passes
+  int failed_count() const;          // failed without such an ablation: these fail the validation
+  int diagnosed_count() const;       // of the failed ones, those with a measured cause
+  // Attaches the diagnosis to every failed check whose key starts with `prefix`; returns how many.
+  int diagnose(const std::string& prefix, const std::string& diagnosis);
+  // Attaches the ablation's value of every failed check it also has; returns how many.
+  int add_ablation(const std::string& dir, const std::string& switches, const std::map<std::string, double>& values);
+  // metrics.json: {"checked", "passed", "simplifications", "failed", "diagnosed", "overrides": [...],
+  // "metrics": {key: {value, unit, lower, upper, checked, passed, status, reason, diagnosis,
+  // ablations: [{dir, switches, value, passes}]}}}, with "quick" when given. `overrides`: the
+  // validation's own --set keys, so that the file can serve as another validation's ablation.
+  std::string json(const std::vector<std::string>& overrides = {}, std::optional<bool> quick = {}) const;
   // A Markdown table of the metrics whose key starts with `prefix` (all for an empty prefix).
   std::string markdown_table(const std::string& prefix = "") const;
 
  private:
   std::vector<Metric> metrics_;
 };
+
+// What an ablation's metrics.json holds: its --set overrides and the value of every metric that
+// has one. InputError naming --ablation when the file is missing or not a validation's.
+struct AblationMetrics {
+  std::vector<std::string> overrides;
+  bool quick = false;
+  std::map<std::string, double> values;
+};
+AblationMetrics read_ablation_metrics(const std::string& dir);
+
+// The result column of the report's tables for a checked metric.
+std::string result_label(const Metric& m);
 
 // |deviation| / tolerance, 0 for no deviation (even at zero tolerance), infinite for a deviation
 // where the tolerance is zero.

@@ -236,7 +236,7 @@ ReportSection validate_psi(ValidationContext& c) {
     // The disagreement is the wedging when the measured wedge factors remove at least half of it.
     const Metric* checked = c.metrics.find(key + ".pushbelt.max_dev_over_tol");
     if (checked && !checked->passed() && !dem_w.empty() && dem_w.size() == dem.size() && rms_wedged <= 0.5 * rms_pb) {
-      c.metrics.explain(key + ".pushbelt.max_dev_over_tol",
+      c.metrics.diagnose(key + ".pushbelt.max_dev_over_tol",
                         "the blocks' radial friction in the groove (wedging), which the pushbelt model has only through its slip angle: "
                         "the runs measured a radial friction use of " + format_value(mean_of(use_p)) + " (primary) and " +
                             format_value(mean_of(use_s)) + " (secondary) of mu_static N, inward positive, mean over the points. The "

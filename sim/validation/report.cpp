@@ -110,9 +110,10 @@ std::string report_markdown(const ValidationContext& c, const std::vector<Report
                                                               : "full plan") +
          "; started " + f.started + ", " + format_value(f.wall_time) + " s wall time with " + std::to_string(f.jobs) + " run(s) at a time; " +
          std::to_string(f.runs.size()) + " element-level runs (" + std::to_string(reused) + " finished before).\n\n";
-  out += "**Checks: " + std::to_string(m.checked_count() - m.failed_count()) + " of " + std::to_string(m.checked_count()) + " pass; " +
-         std::to_string(m.failed_count() - m.unexplained_count()) + " fail with a known modelling difference (explained below), " +
-         std::to_string(m.unexplained_count()) + " fail unexplained.** " +
+  out += "**Checks: " + std::to_string(m.passed_count()) + " of " + std::to_string(m.checked_count()) + " pass; " +
+         std::to_string(m.simplification_count()) + " are reduced-model simplifications (an ablation brings the element level back within " +
+         "the tolerance); " + std::to_string(m.failed_count()) + " fail (" + std::to_string(m.diagnosed_count()) +
+         " of them with a measured cause, which says where to look, not that the check may fail).** " +
          "All numbers are in `metrics.json`; the physics of the element level is in docs/element_model.md, the reduced models in "
          "docs/reduced_models.md, this report's method in docs/validation.md.\n\n";
   for (const std::string& w : f.warnings) out += "> warning: " + w + "\n";
@@ -123,15 +124,18 @@ std::string report_markdown(const ValidationContext& c, const std::vector<Report
   for (const Metric& x : m.all()) {
     if (!x.checked()) continue;
     const std::string tol = x.upper ? "<= " + format_value(*x.upper) : ">= " + format_value(*x.lower);
-    checked += table_row({"`" + x.key + "`", format_value(x.value), tol, x.passed() ? "pass" : x.explained() ? "**FAIL** (explained below)" : "**FAIL**"});
+    checked += table_row({"`" + x.key + "`", format_value(x.value), tol, result_label(x)});
   }
   out += checked + "\n" + model_reading + "\n";
-  if (m.failed_count() > 0) {
+  if (m.failed_count() + m.simplification_count() > 0) {
     out += "## Disagreements beyond tolerance\n\n";
     for (const Metric& x : m.all()) {
       if (x.passed()) continue;
-      out += "- `" + x.key + "` = " + format_value(x.value) + ": " +
-             (x.explained() ? x.explanation : std::string("**not explained**: a failed check without a known cause (a bug until shown otherwise).")) + "\n";
+      out += "- `" + x.key + "` = " + format_value(x.value) + ", " + (x.simplification() ? "a reduced-model simplification" : "**a failure**") +
+             ". " + (x.diagnosed() ? "Measured cause: " + x.diagnosis : std::string("No measured cause: a bug until shown otherwise.")) + "\n";
+      for (const Ablation& a : x.ablations)
+        out += "  - ablation `" + a.dir + "` (" + (a.switches.empty() ? std::string("no overrides") : a.switches) + "): " + format_value(a.value) +
+               (x.within(a.value) ? ", within the tolerance" : ", still outside the tolerance") + "\n";
     }
     out += "\n";
   }

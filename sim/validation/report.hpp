@@ -1,5 +1,5 @@
 // report.md and its plots: the sections of the cases, the runs behind them, the checks, why each
-// tolerance has its size, and the known disagreements explained; plots drawn by
+// tolerance has its size, and each failed check with its measured cause and its ablations; plots drawn by
 // scripts/validation_plots.py (matplotlib of /usr/bin/python3 or PUSHBELT_PYTHON).
 #pragma once
 

@@ -208,10 +208,10 @@ bool still_drifting(const PointResult& r) { return r.status != "steady" && std::
 
 void append(std::string& list, const std::string& item) { list += (list.empty() ? "" : "; ") + item; }
 
-// The explanation of a failed micro-slip check when every deviating point has a measured cause
+// The diagnosis of a failed micro-slip check when every deviating point has a measured cause
 // (each point listed under the first that holds: the premises of eq 3.7, the wedging, the drift);
 // empty otherwise.
-std::string deviation_explanation(const CurveResult& cr) {
+std::string deviation_diagnosis(const CurveResult& cr) {
   if (cr.deviating.empty()) return {};
   std::string play, wedge, drift;
   for (const DeviatingPoint& d : cr.deviating) {
@@ -346,7 +346,7 @@ ReportSection validate_traction(ValidationContext& c) {
                                       "secondary's measured wedge factor (0 where that model is in macro-slip)");
     wedged.upper.reset();
     c.metrics.add(wedged);
-    if (const std::string why = deviation_explanation(cr); !why.empty()) c.metrics.explain("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
+    if (const std::string why = deviation_diagnosis(cr); !why.empty()) c.metrics.diagnose("traction." + r.name + ".micro_slip_max_dev_over_tol", why);
   }
 
   // Speed dependence at equal slip: the same traction in micro-slip, in macro-slip the ratio the
@@ -426,7 +426,7 @@ ReportSection validate_play(ValidationContext& c) {
   write_text(dir + "/normal_play_points.csv", reference.text());
   c.metrics.add(largest_deviation("play.med.micro_slip_max_dev_over_tol", cr.deviation,
                                  "as traction.*: the play-slip model's band with the play of one block more, 3 standard errors"));
-  if (const std::string why = deviation_explanation(cr); !why.empty()) c.metrics.explain("play.med.micro_slip_max_dev_over_tol", why);
+  if (const std::string why = deviation_diagnosis(cr); !why.empty()) c.metrics.diagnose("play.med.micro_slip_max_dev_over_tol", why);
 
   ReportSection sec;
   sec.heading = "4. One block removed: play and slip (thesis fig 3.6)";

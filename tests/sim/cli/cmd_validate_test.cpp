@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <set>
 #include <unistd.h>
@@ -91,14 +92,14 @@ double metric_value(const std::string& json, const std::string& key) {
   return std::stod(json.substr(v + 9));
 }
 
-// Writes the synthetic runs with Psi = the pushbelt model's + offset, runs validate on them.
-std::string validate_synthetic(const std::string& out, double offset) {
+// Writes synthetic runs with Psi = psi_of(point, the pushbelt model's Psi there), runs validate on them.
+std::string validate_synthetic_psi(const std::string& out, const std::function<double(const OperatingPoint&, double)>& psi_of) {
   const QuickPsi q;
   const RunnerConfig rc = q.runner(out);
   for (const OperatingPoint& p : q.plan.points) {
     const PsiSolver model = belt_solver(q.scenario, BeltModelKind::pushbelt, p.ratio);
     const double Fs = q.scenario.operation.secondary_clamping_force;
-    write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, model.solve(p.primary_torque, Fs)->psi + offset);
+    write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, psi_of(p, model.solve(p.primary_torque, Fs)->psi));
   }
   // No plots: matplotlib takes seconds and is not what this test checks.
   setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
@@ -111,6 +112,11 @@ std::string validate_synthetic(const std::string& out, double offset) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Synthetic runs with Psi = the pushbelt model's + offset.
+std::string validate_synthetic(const std::string& out, double offset) {
+  return validate_synthetic_psi(out, [offset](const OperatingPoint&, double model) { return model + offset; });
 }
 
 TEST(CmdValidate, ResumesFromFinishedRunsAndComparesThem) {
@@ -143,7 +149,7 @@ TEST(CmdValidate, UnderMpirunTheRanksShareThePointsAndRankZeroReports) {
                           std::string(PUSHBELT_BINARY) + " validate --quick --cases psi --out " + out + " > " + log + " 2>&1";
   const int raw = std::system(cmd.c_str());
   const std::string text = test::slurp(log);
-  // The synthetic Psi is 0.1 off the model: the checks fail unexplained, exit 4 from every rank.
+  // The synthetic Psi is 0.1 off the model: the checks fail without a measured cause, exit 4 from every rank.
   EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 4) << text;
   EXPECT_NE(text.find("validate rank 0 of 2: 5 element-level runs, 5 finished before"), std::string::npos) << text;
   EXPECT_NE(text.find("validate rank 1 of 2: 4 element-level runs, 4 finished before"), std::string::npos) << text;
@@ -155,6 +161,58 @@ TEST(CmdValidate, UnderMpirunTheRanksShareThePointsAndRankZeroReports) {
     EXPECT_DOUBLE_EQ(metric_value(mpi, key), metric_value(local, key));
   }
   if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) fs::remove_all(out);
+}
+
+// A failed check passes the validation only as a reduced-model simplification: an ablation (a
+// validation of the same plan with an override of its own) whose value of the metric is within the
+// tolerance. The synthetic Psi 0.1 off the model fails every Psi check (exit 4); an ablation within
+// the tolerance at LOW and MED only leaves OD failing (still exit 4); at all three, exit 0. An
+// ablation of the other plan, or one that sets nothing of its own, is refused before any run.
+TEST(CmdValidate, AnAblationWithinTheToleranceTurnsAFailureIntoASimplification) {
+  const std::string out = "/tmp/pushbelt_validate_ablation_" + std::to_string(::getpid());
+  validate_synthetic(out, 0.1);
+  auto ablation = [&](const std::string& name, const std::string& header, double od) {
+    const std::string dir = out + "_" + name;
+    fs::create_directories(dir);
+    std::ofstream(dir + "/metrics.json") << "{" << header << " \"metrics\": {\"psi.low.pushbelt.max_dev_over_tol\": {\"value\": 0.5}, "
+                                         << "\"psi.med.pushbelt.max_dev_over_tol\": {\"value\": 1.0}, "
+                                         << "\"psi.low.zero_torque_over_wrap_ratio\": {\"value\": 0}, "
+                                         << "\"psi.med.zero_torque_over_wrap_ratio\": {\"value\": 0}, "
+                                         << "\"psi.od.zero_torque_over_wrap_ratio\": {\"value\": 0}, "
+                                         << "\"psi.od.pushbelt.max_dev_over_tol\": {\"value\": " << od << "}}}";
+    return dir;
+  };
+  const std::string own = "\"quick\": true, \"overrides\": [\"simulation.disable=block_inertia\"],";
+  const std::string partly = ablation("partly", own, 3.0), fully = ablation("fully", own, 0.9);
+  setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
+  const auto plain = run_pushbelt("validate --quick --cases psi --jobs 1 --out " + out);
+  const auto part = run_pushbelt("validate --quick --cases psi --jobs 1 --out " + out + " --ablation " + partly);
+  const auto part_allowed = run_pushbelt("validate --quick --cases psi --jobs 1 --allow-diagnosed --out " + out + " --ablation " + partly);
+  const std::string part_json = test::slurp(out + "/metrics.json");
+  const auto full = run_pushbelt("validate --quick --cases psi --jobs 1 --out " + out + " --ablation " + fully);
+  const std::string report = test::slurp(out + "/report.md");
+  unsetenv("PUSHBELT_VALIDATION_PLOT_SCRIPT");
+  EXPECT_EQ(plain.status, 4) << plain.out << plain.err;
+  EXPECT_EQ(part.status, 4) << part.out << part.err;
+  EXPECT_NE(part.out.find("SIMPLIFICATION psi.low.pushbelt.max_dev_over_tol"), std::string::npos) << part.out;
+  EXPECT_NE(part.out.find("FAIL psi.od.pushbelt.max_dev_over_tol"), std::string::npos) << part.out;
+  // No measured cause for the OD failure: --allow-diagnosed does not let it through.
+  EXPECT_EQ(part_allowed.status, 4) << part_allowed.out;
+  EXPECT_NE(part_json.find("\"failed\": 1"), std::string::npos) << part_json;
+  EXPECT_EQ(full.status, 0) << full.out << full.err;
+  EXPECT_NE(full.out.find("0 fail"), std::string::npos) << full.out;
+  EXPECT_NE(report.find("simulation.disable=block_inertia"), std::string::npos) << report;
+  EXPECT_NE(report.find("a reduced-model simplification"), std::string::npos) << report;
+
+  const std::string full_plan = ablation("fullplan", "\"quick\": false, \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
+  const std::string same = ablation("same", "\"quick\": true, \"overrides\": [],", 0.9);
+  expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + full_plan, "is a full plan's validation");
+  expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + same, "switches no effect off");
+  expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + out + "_missing", "--ablation");
+  EXPECT_FALSE(fs::exists(out + "_never"));
+  if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
+    for (const char* d : {"", "_partly", "_fully", "_fullplan", "_same"}) fs::remove_all(out + d);
+  }
 }
 
 // --report-only writes the report of what has finished and starts nothing: here nothing has, so

@@ -3,10 +3,15 @@
 // the reading of run outputs (including cut-short files).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include "sim/core/input_error.hpp"
 #include "sim/validation/io.hpp"
 #include "sim/validation/metrics.hpp"
 #include "tests/support/process.hpp"
@@ -80,26 +85,97 @@ TEST(ValidationMetrics, ChecksAndTheirJson) {
   EXPECT_EQ(set.markdown_table("a.").find("b.above"), std::string::npos);
 }
 
-// A failed check with a known modelling difference stays failed, but no longer counts as
-// unexplained; a passing check never takes an explanation.
-TEST(ValidationMetrics, ExplainedFailuresAreStillFailures) {
+// A measured cause is a diagnosis: the check stays failed and still counts as a failure; a
+// passing check never takes one.
+TEST(ValidationMetrics, DiagnosedFailuresAreStillFailures) {
   MetricSet set;
   set.add({"psi.low.x", 2.0, "-", {}, 1.0, "why"});
   set.add({"psi.low.y", 0.5, "-", {}, 1.0, "why"});
   set.add({"psi.od.x", 3.0, "-", {}, 1.0, "why"});
   EXPECT_EQ(set.failed_count(), 2);
-  EXPECT_EQ(set.unexplained_count(), 2);
-  EXPECT_EQ(set.explain("psi.low.", "wedging"), 1);  // only the failed one of the two
-  EXPECT_TRUE(set.find("psi.low.x")->explained());
-  EXPECT_FALSE(set.find("psi.low.y")->explained());
-  EXPECT_TRUE(set.find("psi.low.y")->explanation.empty());
+  EXPECT_EQ(set.diagnosed_count(), 0);
+  EXPECT_EQ(set.diagnose("psi.low.", "wedging"), 1);  // only the failed one of the two
+  EXPECT_TRUE(set.find("psi.low.x")->diagnosed());
+  EXPECT_FALSE(set.find("psi.low.y")->diagnosed());
+  EXPECT_TRUE(set.find("psi.low.y")->diagnosis.empty());
   EXPECT_EQ(set.failed_count(), 2);
-  EXPECT_EQ(set.unexplained_count(), 1);
+  EXPECT_EQ(set.diagnosed_count(), 1);
+  EXPECT_EQ(set.passed_count(), 1);
+  EXPECT_EQ(set.find("psi.low.x")->status(), "fail");
   const std::string json = set.json();
-  EXPECT_NE(json.find("\"unexplained\": 1"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"explanation\": \"wedging\""), std::string::npos) << json;
-  EXPECT_NE(set.markdown_table("psi.low.").find("(explained)"), std::string::npos);
-  EXPECT_EQ(set.markdown_table("psi.od.").find("(explained)"), std::string::npos);
+  EXPECT_NE(json.find("\"failed\": 2"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"diagnosed\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"diagnosis\": \"wedging\""), std::string::npos) << json;
+  EXPECT_NE(set.markdown_table("psi.low.").find("**FAIL** (cause measured)"), std::string::npos);
+  EXPECT_EQ(set.markdown_table("psi.od.").find("cause measured"), std::string::npos);
+}
+
+// A failed check is a reduced-model simplification only when an ablation's value of the same
+// metric lies inside the same tolerance; an ablation still outside it changes nothing, and a
+// passing check takes no ablation.
+TEST(ValidationMetrics, AnAblationWithinTheToleranceMakesASimplification) {
+  MetricSet set;
+  set.add({"a.both", 2.0, "-", 0.5, 1.5, "why"});
+  set.add({"a.still", 3.0, "-", {}, 1.0, "why"});
+  set.add({"a.pass", 0.9, "-", {}, 1.0, "why"});
+  set.add({"a.absent", 4.0, "-", {}, 1.0, "why"});
+  const std::map<std::string, double> values = {{"a.both", 1.2}, {"a.still", 1.01}, {"a.pass", 5.0}};
+  EXPECT_EQ(set.add_ablation("abl", "simulation.disable=x", values), 2);
+  EXPECT_TRUE(set.find("a.both")->simplification());
+  EXPECT_EQ(set.find("a.both")->status(), "simplification");
+  EXPECT_FALSE(set.find("a.still")->simplification());  // 1.01 > 1: outside by a hair is outside
+  EXPECT_TRUE(set.find("a.pass")->ablations.empty());
+  EXPECT_EQ(set.passed_count(), 1);
+  EXPECT_EQ(set.simplification_count(), 1);
+  EXPECT_EQ(set.failed_count(), 2);
+  // Below the lower bound of a two-sided tolerance is outside too, and NaN never passes.
+  EXPECT_EQ(set.add_ablation("abl2", "k=v", {{"a.still", std::nan("")}, {"a.absent", 0.2}}), 2);
+  EXPECT_FALSE(set.find("a.still")->simplification());
+  EXPECT_TRUE(set.find("a.absent")->simplification());
+  MetricSet lower;
+  lower.add({"b", 2.0, "-", 0.5, 1.5, "why"});
+  lower.add_ablation("abl", "k=v", {{"b", 0.4}});
+  EXPECT_FALSE(lower.find("b")->simplification());
+  const std::string json = set.json({"belt.play=0.0003"}, true);
+  EXPECT_NE(json.find("\"simplifications\": 2"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"status\": \"simplification\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"switches\": \"simulation.disable=x\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"quick\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("belt.play=0.0003"), std::string::npos) << json;
+  EXPECT_EQ(json.find("nan"), std::string::npos) << json;
+}
+
+// An ablation's metrics.json read back: the overrides, the plan and every value (a metric without
+// one as NaN); a file that is not a validation's is an InputError naming --ablation.
+TEST(ValidationMetrics, AblationMetricsReadBackFromMetricsJson) {
+  const std::string dir = "/tmp/pushbelt_ablation_read_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  MetricSet set;
+  set.add({"a.x", 2.5, "-", {}, 1.0, "why"});
+  set.add({"a.none", std::nan(""), "-", {}, 1.0, "why"});
+  {
+    std::ofstream f(dir + "/metrics.json");
+    f << set.json({"simulation.disable=block_inertia"}, true);
+  }
+  const AblationMetrics a = read_ablation_metrics(dir);
+  ASSERT_EQ(a.overrides.size(), 1u);
+  EXPECT_EQ(a.overrides[0], "simulation.disable=block_inertia");
+  EXPECT_TRUE(a.quick);
+  EXPECT_DOUBLE_EQ(a.values.at("a.x"), 2.5);
+  EXPECT_TRUE(std::isnan(a.values.at("a.none")));
+  {
+    std::ofstream f(dir + "/metrics.json");
+    f << "{\"checked\": 1}";
+  }
+  try {
+    read_ablation_metrics(dir);
+    ADD_FAILURE() << "a metrics.json without metrics was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--ablation"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir + "/metrics.json"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+  EXPECT_THROW(read_ablation_metrics(dir), InputError);
 }
 
 // A synthetic time series: constant forces and speeds, energies growing linearly in time.
