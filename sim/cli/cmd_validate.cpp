@@ -207,7 +207,7 @@ int validate_command(const ValidateOptions& o) {
   for (const Metric& x : m.all()) {
     if (x.passed()) continue;
     std::cout << "  " << (x.simplification() ? "SIMPLIFICATION " : x.diagnosed() ? "FAIL (cause measured) " : "FAIL ") << x.key << " = "
-              << format_value(x.value) << " (tolerance " << (x.upper ? "<= " + format_value(*x.upper) : ">= " + format_value(*x.lower)) << ")\n";
+              << format_value(x.value) << " (tolerance " << tolerance_label(x) << ")\n";
   }
   for (const std::string& w : facts.warnings) std::cerr << "pushbelt validate: warning: " << w << "\n";
   const int failing = o.allow_diagnosed ? m.failed_count() - m.diagnosed_count() : m.failed_count();

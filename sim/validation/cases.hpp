@@ -109,6 +109,14 @@ std::string status_note(const PointResult& r);
 // Inward radial flank friction over mu_static times the normal force, summed over a wrap: how
 // firmly the blocks are wedged in the groove (0: no radial friction, 1: the friction limit).
 double radial_friction_use(const WrapProfile& w, double mu_static);
+// The radial load per radian a wrap's sheaves carry, flank normal force times sin(beta) plus the
+// radial friction, summed over the block samples (so in block samples per radian: compare two
+// wraps of the same run). The ratio of the two pulleys' is 1 for a belt of one tension on both.
+double radial_load_per_radian(const WrapProfile& w, double wedge_angle);
+// The wrap angle of a profile of equal bins [rad]; NaN for fewer than two bins.
+double wrap_angle(const WrapProfile& w);
+// The running radius at the wrap's exit minus at its entry [m]: the spiral of deflecting sheaves.
+double spiral(const WrapProfile& w);
 // How much the radial friction of a wrap multiplies its sheave's axial force at a given radial load:
 // (cos b + x sin b) / (sin b - x cos b) over cot b, x the in-plane radial friction over the normal
 // force (use * mu_static / cos b), b the wedge angle. 1 without radial friction.

@@ -106,6 +106,13 @@ std::string Metric::status() const {
   return passed() ? "pass" : simplification() ? "simplification" : "fail";
 }
 
+std::string tolerance_label(const Metric& m) {
+  if (m.lower && m.upper) return format_value(*m.lower) + " .. " + format_value(*m.upper);
+  if (m.upper) return "<= " + format_value(*m.upper);
+  if (m.lower) return ">= " + format_value(*m.lower);
+  return "reported";
+}
+
 std::string result_label(const Metric& m) {
   if (!m.checked()) return "-";
   if (m.passed()) return "pass";
@@ -246,15 +253,7 @@ std::string MetricSet::markdown_table(const std::string& prefix) const {
   std::string out = "| metric | value | unit | tolerance | result |\n|---|---|---|---|---|\n";
   for (const Metric& m : metrics_) {
     if (m.key.rfind(prefix, 0) != 0) continue;
-    std::string tol = "reported";
-    if (m.lower && m.upper) {
-      tol = format_value(*m.lower) + " .. " + format_value(*m.upper);
-    } else if (m.upper) {
-      tol = "<= " + format_value(*m.upper);
-    } else if (m.lower) {
-      tol = ">= " + format_value(*m.lower);
-    }
-    out += "| `" + m.key + "` | " + format_value(m.value) + " | " + m.unit + " | " + tol + " | " + result_label(m) + " |\n";
+    out += "| `" + m.key + "` | " + format_value(m.value) + " | " + m.unit + " | " + tolerance_label(m) + " | " + result_label(m) + " |\n";
   }
   return out;
 }

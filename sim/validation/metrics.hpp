@@ -112,6 +112,8 @@ struct AblationMetrics {
 };
 AblationMetrics read_ablation_metrics(const std::string& dir);
 
+// The tolerance column of the report's tables: "a .. b", "<= b", ">= a" or "reported".
+std::string tolerance_label(const Metric& m);
 // The result column of the report's tables for a checked metric.
 std::string result_label(const Metric& m);
 

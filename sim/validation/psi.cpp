@@ -115,6 +115,22 @@ double wedge_factor(double use, double mu_static, double wedge_angle) {
   return (cb + x * sb) / (sb - x * cb) * (sb / cb);
 }
 
+double radial_load_per_radian(const WrapProfile& w, double wedge_angle) {
+  if (w.theta.size() < 2) return std::nan("");
+  // Bins of equal width, their centres from the entry: the wrap ends half a bin past the last.
+  const double wrap = w.theta.back() + 0.5 * (w.theta[1] - w.theta[0]);
+  double radial = 0;
+  for (std::size_t i = 0; i < w.theta.size(); ++i)
+    radial += (w.flank_normal_force[i] * std::sin(wedge_angle) + w.friction_radial[i]) * w.samples[i];
+  return wrap > 0 ? radial / wrap : std::nan("");
+}
+
+double wrap_angle(const WrapProfile& w) {
+  return w.theta.size() < 2 ? std::nan("") : w.theta.back() + 0.5 * (w.theta[1] - w.theta[0]);
+}
+
+double spiral(const WrapProfile& w) { return w.radial_position.empty() ? std::nan("") : w.radial_position.back() - w.radial_position.front(); }
+
 namespace {
 
 constexpr int curve_points = 37;  // model curves over tau in [-0.9, 0.9], step 0.05
@@ -123,6 +139,45 @@ void write_text(const std::string& path, const std::string& text) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << text;
+}
+
+// Without torque no tangential friction acts, and with the radial friction gone each pulley's
+// clamping force carries the band tension over its wrap: Psi(0) = alpha_p / alpha_s. The bounds are
+// issue 14's acceptance of the element level as a reference: 3 % in rigid grooves, 5 % on
+// deflecting sheaves (their spiral running leaves some radial friction at zero torque), and Psi =
+// 1.00 +- 0.02 at MED, where the two pulleys are the same; plus 3 standard errors of the run's
+// average. The run is the plan's point set to Tp = 0 (its measured tau, from the losses, is given).
+void add_zero_torque_check(ValidationContext& c, const NamedRatio& r, double psi, double error, double tau, double from_wraps,
+                           double load_ratio, double wedge_ratio) {
+  const Scenario& s = *c.scenario;
+  const BeltPath path = belt_path_for_ratio(s.variator_dims(), r.ratio);
+  const double wrap_ratio = path.wrap_primary / path.wrap_secondary;
+  const bool rigid = s.variator.primary.sheave.model == "none" && s.variator.secondary.sheave.model == "none";
+  const double bound = r.name == "med" ? 0.02 : rigid ? 0.03 : 0.05;
+  const double tol = bound + 3.0 * error / wrap_ratio;
+  const std::string key = "psi." + r.name + ".zero_torque_over_wrap_ratio";
+  if (!std::isfinite(psi)) {  // no usable run at Tp = 0 (diverged or not run): nothing to check, never a pass
+    c.metrics.add({key, std::nan(""), "-", {}, {}, "nothing to compare: no usable run at Tp = 0"});
+    return;
+  }
+  c.metrics.add({key, psi / wrap_ratio - 1.0, "-", -tol, tol,
+                 "Psi(0) / (alpha_p / alpha_s) - 1 at the point set to Tp = 0 (measured tau " + format_value(tau) + ", alpha_p / alpha_s " +
+                     format_value(wrap_ratio) + "): without torque each sheave carries the band tension over its wrap; bound " +
+                     format_value(bound) + (r.name == "med" ? " (MED, the two pulleys alike)" : rigid ? " (rigid grooves)" : " (deflecting sheaves)") +
+                     " plus 3 standard errors"});
+  // Where Psi(0) went: the wraps' own decomposition accounts for the deviation when it lands nearer
+  // the element level's Psi than half the deviation from the wrap ratio.
+  if (!(std::isfinite(from_wraps) && std::isfinite(load_ratio) && std::isfinite(wedge_ratio))) return;
+  if (std::fabs(from_wraps - psi) > 0.5 * std::fabs(psi - wrap_ratio)) return;
+  const bool wedge_larger = std::fabs(std::log(wedge_ratio)) >= std::fabs(std::log(load_ratio));
+  c.metrics.diagnose(key, "Psi(0) = " + format_value(psi) + " against alpha_p / alpha_s = " + format_value(wrap_ratio) +
+                              ". From wrap.csv: the sheaves' radial load per radian, primary over secondary, is " + format_value(load_ratio) +
+                              " (1 for one band tension and no block compression on the arcs) and the ratio of the wedge factors of the "
+                              "radial friction " + format_value(wedge_ratio) + " (1 without radial friction); the wrap ratio times both is " +
+                              format_value(from_wraps) + ". The larger factor is the " +
+                              (wedge_larger ? std::string("radial friction the blocks hold in the grooves")
+                                            : std::string("difference of the radial loads (block compression on one arc)")) +
+                              ". Spiral, radial friction use and compression per point: the Psi table.");
 }
 
 }  // namespace
@@ -134,7 +189,8 @@ ReportSection validate_psi(ValidationContext& c) {
   CsvTable curves({"ratio_name", "ratio", "model", "tau", "psi"});
   CsvTable points({"ratio_name", "ratio", "id", "status", "tau", "Tp", "Fs", "psi", "psi_error", "psi_pushbelt", "psi_pushbelt_slower",
                    "psi_continuous", "tolerance", "slip", "compression_lower", "compression_upper", "radial_friction_use_primary",
-                   "radial_friction_use_secondary", "psi_pushbelt_wedged", "psi_pushbelt_stack"});
+                   "radial_friction_use_secondary", "psi_pushbelt_wedged", "psi_pushbelt_stack", "radial_load_ratio",
+                   "psi_from_wrap", "spiral_primary", "spiral_secondary"});
   std::string rows;
 
   for (const NamedRatio& r : validation_ratios()) {
@@ -151,6 +207,10 @@ ReportSection validate_psi(ValidationContext& c) {
 
     double positive_diff = std::nan("");  // largest |Psi_dem - Psi_pushbelt| over tau in [0, 0.8]
     std::vector<double> dem, pushbelt, cont, slow, stack_to_tol, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
+    std::vector<double> load_ratios, spirals_p, spirals_s;
+    struct ZeroTorque {
+      double psi = std::nan(""), error = 0, tau = 0, from_wraps = std::nan(""), load_ratio = std::nan(""), wedge_ratio = std::nan("");
+    } zero;
     const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
     for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
       if (p->ratio != r.ratio) continue;
@@ -177,6 +237,24 @@ ReportSection validate_psi(ValidationContext& c) {
       const double psi_wedged = std::isfinite(wp) && std::isfinite(ws)
                                     ? psi_at(family.variants.front(), Tp, Fs) * wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta)
                                     : std::nan("");
+      // Psi from the wraps alone: the wrap ratio, times the ratio of the radial loads per radian the
+      // sheaves carry (1 for a belt of one tension on both), times the ratio of the wedge factors.
+      // Where Psi(0) leaves the wrap ratio, this says which of the two moved it.
+      double load_ratio = std::nan(""), psi_from_wrap = std::nan(""), spiral_p = std::nan(""), spiral_s = std::nan("");
+      if (res.wrap) {
+        const WrapProfile wrap_p = wrap_profile(*res.wrap, "primary"), wrap_s = wrap_profile(*res.wrap, "secondary");
+        load_ratio = radial_load_per_radian(wrap_p, beta) / radial_load_per_radian(wrap_s, beta);
+        psi_from_wrap = wrap_angle(wrap_p) / wrap_angle(wrap_s) * load_ratio * wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta);
+        spiral_p = spiral(wrap_p);
+        spiral_s = spiral(wrap_s);
+        if (std::isfinite(load_ratio)) load_ratios.push_back(load_ratio);
+        if (std::isfinite(spiral_p)) spirals_p.push_back(spiral_p);
+        if (std::isfinite(spiral_s)) spirals_s.push_back(spiral_s);
+      }
+      if (p->tau == 0) {
+        zero = {a.psi, a.psi_error, tau, psi_from_wrap, load_ratio,
+                std::isfinite(wp) && std::isfinite(ws) ? wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta) : std::nan("")};
+      }
       if (std::isfinite(psi_wedged) && std::isfinite(psi_pb)) {
         wedged_to_tol.push_back(deviation_over_tolerance(a.psi - psi_wedged, tol));
         wedged.push_back(psi_wedged);
@@ -185,10 +263,11 @@ ReportSection validate_psi(ValidationContext& c) {
       }
       points.add({r.name, r.ratio, p->id, res.status, tau, Tp, Fs, a.psi, a.psi_error, cell(psi_pb), cell(psi_slow),
                   cell(psi_cont), tol, a.slip, a.compression_lower.mean, a.compression_upper.mean, cell(wp), cell(ws), cell(psi_wedged),
-                  cell(psi_stack)});
+                  cell(psi_stack), cell(load_ratio), cell(psi_from_wrap), cell(spiral_p), cell(spiral_s)});
       rows += table_row({r.name, format_value(tau), format_value(a.psi) + " ± " + format_value(a.psi_error), format_value(psi_pb),
                          format_value(psi_slow), format_value(psi_stack), format_value(psi_cont), format_value(tol), format_value(wp) + " / " + format_value(ws),
-                         format_value(psi_wedged), status_note(res)});
+                         format_value(psi_wedged), format_value(load_ratio), format_value(psi_from_wrap),
+                         format_value(spiral_p * 1e6) + " / " + format_value(spiral_s * 1e6), status_note(res)});
       if (std::isfinite(psi_pb)) {
         dem.push_back(a.psi);
         pushbelt.push_back(psi_pb);
@@ -227,6 +306,14 @@ ReportSection validate_psi(ValidationContext& c) {
                    "reported: inward radial flank friction over mu_static times the normal force on the primary wrap (the blocks' "
                    "wedging; 0 in the reduced models, 1 at the friction limit), mean over the points"});
     c.metrics.add({key + ".radial_friction_use.secondary", mean_of(use_s), "-", {}, {}, "reported: the same on the secondary"});
+    c.metrics.add({key + ".radial_load_ratio", mean_of(load_ratios), "-", {}, {},
+                   "reported: the radial load per radian the primary's sheaves carry over the secondary's (flank normal force times "
+                   "sin beta plus the radial friction, from wrap.csv), mean over the points; 1 for a belt of one tension on both, less "
+                   "where the block stack is compressed on the primary's arc"});
+    c.metrics.add({key + ".spiral.primary", mean_of(spirals_p), "m", {}, {},
+                   "reported: the running radius at the primary's exit minus at its entry, mean over the points (0 on rigid sheaves "
+                   "without slip; the spiral of deflecting sheaves)"});
+    c.metrics.add({key + ".spiral.secondary", mean_of(spirals_s), "m", {}, {}, "reported: the same on the secondary"});
     const Metric wedged_dev = largest_deviation(key + ".pushbelt_wedged.max_dev_over_tol", wedged_to_tol,
                                                 "reported: as pushbelt.max_dev_over_tol, against the pushbelt model without radial friction "
                                                 "whose axial forces are scaled by the wedge factors the run measured on each pulley");
@@ -243,8 +330,10 @@ ReportSection validate_psi(ValidationContext& c) {
                             "model without radial friction with its axial forces scaled by these measured wedge factors is within RMS " +
                             format_value(rms_wedged) + " of the element level against " + format_value(rms_pb) +
                             " for the pushbelt model (largest deviation " + format_value(wedged_dev.value) +
-                            " of the tolerance); the rest is what the wedge factor leaves out (the radial loads themselves differ).");
+                            " of the tolerance); the rest is what the wedge factor leaves out: the radial loads per radian "
+                            "themselves differ (primary over secondary " + format_value(mean_of(load_ratios)) + ", mean over the points).");
     }
+    add_zero_torque_check(c, r, zero.psi, zero.error, zero.tau, zero.from_wraps, zero.load_ratio, zero.wedge_ratio);
     c.metrics.add({key + ".pushbelt.max_abs_diff_positive_torque", positive_diff, "-", {}, {},
                    "reported: largest |Psi_dem - Psi_pushbelt| over the points with tau from 0 to 0.8 (issue 14 asks for 0.10 with "
                    "deformable sheaves; the checked metric is max_dev_over_tol)"});
@@ -273,9 +362,13 @@ ReportSection validate_psi(ValidationContext& c) {
       "block stack (`stack`: the sheave friction of sticking blocks relaxed, as the element level's creeping contact relaxes it), the "
       "continuous belt model (thesis fit); markers: element level with 3 standard errors.\n\n![Psi over tau](psi/psi.png)\n\n"
       "| ratio | tau | Psi element level | pushbelt | pushbelt (slower) | pushbelt (stack) | continuous | tolerance | radial friction use p / s | "
-      "pushbelt, measured wedging | run |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n" +
-      rows + "\n" + c.metrics.markdown_table("psi.") +
+      "pushbelt, measured wedging | radial load p / s | Psi from the wraps | spiral p / s [um] | run |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
+      rows +
+      "\n\"Psi from the wraps\" is the wrap ratio times the ratio of the radial loads per radian on the sheaves times the ratio of the "
+      "wedge factors, all from wrap.csv: it should land near the element level's Psi, and where Psi(0) leaves alpha_p / alpha_s it shows "
+      "which factor moved it. The spiral is the running radius at a wrap's exit minus at its entry.\n\n" +
+      c.metrics.markdown_table("psi.") +
       "\nTables: `psi/psi_points.csv` (element level and models at each run), `psi/psi_models.csv` (model curves).\n";
   return sec;
 }

@@ -123,8 +123,7 @@ std::string report_markdown(const ValidationContext& c, const std::vector<Report
   std::string checked = "| metric | value | tolerance | result |\n|---|---|---|---|\n";
   for (const Metric& x : m.all()) {
     if (!x.checked()) continue;
-    const std::string tol = x.upper ? "<= " + format_value(*x.upper) : ">= " + format_value(*x.lower);
-    checked += table_row({"`" + x.key + "`", format_value(x.value), tol, result_label(x)});
+    checked += table_row({"`" + x.key + "`", format_value(x.value), tolerance_label(x), result_label(x)});
   }
   out += checked + "\n" + model_reading + "\n";
   if (m.failed_count() + m.simplification_count() > 0) {

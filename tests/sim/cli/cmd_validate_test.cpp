@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include <sstream>
 
+#include "pulleys/variator_geometry.hpp"
 #include "sim/scenario/reduced_scenario.hpp"
 #include "sim/validation/cases.hpp"
 #include "sim/validation/family.hpp"
@@ -161,6 +162,44 @@ TEST(CmdValidate, UnderMpirunTheRanksShareThePointsAndRankZeroReports) {
     EXPECT_DOUBLE_EQ(metric_value(mpi, key), metric_value(local, key));
   }
   if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) fs::remove_all(out);
+}
+
+// Psi(0) against the wrap ratio of the geometry (OD: 209.8 / 150.2 deg, LOW its inverse, MED 1):
+// runs at exactly alpha_p / alpha_s pass with 0; 4 % above it fails in the rigid grooves of the
+// reference (bound 3 %) at LOW and OD, and at MED (bound 2 %).
+TEST(CmdValidate, ZeroTorquePsiIsCheckedAgainstTheWrapRatio) {
+  const std::string out = "/tmp/pushbelt_validate_zero_" + std::to_string(::getpid());
+  auto wraps = [](const OperatingPoint& p) {
+    const BeltPath path = belt_path_for_ratio(load_scenario(std::nullopt).variator_dims(), p.ratio);
+    return path.wrap_primary / path.wrap_secondary;
+  };
+  const std::string at = validate_synthetic_psi(out + "_at", [&](const OperatingPoint& p, double) { return wraps(p); });
+  const std::string above = validate_synthetic_psi(out + "_above", [&](const OperatingPoint& p, double) { return 1.04 * wraps(p); });
+  // The wrap ratio at OD from the belt length alone: L = 2 a cos(phi) + Rp (pi + 2 phi) + Rs (pi - 2 phi)
+  // with Rp = rg Rs and sin(phi) = (Rp - Rs) / a, solved for Rs by bisection.
+  const Scenario ref = load_scenario(std::nullopt);
+  const double a = ref.variator.center_distance, L = ref.belt.length, rg = 2.25;
+  auto length = [&](double Rs) {
+    const double phi = std::asin((rg - 1.0) * Rs / a);
+    return 2.0 * a * std::cos(phi) + rg * Rs * (std::numbers::pi + 2.0 * phi) + Rs * (std::numbers::pi - 2.0 * phi);
+  };
+  double lo = 0.01, hi = 0.06;
+  for (int i = 0; i < 100; ++i) (length(0.5 * (lo + hi)) > L ? hi : lo) = 0.5 * (lo + hi);
+  const double phi = std::asin((rg - 1.0) * lo / a);
+  EXPECT_NEAR(wraps(*QuickPsi().plan.find("psi_od_tau+0.00")), (std::numbers::pi + 2.0 * phi) / (std::numbers::pi - 2.0 * phi), 1e-6);
+  for (const char* r : {"low", "med", "od"}) {
+    const std::string key = std::string("psi.") + r + ".zero_torque_over_wrap_ratio";
+    EXPECT_NEAR(metric_value(at, key), 0.0, 1e-9) << at;
+    EXPECT_NEAR(metric_value(above, key), 0.04, 1e-9) << above;
+    const auto k = above.find("\"" + key + "\"");
+    ASSERT_NE(k, std::string::npos);
+    EXPECT_NE(above.find("\"status\": \"fail\"", k), std::string::npos) << above;
+    EXPECT_LT(above.find("\"status\": \"fail\"", k), above.find("}", k)) << above;
+  }
+  if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
+    fs::remove_all(out + "_at");
+    fs::remove_all(out + "_above");
+  }
 }
 
 // A failed check passes the validation only as a reduced-model simplification: an ablation (a
@@ -353,6 +392,46 @@ TEST(ValidationPsi, WedgeFactorIsTheFrictionAngleAddedToTheWedge) {
   EXPECT_NEAR(wedge_factor(0.0, mu, b), 1.0, 1e-12);
   EXPECT_NEAR(wedge_factor(use, mu, b), std::tan(b) / std::tan(b - phi), 1e-12);
   EXPECT_NEAR(wedge_factor(-use, mu, b), std::tan(b) / std::tan(b + phi), 1e-12);
+}
+
+// Two wraps of one band tension T: each block carries T t / R radially (its share of the arc),
+// split between the flank's normal force and an outward radial friction that differs between the
+// pulleys. The radial loads per radian are then equal, and the wrap ratio times the wedge factors'
+// ratio is the ratio of the axial forces summed block by block: Psi from the wraps is Psi.
+TEST(ValidationPsi, PsiFromTheWrapsIsTheRatioOfTheAxialForces) {
+  const double b = 11.0 * std::numbers::pi / 180.0, mu = 0.1, T = 3000.0, t = 0.0018;
+  struct Wrap {
+    WrapProfile profile;
+    double axial = 0;
+  };
+  auto make = [&](double wrap, double R, double outward_share, double dR) {
+    Wrap w;
+    const int bins = 36;
+    const double dtheta = wrap / bins;
+    for (int i = 0; i < bins; ++i) {
+      const double radial = T * t / R;                          // per block
+      const double N = radial / (std::sin(b) + outward_share * mu);  // friction outward_share mu N along the radial axis
+      const double Fr = outward_share * mu * N;
+      const double blocks = dtheta * R / t;
+      w.profile.theta.push_back((i + 0.5) * dtheta);
+      w.profile.flank_normal_force.push_back(N);
+      w.profile.friction_radial.push_back(Fr);
+      w.profile.radial_position.push_back(R + dR * i / (bins - 1));
+      w.profile.samples.push_back(7.0 * blocks);  // 7 snapshots
+      w.axial += blocks * (N * std::cos(b) - Fr / std::cos(b) * std::sin(b));
+    }
+    return w;
+  };
+  const Wrap p = make(3.66, 0.072, 0.6, -4e-4), s = make(2.62, 0.033, 0.2, -5e-5);
+  EXPECT_NEAR(wrap_angle(p.profile), 3.66, 1e-12);
+  EXPECT_NEAR(radial_load_per_radian(p.profile, b) / radial_load_per_radian(s.profile, b), 1.0, 1e-12);
+  EXPECT_NEAR(spiral(p.profile), -4e-4, 1e-15);
+  const double up = radial_friction_use(p.profile, mu), us = radial_friction_use(s.profile, mu);
+  EXPECT_NEAR(up, -0.6, 1e-12);  // outward friction is negative use (inward positive)
+  const double from_wraps = wrap_angle(p.profile) / wrap_angle(s.profile) * wedge_factor(up, mu, b) / wedge_factor(us, mu, b);
+  EXPECT_NEAR(from_wraps, p.axial / s.axial, 1e-12 * p.axial / s.axial);
+  // Outward friction on the larger wrap lowers Psi below the wrap ratio.
+  EXPECT_LT(from_wraps, 3.66 / 2.62);
 }
 
 TEST(ValidationFamily, TheWedgedModelCarriesTheRadialLoadOfFsOverTheWedgeFactor) {
