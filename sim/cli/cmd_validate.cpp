@@ -43,16 +43,21 @@ struct AblationInput {
   std::string dir, switches;
   AblationMetrics metrics;
 };
-std::vector<AblationInput> read_ablations(const std::vector<std::string>& dirs, bool quick, const std::vector<std::string>& own) {
+std::vector<AblationInput> read_ablations(const std::vector<std::string>& dirs, const ValidationIdentity& own) {
   std::vector<AblationInput> out;
   for (const std::string& dir : dirs) {
     AblationInput a{dir, "", read_ablation_metrics(dir)};
     const std::string path = dir + "/metrics.json";
-    if (a.metrics.quick != quick)
-      throw InputError(path, 0, "--ablation", std::string("is a ") + (a.metrics.quick ? "quick" : "full") + " plan's validation",
-                       std::string("a validation of the ") + (quick ? "quick" : "full") + " plan, as this one");
-    for (const std::string& o : a.metrics.overrides) {
-      if (std::find(own.begin(), own.end(), o) == own.end()) a.switches += (a.switches.empty() ? "" : ", ") + o;
+    const ValidationIdentity& theirs = a.metrics.identity;
+    if (theirs.quick != own.quick)
+      throw InputError(path, 0, "--ablation", std::string("is a ") + (*theirs.quick ? "quick" : "full") + " plan's validation",
+                       std::string("a validation of the ") + (*own.quick ? "quick" : "full") + " plan, as this one");
+    auto name = [](const std::optional<std::string>& f) { return f->empty() ? std::string("the embedded reference") : "'" + *f + "'"; };
+    if (theirs.scenario != own.scenario)
+      throw InputError(path, 0, "--ablation", "validated the scenario " + name(theirs.scenario),
+                       "a validation of the same scenario, " + name(own.scenario) + ", with overrides of its own");
+    for (const std::string& o : theirs.overrides) {
+      if (std::find(own.overrides.begin(), own.overrides.end(), o) == own.overrides.end()) a.switches += (a.switches.empty() ? "" : ", ") + o;
     }
     if (a.switches.empty())
       throw InputError(path, 0, "--ablation", "sets nothing this validation does not set: it switches no effect off",
@@ -106,9 +111,9 @@ int validate_command(const ValidateOptions& o) {
   const Scenario base = load_scenario(file, user_sets);
   const ValidationPlan plan = make_validation_plan(base, o.quick, cases);
   if (o.list) return list_plan(plan);
-  std::vector<std::string> own_sets;
-  for (const std::string& set : o.scenario.sets) own_sets.push_back(set);
-  const std::vector<AblationInput> ablations = read_ablations(o.ablations, o.quick, own_sets);
+  // The scenario by its full path, so that two spellings of one file name the same scenario.
+  const ValidationIdentity identity{file ? std::filesystem::weakly_canonical(*file).string() : std::string(), o.quick, o.scenario.sets};
+  const std::vector<AblationInput> ablations = read_ablations(o.ablations, identity);
   prepare_output_directory(o.out, "the validation");
   // After every input check: under mpirun an exception past this point aborts all ranks, before
   // the message could be printed.
@@ -196,7 +201,7 @@ int validate_command(const ValidateOptions& o) {
   if (plan.has(ValidationCase::psi)) sections.push_back(render_section(c, rc.binary, facts.warnings));
   facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const AblationInput& a : ablations) c.metrics.add_ablation(a.dir, a.switches, a.metrics.values);
-  write_file(std::filesystem::path(o.out) / "metrics.json", c.metrics.json(own_sets, o.quick));
+  write_file(std::filesystem::path(o.out) / "metrics.json", c.metrics.json(identity));
   write_file(std::filesystem::path(o.out) / "report.md", report_markdown(c, sections, facts));
 
   const MetricSet& m = c.metrics;

@@ -175,14 +175,15 @@ int MetricSet::add_ablation(const std::string& dir, const std::string& switches,
   return n;
 }
 
-std::string MetricSet::json(const std::vector<std::string>& overrides, std::optional<bool> quick) const {
+std::string MetricSet::json(const ValidationIdentity& identity) const {
   JsonWriter j;
   j.begin_object();
   j.field("checked", checked_count()).field("passed", passed_count()).field("simplifications", simplification_count());
   j.field("failed", failed_count()).field("diagnosed", diagnosed_count());
-  if (quick) j.field("quick", *quick);
+  if (identity.scenario) j.field("scenario", *identity.scenario);
+  if (identity.quick) j.field("quick", *identity.quick);
   j.key("overrides").begin_array();
-  for (const std::string& o : overrides) j.value(o);
+  for (const std::string& o : identity.overrides) j.value(o);
   j.end_array();
   j.key("metrics").begin_object();
   for (const Metric& m : metrics_) {
@@ -220,12 +221,15 @@ AblationMetrics read_ablation_metrics(const std::string& dir) {
     throw InputError(path, 0, "--ablation", "cannot be read as a validation's metrics.json (" + std::string(e.what()) + ")",
                      "the --out directory of a finished `pushbelt validate`");
   }
-  if (!root.IsMap() || !root["metrics"] || !root["metrics"].IsMap() || !root["overrides"] || !root["overrides"].IsSequence())
-    throw InputError(path, 0, "--ablation", "has no metrics or overrides", "the metrics.json of a `pushbelt validate` of this version");
+  if (!root.IsMap() || !root["metrics"] || !root["metrics"].IsMap() || !root["overrides"] || !root["overrides"].IsSequence() ||
+      !root["scenario"] || !root["quick"])
+    throw InputError(path, 0, "--ablation", "has no metrics, overrides, scenario or plan",
+                     "the metrics.json of a `pushbelt validate` of this version");
   AblationMetrics a;
   try {
-    for (const YAML::Node& o : root["overrides"]) a.overrides.push_back(o.as<std::string>());
-    a.quick = root["quick"] && root["quick"].as<bool>();
+    for (const YAML::Node& o : root["overrides"]) a.identity.overrides.push_back(o.as<std::string>());
+    a.identity.scenario = root["scenario"].as<std::string>();
+    a.identity.quick = root["quick"].as<bool>();
     for (const auto& kv : root["metrics"]) {
       const YAML::Node v = kv.second["value"];
       a.values[kv.first.as<std::string>()] = v ? v.as<double>() : std::nan("");

@@ -76,6 +76,14 @@ struct Metric {
   std::string status() const;
 };
 
+// What a validation ran: its scenario file ("" for the embedded reference), its plan and its own
+// --set overrides ("key=value").
+struct ValidationIdentity {
+  std::optional<std::string> scenario;
+  std::optional<bool> quick;
+  std::vector<std::string> overrides;
+};
+
 // The metrics of one validation, in the order they were added.
 class MetricSet {
  public:
@@ -92,10 +100,10 @@ class MetricSet {
   // Attaches the ablation's value of every failed check it also has; returns how many.
   int add_ablation(const std::string& dir, const std::string& switches, const std::map<std::string, double>& values);
   // metrics.json: {"checked", "passed", "simplifications", "failed", "diagnosed", "overrides": [...],
-  // "metrics": {key: {value, unit, lower, upper, checked, passed, status, reason, diagnosis,
-  // ablations: [{dir, switches, value, passes}]}}}, with "quick" when given. `overrides`: the
-  // validation's own --set keys, so that the file can serve as another validation's ablation.
-  std::string json(const std::vector<std::string>& overrides = {}, std::optional<bool> quick = {}) const;
+  // "scenario", "quick", "metrics": {key: {value, unit, lower, upper, checked, passed, status, reason, diagnosis,
+  // ablations: [{dir, switches, value, passes}]}}}, with "scenario" and "quick" when given: what the
+  // validation ran, so that the file can serve as another validation's ablation.
+  std::string json(const ValidationIdentity& identity = {}) const;
   // A Markdown table of the metrics whose key starts with `prefix` (all for an empty prefix).
   std::string markdown_table(const std::string& prefix = "") const;
 
@@ -106,8 +114,7 @@ class MetricSet {
 // What an ablation's metrics.json holds: its --set overrides and the value of every metric that
 // has one. InputError naming --ablation when the file is missing or not a validation's.
 struct AblationMetrics {
-  std::vector<std::string> overrides;
-  bool quick = false;
+  ValidationIdentity identity;  // scenario and quick always set
   std::map<std::string, double> values;
 };
 AblationMetrics read_ablation_metrics(const std::string& dir);

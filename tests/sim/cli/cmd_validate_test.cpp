@@ -221,7 +221,7 @@ TEST(CmdValidate, AnAblationWithinTheToleranceTurnsAFailureIntoASimplification) 
                                          << "\"psi.od.pushbelt.max_dev_over_tol\": {\"value\": " << od << "}}}";
     return dir;
   };
-  const std::string own = "\"quick\": true, \"overrides\": [\"simulation.disable=block_inertia\"],";
+  const std::string own = "\"scenario\": \"\", \"quick\": true, \"overrides\": [\"simulation.disable=block_inertia\"],";
   const std::string partly = ablation("partly", own, 3.0), fully = ablation("fully", own, 0.9);
   setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
   const auto plain = run_pushbelt("validate --quick --cases psi --jobs 1 --out " + out);
@@ -243,14 +243,19 @@ TEST(CmdValidate, AnAblationWithinTheToleranceTurnsAFailureIntoASimplification) 
   EXPECT_NE(report.find("simulation.disable=block_inertia"), std::string::npos) << report;
   EXPECT_NE(report.find("a reduced-model simplification"), std::string::npos) << report;
 
-  const std::string full_plan = ablation("fullplan", "\"quick\": false, \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
-  const std::string same = ablation("same", "\"quick\": true, \"overrides\": [],", 0.9);
+  const std::string full_plan =
+      ablation("fullplan", "\"scenario\": \"\", \"quick\": false, \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
+  const std::string same = ablation("same", "\"scenario\": \"\", \"quick\": true, \"overrides\": [],", 0.9);
+  const std::string other = ablation(
+      "other", "\"scenario\": \"assets/scenarios/p811_deformable.yaml\", \"quick\": true, \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
   expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + full_plan, "is a full plan's validation");
   expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + same, "switches no effect off");
+  expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + other,
+                 "validated the scenario 'assets/scenarios/p811_deformable.yaml'");
   expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + out + "_missing", "--ablation");
   EXPECT_FALSE(fs::exists(out + "_never"));
   if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
-    for (const char* d : {"", "_partly", "_fully", "_fullplan", "_same"}) fs::remove_all(out + d);
+    for (const char* d : {"", "_partly", "_fully", "_fullplan", "_same", "_other"}) fs::remove_all(out + d);
   }
 }
 
