@@ -40,8 +40,8 @@ MeanWithError batch_mean(const std::vector<double>& values, int batches = 5);
 // correlation neglected: an upper bound when a and b move together, as Fp and Fs do).
 double ratio_standard_error(const MeanWithError& a, const MeanWithError& b);
 
-// The element level with one effect switched off (a validation run of the same plan with --set
-// overrides, read with --ablation): what a failed check becomes without the effect a reduced model
+// The element level with one effect switched off (a validation of the same scenario and plan with
+// --set overrides of its own, read with --ablation): what a failed check becomes without the effect a reduced model
 // neglects. A failed check whose ablated value passes the same tolerance is a reduced-model
 // simplification; any other failed check is a failure (docs/validation.md).
 struct Ablation {
@@ -99,10 +99,10 @@ class MetricSet {
   int diagnose(const std::string& prefix, const std::string& diagnosis);
   // Attaches the ablation's value of every failed check it also has; returns how many.
   int add_ablation(const std::string& dir, const std::string& switches, const std::map<std::string, double>& values);
-  // metrics.json: {"checked", "passed", "simplifications", "failed", "diagnosed", "overrides": [...],
-  // "scenario", "quick", "metrics": {key: {value, unit, lower, upper, checked, passed, status, reason, diagnosis,
-  // ablations: [{dir, switches, value, passes}]}}}, with "scenario" and "quick" when given: what the
-  // validation ran, so that the file can serve as another validation's ablation.
+  // metrics.json: {"checked", "passed", "simplifications", "failed", "diagnosed", "scenario" and
+  // "quick" when given, "overrides": [...], "metrics": {key: {value, unit, lower, upper, checked,
+  // passed, status, reason, diagnosis, ablations: [{dir, switches, value, passes}]}}}. The identity
+  // says what the validation ran, so that the file can serve as another validation's ablation.
   std::string json(const ValidationIdentity& identity = {}) const;
   // A Markdown table of the metrics whose key starts with `prefix` (all for an empty prefix).
   std::string markdown_table(const std::string& prefix = "") const;
@@ -111,8 +111,7 @@ class MetricSet {
   std::vector<Metric> metrics_;
 };
 
-// What an ablation's metrics.json holds: its --set overrides and the value of every metric that
-// has one. InputError naming --ablation when the file is missing or not a validation's.
+// What an ablation's metrics.json holds: what it ran and the value of every metric that has one. InputError naming --ablation when the file is missing or not a validation's.
 struct AblationMetrics {
   ValidationIdentity identity;  // scenario and quick always set
   std::map<std::string, double> values;
