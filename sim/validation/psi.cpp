@@ -115,18 +115,18 @@ double wedge_factor(double use, double mu_static, double wedge_angle) {
   return (cb + x * sb) / (sb - x * cb) * (sb / cb);
 }
 
-double radial_load_per_radian(const WrapProfile& w, double wedge_angle) {
-  if (w.theta.size() < 2) return std::nan("");
+double wrap_angle(const WrapProfile& w) {
   // Bins of equal width, their centres from the entry: the wrap ends half a bin past the last.
-  const double wrap = w.theta.back() + 0.5 * (w.theta[1] - w.theta[0]);
+  return w.theta.size() < 2 ? std::nan("") : w.theta.back() + 0.5 * (w.theta[1] - w.theta[0]);
+}
+
+double radial_load_per_radian(const WrapProfile& w, double wedge_angle) {
+  const double wrap = wrap_angle(w);
+  if (!(wrap > 0)) return std::nan("");
   double radial = 0;
   for (std::size_t i = 0; i < w.theta.size(); ++i)
     radial += (w.flank_normal_force[i] * std::sin(wedge_angle) + w.friction_radial[i]) * w.samples[i];
-  return wrap > 0 ? radial / wrap : std::nan("");
-}
-
-double wrap_angle(const WrapProfile& w) {
-  return w.theta.size() < 2 ? std::nan("") : w.theta.back() + 0.5 * (w.theta[1] - w.theta[0]);
+  return radial / wrap;
 }
 
 double spiral(const WrapProfile& w) { return w.radial_position.empty() ? std::nan("") : w.radial_position.back() - w.radial_position.front(); }
@@ -147,8 +147,13 @@ void write_text(const std::string& path, const std::string& text) {
 // deflecting sheaves (their spiral running leaves some radial friction at zero torque), and Psi =
 // 1.00 +- 0.02 at MED, where the two pulleys are the same; plus 3 standard errors of the run's
 // average. The run is the plan's point set to Tp = 0 (its measured tau, from the losses, is given).
-void add_zero_torque_check(ValidationContext& c, const NamedRatio& r, double psi, double error, double tau, double from_wraps,
-                           double load_ratio, double wedge_ratio) {
+struct ZeroTorquePoint {
+  double psi = std::nan(""), error = 0, tau = 0;  // the run's Psi, its standard error, its measured tau
+  double from_wraps = std::nan(""), load_ratio = std::nan(""), wedge_ratio = std::nan("");  // from wrap.csv
+};
+
+void add_zero_torque_check(ValidationContext& c, const NamedRatio& r, const ZeroTorquePoint& z) {
+  const auto& [psi, error, tau, from_wraps, load_ratio, wedge_ratio] = z;
   const Scenario& s = *c.scenario;
   const BeltPath path = belt_path_for_ratio(s.variator_dims(), r.ratio);
   const double wrap_ratio = path.wrap_primary / path.wrap_secondary;
@@ -208,9 +213,7 @@ ReportSection validate_psi(ValidationContext& c) {
     double positive_diff = std::nan("");  // largest |Psi_dem - Psi_pushbelt| over tau in [0, 0.8]
     std::vector<double> dem, pushbelt, cont, slow, stack_to_tol, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
     std::vector<double> load_ratios, spirals_p, spirals_s;
-    struct ZeroTorque {
-      double psi = std::nan(""), error = 0, tau = 0, from_wraps = std::nan(""), load_ratio = std::nan(""), wedge_ratio = std::nan("");
-    } zero;
+    ZeroTorquePoint zero;
     const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
     for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
       if (p->ratio != r.ratio) continue;
@@ -234,9 +237,8 @@ ReportSection validate_psi(ValidationContext& c) {
       // The pushbelt model without radial friction (mu2 = mu, gamma = 0), its axial forces scaled by
       // the wedge factors the run measured on each pulley: what the measured wedging alone does.
       const double beta = s.variator.wedge_angle;
-      const double psi_wedged = std::isfinite(wp) && std::isfinite(ws)
-                                    ? psi_at(family.variants.front(), Tp, Fs) * wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta)
-                                    : std::nan("");
+      const double wedge_ratio = std::isfinite(wp) && std::isfinite(ws) ? wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta) : std::nan("");
+      const double psi_wedged = psi_at(family.variants.front(), Tp, Fs) * wedge_ratio;
       // Psi from the wraps alone: the wrap ratio, times the ratio of the radial loads per radian the
       // sheaves carry (1 for a belt of one tension on both), times the ratio of the wedge factors.
       // Where Psi(0) leaves the wrap ratio, this says which of the two moved it.
@@ -244,7 +246,7 @@ ReportSection validate_psi(ValidationContext& c) {
       if (res.wrap) {
         const WrapProfile wrap_p = wrap_profile(*res.wrap, "primary"), wrap_s = wrap_profile(*res.wrap, "secondary");
         load_ratio = radial_load_per_radian(wrap_p, beta) / radial_load_per_radian(wrap_s, beta);
-        psi_from_wrap = wrap_angle(wrap_p) / wrap_angle(wrap_s) * load_ratio * wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta);
+        psi_from_wrap = wrap_angle(wrap_p) / wrap_angle(wrap_s) * load_ratio * wedge_ratio;
         spiral_p = spiral(wrap_p);
         spiral_s = spiral(wrap_s);
         if (std::isfinite(load_ratio)) load_ratios.push_back(load_ratio);
@@ -252,8 +254,7 @@ ReportSection validate_psi(ValidationContext& c) {
         if (std::isfinite(spiral_s)) spirals_s.push_back(spiral_s);
       }
       if (p->tau == 0) {
-        zero = {a.psi, a.psi_error, tau, psi_from_wrap, load_ratio,
-                std::isfinite(wp) && std::isfinite(ws) ? wedge_factor(wp, mu_s, beta) / wedge_factor(ws, mu_s, beta) : std::nan("")};
+        zero = {a.psi, a.psi_error, tau, psi_from_wrap, load_ratio, wedge_ratio};
       }
       if (std::isfinite(psi_wedged) && std::isfinite(psi_pb)) {
         wedged_to_tol.push_back(deviation_over_tolerance(a.psi - psi_wedged, tol));
@@ -333,7 +334,7 @@ ReportSection validate_psi(ValidationContext& c) {
                             " of the tolerance); the rest is what the wedge factor leaves out: the radial loads per radian "
                             "themselves differ (primary over secondary " + format_value(mean_of(load_ratios)) + ", mean over the points).");
     }
-    add_zero_torque_check(c, r, zero.psi, zero.error, zero.tau, zero.from_wraps, zero.load_ratio, zero.wedge_ratio);
+    add_zero_torque_check(c, r, zero);
     c.metrics.add({key + ".pushbelt.max_abs_diff_positive_torque", positive_diff, "-", {}, {},
                    "reported: largest |Psi_dem - Psi_pushbelt| over the points with tau from 0 to 0.8 (issue 14 asks for 0.10 with "
                    "deformable sheaves; the checked metric is max_dev_over_tol)"});
