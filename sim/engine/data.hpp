@@ -55,6 +55,22 @@ struct ClampingControlState {
   double kp = 0, ki = 0;     // the gains of the last sample (scheduled)
 };
 
+// The zero-load phase of a held-slip run (operation.slip_reference: zero-load; thesis Definition
+// 11, eq 3.26-3.28): the secondary runs free until the speed ratio of its windows settles, and
+// that zero-load ratio rs0 is what the held slip and the measured slip count from. Under deflecting
+// sheaves the belt runs on other radii than the rigid geometry gives, so rs0 differs from rg.
+struct ZeroLoadState {
+  double measured = 0;              // 1 once the phase has ended
+  double window_start = 0;          // [s]
+  double sum_ws = 0, sum_wp = 0;    // the shaft speeds integrated over the open window [rad]
+  std::array<double, 3> recent{};   // ratio of the last three closed windows (cyclic)
+  double windows = 0;               // closed windows
+  double ratio = 0;                 // rs0: the mean of the last three windows [-]
+  double spread = 0;                // their largest relative spread when the phase ended [-]
+  double end_time = 0;              // when the phase ended [s]
+  double settled = 0;               // 1 when the spread met the tolerance, 0 when the phase hit its cap
+};
+
 // Where a point found its partner on a ring layer: segment (node index in the layer) and the
 // spline parameter, carried from step to step so the search walks instead of searching.
 struct SplineHint {
@@ -191,6 +207,7 @@ struct Data {
   RingState rings;
   std::array<PulleyState, 2> pulley;
   ClampingControlState control;
+  ZeroLoadState zero_load;
 
   // Contact history (one entry per contact point, fixed layout).
   std::vector<ContactPoint> flank;       // block b, point j: b * flank_points + j

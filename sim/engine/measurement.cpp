@@ -45,6 +45,7 @@ Sample measure(const Model& m, const Data& d) {
   s.omega_s = d.pulley[secondary].omega;
   const BeltPath path = measured_path(m, d);
   s.ratio_geometric = path.ratio;
+  s.ratio_zero_load = d.zero_load.measured != 0 ? d.zero_load.ratio : 0.0;
   s.Rs = path.Rs;
   s.Rp_sheave = m.pulley[primary].radius_for_c(d.pulley[primary].c);
   s.Rs_sheave = m.pulley[secondary].radius_for_c(d.pulley[secondary].c);
@@ -88,7 +89,8 @@ Sample measure(const Model& m, const Data& d) {
 
 void derive(Sample& s, double cos_beta) {
   s.ratio_speed = s.omega_p != 0 ? s.omega_s / s.omega_p : 0.0;
-  s.slip = s.ratio_geometric > 0 ? 1.0 - s.ratio_speed / s.ratio_geometric : 0.0;
+  const double reference = slip_reference_ratio(s);
+  s.slip = reference > 0 ? 1.0 - s.ratio_speed / reference : 0.0;
   const double fmin = std::min(s.Fp, s.Fs);
   s.traction = fmin > 0 ? s.Ts * cos_beta / (2.0 * fmin * s.Rs) : 0.0;
   s.psi = s.Fs > 0 ? s.Fp / s.Fs : 0.0;

@@ -26,7 +26,8 @@ struct Sample {
   double omega_p = 0, omega_s = 0;
   double ratio_geometric = 0;  // from the primary sheave position and the belt length (eq 2.3)
   double ratio_speed = 0;      // rs = omega_s / omega_p
-  double slip = 0;             // nu = 1 - rs / rg
+  double ratio_zero_load = 0;  // rs0 of the zero-load phase once measured (ZeroLoadState), else 0
+  double slip = 0;             // nu = 1 - rs / r_ref: r_ref is rs0 once measured, else rg (eq 3.3, 3.28)
   double traction = 0;         // mu_eff = Ts cos(beta) / (2 min(Fp, Fs) Rs)
   double psi = 0;              // Fp / Fs
   double efficiency = 0;       // output over input shaft power (0 when no power flows)
@@ -49,6 +50,9 @@ Sample measure(const Model& m, const Data& d);
 
 // The slip the clamping controller reads (filtered) once it has engaged, the sample's before.
 inline double control_slip(const Data& d, const Sample& s) { return d.control.engaged != 0 ? d.control.slip : s.slip; }
+
+// The ratio the sample's slip counts from: rs0 once the zero-load phase has measured it, else rg.
+inline double slip_reference_ratio(const Sample& s) { return s.ratio_zero_load > 0 ? s.ratio_zero_load : s.ratio_geometric; }
 
 // Fills the derived quantities of a sample (ratio_speed, slip, traction, psi, efficiency) from
 // its base ones, so averages derive them from averaged torques, forces, speeds and powers.

@@ -168,6 +168,12 @@ struct Options {
   int wrap_bins = 0;
   int threads = 0;
   double slip_target = 0;     // secondary speed control
+  // Held slip against the zero-load ratio (ZeroLoadState in data.hpp) instead of rg: the free
+  // phase lasts until the last three windows' speed ratios agree within the tolerance, at most
+  // zero_load_max_time.
+  bool zero_load_reference = false;
+  double zero_load_max_time = 0;   // [s]
+  double zero_load_tolerance = 0;  // relative spread [-]
   double ratio = 0;           // operating ratio rg = Rp / Rs of the rigid path
   unsigned disabled = 0;      // Part bits switched off
   bool on(Part p) const { return (disabled & unsigned(p)) == 0; }

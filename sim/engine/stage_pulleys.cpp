@@ -53,9 +53,13 @@ void update_pulleys(const Model& m, Data& d) {
   for (int pi = 0; pi < 2; ++pi) {
     const PulleyModel& pm = m.pulley[pi];
     PulleyState& ps = d.pulley[pi];
-    if (pm.shaft_control == ShaftControl::speed) {
+    if (pi == secondary && pm.shaft_control == ShaftControl::speed && zero_load_phase(m, d)) {
+      // Ts = 0 by definition of the zero-load ratio: no motor torque, no damping.
+      ps.drive_torque = 0;
+      update_zero_load(m, d);
+    } else if (pm.shaft_control == ShaftControl::speed) {
       double target = pm.speed_target;
-      if (pi == secondary) target = (1.0 - m.opt.slip_target) * m.opt.ratio * d.pulley[primary].omega;
+      if (pi == secondary) target = (1.0 - m.opt.slip_target) * held_slip_reference(m, d) * d.pulley[primary].omega;
       ps.drive_torque = speed_control(pm, ps, target, dt);
     } else {
       // The primary drives (+), the secondary load brakes (-); a dynamometer also damps the

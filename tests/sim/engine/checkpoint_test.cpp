@@ -66,6 +66,25 @@ TEST(Checkpoint, RestoredSlipControllerStepsOnToTheSameBits) {
   EXPECT_NE(d.control.command, 20000.0);
 }
 
+// A held slip whose zero-load phase is saved with windows closed and ends after the restore (its
+// cap at about step 340 of the 350 run here, the tolerance too tight to end it before).
+TEST(Checkpoint, RestoredZeroLoadPhaseStepsOnToTheSameBits) {
+  const double dt = test::reference_model().opt.dt;
+  const Model m = test::reference_model({{"operation.secondary_load", "speed"},
+                                         {"operation.slip_reference", "zero-load"},
+                                         {"simulation.average_window", std::to_string(55 * dt)},
+                                         {"operation.zero_load.max_time", std::to_string(340 * dt)},
+                                         {"operation.zero_load.tolerance", "1e-12"}});
+  ASSERT_EQ(m.opt.dt, dt);
+  Data before = scenes::loaded_belt(m, 200);
+  EXPECT_GE(before.zero_load.windows, 3.0);
+  EXPECT_EQ(before.zero_load.measured, 0.0);
+  expect_restored_run_continues_bit_for_bit(m);
+  Data after = scenes::loaded_belt(m, 350);
+  EXPECT_EQ(after.zero_load.measured, 1.0);
+  EXPECT_EQ(after.zero_load.settled, 0.0);
+}
+
 TEST(Checkpoint, DoublesKeepEveryBit) {
   // Values a decimal text would round or lose: subnormal, signed zero, infinity, the largest.
   std::vector<double> v = {5e-324, -0.0, std::numeric_limits<double>::infinity(), 1.7976931348623157e308, 0.1 + 0.2};

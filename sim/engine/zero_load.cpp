@@ -1,0 +1,64 @@
+// The zero-load ratio of a held-slip run (operation.slip_reference: zero-load). The thesis defines
+// slip against the speed ratio the variator runs at without load, rs0 = rs at Ts = 0 (Definition
+// 11, eq 3.26-3.28), because deflecting sheaves move the running radii away from the rigid
+// geometry's: on the plate model at OD the free belt runs 2.6 % slower than rg says. So the run
+// lets the speed-controlled secondary run free first, measures rs0 from the shaft speeds, and only
+// then holds its slip, counted from rs0.
+#include <algorithm>
+#include <cmath>
+
+#include "sim/engine/stages.hpp"
+
+namespace pushbelt {
+
+bool zero_load_phase(const Model& m, const Data& d) { return m.opt.zero_load_reference && d.zero_load.measured == 0; }
+
+double held_slip_reference(const Model& m, const Data& d) {
+  return d.zero_load.measured != 0 ? d.zero_load.ratio : m.opt.ratio;
+}
+
+namespace {
+
+// Largest relative difference between the three windows' ratios, and their mean.
+std::pair<double, double> spread_and_mean(const std::array<double, 3>& r) {
+  const double lo = *std::min_element(r.begin(), r.end()), hi = *std::max_element(r.begin(), r.end());
+  const double mean = (r[0] + r[1] + r[2]) / 3.0;
+  return {(hi - lo) / std::fabs(mean), mean};
+}
+
+}  // namespace
+
+// The speed ratio is taken over windows of simulation.average_window as the ratio of the integrated
+// shaft speeds (so the belt's pulsation at the block passing frequency averages out). Three
+// windows that agree end the phase, as for the run's steady state: a slow drift of the ratio, which
+// the secondary's inertia makes on deflecting sheaves, shows over three windows where two hide it.
+// At the cap the phase ends anyway, with the spread it had, and the run says so (summary.json).
+void update_zero_load(const Model& m, Data& d) {
+  ZeroLoadState& z = d.zero_load;
+  const double dt = m.opt.dt;
+  z.sum_ws += d.pulley[secondary].omega * dt;
+  z.sum_wp += d.pulley[primary].omega * dt;
+  // Windows of whole steps, the nearest to average_window (half a step of margin against rounding).
+  const bool closes = d.time + dt >= z.window_start + m.opt.average_window - 0.5 * dt;
+  if (closes) {
+    z.recent[std::size_t(z.windows) % 3] = z.sum_wp != 0 ? z.sum_ws / z.sum_wp : 0.0;
+    z.windows += 1;
+    z.sum_ws = z.sum_wp = 0;
+    z.window_start = d.time + dt;
+  }
+  // The cap ends the phase on the step it is reached, with the last three closed windows (the
+  // scenario keeps it at three windows or more: operation.zero_load.max_time).
+  const bool capped = d.time + dt >= m.opt.zero_load_max_time - 0.5 * dt;
+  if (z.windows < 3 || (!closes && !capped)) return;
+  const auto [spread, mean] = spread_and_mean(z.recent);
+  if (spread > m.opt.zero_load_tolerance && !capped) return;
+  z.spread = spread;
+  z.ratio = mean;
+  z.settled = z.spread <= m.opt.zero_load_tolerance ? 1 : 0;
+  z.end_time = d.time + dt;
+  z.measured = 1;
+  // The speed controller takes over from the free shaft's speed: no integral wound up before.
+  d.pulley[secondary].speed_error_integral = 0;
+}
+
+}  // namespace pushbelt

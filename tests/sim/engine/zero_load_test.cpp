@@ -1,0 +1,129 @@
+// The zero-load phase of a held-slip run (sim/engine/zero_load.cpp, thesis eq 3.26-3.28): the
+// window logic against speeds whose ratio is known in closed form, and a run of the reference belt
+// whose secondary runs free, then holds its slip against the ratio it measured.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim/engine/belt_assembly.hpp"
+#include "sim/engine/measurement.hpp"
+#include "sim/engine/stages.hpp"
+#include "sim/engine/step.hpp"
+#include "tests/support/scenes.hpp"
+
+namespace pushbelt {
+namespace {
+
+Model window_model(double max_time) {
+  Model m;
+  m.opt.dt = 1e-4;
+  m.opt.average_window = 0.01;
+  m.opt.ratio = 2.25;
+  m.opt.zero_load_reference = true;
+  m.opt.zero_load_max_time = max_time;
+  m.opt.zero_load_tolerance = 3e-4;
+  return m;
+}
+
+// Steps the phase with shaft speeds wp(t), ws(t) until it ends or t_end.
+template <class Speeds>
+void run_phase(const Model& m, Data& d, Speeds speeds, double t_end) {
+  while (zero_load_phase(m, d) && d.time < t_end) {
+    const auto [wp, ws] = speeds(d.time);
+    d.pulley[primary].omega = wp;
+    d.pulley[secondary].omega = ws;
+    update_zero_load(m, d);
+    d.time += m.opt.dt;
+  }
+}
+
+TEST(ZeroLoad, SteadySpeedsEndThePhaseAfterThreeWindowsWithTheirRatio) {
+  const Model m = window_model(1.0);
+  Data d;
+  d.pulley[secondary].speed_error_integral = 5.0;
+  EXPECT_TRUE(zero_load_phase(m, d));
+  EXPECT_EQ(held_slip_reference(m, d), 2.25);  // rg until measured
+  // The primary's speed ripples at the block passing frequency; the ratio stays 2.19.
+  run_phase(m, d, [](double t) {
+    const double wp = 150.0 * (1.0 + 0.01 * std::sin(2 * M_PI * 900 * t));
+    return std::pair{wp, 2.19 * wp};
+  }, 1.0);
+  EXPECT_FALSE(zero_load_phase(m, d));
+  EXPECT_NEAR(d.zero_load.ratio, 2.19, 1e-12);
+  EXPECT_EQ(held_slip_reference(m, d), d.zero_load.ratio);
+  EXPECT_EQ(d.zero_load.settled, 1);
+  EXPECT_LT(d.zero_load.spread, 1e-12);
+  EXPECT_NEAR(d.zero_load.end_time, 0.03, 1.5 * m.opt.dt);
+  EXPECT_EQ(d.pulley[secondary].speed_error_integral, 0);  // the speed PI starts afresh
+}
+
+// A ratio that falls by 5 % per second never agrees within 3e-4 over three 10 ms windows (their
+// means are 0.5e-3 of the ratio apart each): the phase runs to its cap and ends unsettled, with
+// the spread and the mean of the last three windows (the middle window's centre, 15 ms before the
+// cap, for a linear ratio).
+TEST(ZeroLoad, DriftingRatioRunsToTheCapAndEndsUnsettled) {
+  const Model m = window_model(0.1);
+  Data d;
+  const auto ratio = [](double t) { return 2.2 * (1.0 - 0.05 * t); };
+  run_phase(m, d, [&](double t) { return std::pair{150.0, 150.0 * ratio(t + 0.5 * 1e-4)}; }, 1.0);
+  EXPECT_FALSE(zero_load_phase(m, d));
+  EXPECT_EQ(d.zero_load.settled, 0);
+  EXPECT_NEAR(d.zero_load.end_time, 0.1, 1.5 * m.opt.dt);
+  EXPECT_NEAR(d.zero_load.ratio, ratio(0.1 - 0.015), 1e-9);
+  EXPECT_NEAR(d.zero_load.spread, 2 * 0.01 * 0.05 / (1.0 - 0.05 * 0.085), 1e-6);
+}
+
+// The reference belt at MED, its secondary speed-controlled to 1 % of slip against rs0: while the
+// phase lasts the secondary motor gives no torque at all; then rs0 is the ratio of the integrated
+// shaft speeds over the phase's last three windows (integrated here, independently), and the
+// secondary follows (1 - slip) rs0 wp, and the sample's slip counts from rs0.
+TEST(ZeroLoad, ReferenceBeltRunsFreeThenHoldsItsSlipAgainstTheRatioItMeasured) {
+  const double window = 0.002;
+  const Model m = scenes::reference_model({{"operation.secondary_load", "speed"},
+                                           {"operation.slip", "0.01"},
+                                           {"operation.slip_reference", "zero-load"},
+                                           {"operation.zero_load.max_time", "0.006"},
+                                           {"simulation.average_window", "0.002"},
+                                           {"simulation.ramp_time", "0"}});
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  // The shaft speeds of every step, summed per window of the phase (a window closes when the
+  // phase's count of windows goes up).
+  std::vector<double> window_ratio;
+  double ws_sum = 0, wp_sum = 0;
+  while (zero_load_phase(m, d)) {
+    const double windows = d.zero_load.windows;
+    ws_sum += d.pulley[secondary].omega;
+    wp_sum += d.pulley[primary].omega;
+    step(m, d);
+    EXPECT_EQ(d.pulley[secondary].drive_torque, 0.0) << "at t = " << d.time;
+    if (d.zero_load.windows != windows) {
+      window_ratio.push_back(ws_sum / wp_sum);
+      ws_sum = wp_sum = 0;
+    }
+    ASSERT_LT(d.time, 0.01) << "the phase outlived its cap";
+  }
+  ASSERT_GE(window_ratio.size(), 3u);
+  EXPECT_GE(d.zero_load.end_time, 3 * window - 2 * m.opt.dt);
+  EXPECT_LE(d.zero_load.end_time, 0.006 + 2 * m.opt.dt);
+  const std::size_t k = window_ratio.size();
+  EXPECT_NEAR(d.zero_load.ratio, (window_ratio[k - 1] + window_ratio[k - 2] + window_ratio[k - 3]) / 3.0, 1e-9);
+  // The speed PI's integral is the integral of (1 - slip) rs0 wp - ws since the phase ended: the
+  // held slip counts from rs0 (rg and rs0 differ by far more than the 1e-9 asked here).
+  double expected_integral = 0;
+  while (d.time < d.zero_load.end_time + 0.005) {
+    expected_integral += (0.99 * d.zero_load.ratio * d.pulley[primary].omega - d.pulley[secondary].omega) * m.opt.dt;
+    step(m, d);
+  }
+  EXPECT_NEAR(d.pulley[secondary].speed_error_integral, expected_integral, 1e-9 * m.pulley[secondary].speed_target);
+  EXPECT_GT(std::fabs(d.zero_load.ratio - m.opt.ratio), 1e-6);
+  EXPECT_LT(d.pulley[secondary].drive_torque, 0.0);  // the load brakes the secondary to the slip
+  const Sample s = measure(m, d);
+  EXPECT_EQ(s.ratio_zero_load, d.zero_load.ratio);
+  EXPECT_EQ(slip_reference_ratio(s), d.zero_load.ratio);
+  EXPECT_NEAR(s.slip, 1.0 - s.ratio_speed / d.zero_load.ratio, 1e-12);
+}
+
+}  // namespace
+}  // namespace pushbelt
