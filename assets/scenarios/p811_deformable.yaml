@@ -7,3 +7,7 @@ variator:
   secondary:
     sheave:
       model: plate
+# A held slip counts from the zero-load ratio: on these sheaves the free belt runs 0.3 % (LOW) to
+# 2.8 % (OD) slower than the rigid geometry's rg (docs/sheaves.md, "Held slip on deflecting sheaves").
+operation:
+  slip_reference: zero-load

@@ -127,8 +127,9 @@ void print_summary(const RunReport& r, const std::string& out) {
   }
   std::printf("  averages %s\n", r.status == "steady" ? "over the steady state" : "over the last window (not steady)");
   std::printf("  Tp %9.3f N m    Ts %9.3f N m    Fp %9.1f N    Fs %9.1f N    Psi %.4f\n", a.Tp, a.Ts, a.Fp, a.Fs, a.psi);
-  std::printf("  wp %9.3f rad/s  ws %9.3f rad/s  rg %.5f  rs %.5f  slip %.4f %%\n", a.omega_p, a.omega_s, a.ratio_geometric,
-              a.ratio_speed, 100 * a.slip);
+  std::printf("  wp %9.3f rad/s  ws %9.3f rad/s  rg %.5f  rs %.5f  slip %.4f %%%s\n", a.omega_p, a.omega_s, a.ratio_geometric,
+              a.ratio_speed, 100 * a.slip, a.ratio_zero_load > 0 ? " (against rs0)" : "");
+  if (a.ratio_zero_load > 0) std::printf("  zero-load ratio rs0 %.5f (%.4f %% below rg)\n", a.ratio_zero_load, 100 * (1 - a.ratio_zero_load / a.ratio_geometric));
   std::printf("  traction %.4f   efficiency %.4f   band tension %.1f N   energy balance error %.3g\n", a.traction, a.efficiency,
               a.band_tension, r.last.energy_balance_error);
   if (r.samples == 0) std::printf("  (no sample was taken: the run stopped before the first sample interval)\n");

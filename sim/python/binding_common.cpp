@@ -146,6 +146,7 @@ py::dict sample_dict(const Sample& s) {
   d["omega_s"] = s.omega_s;
   d["ratio_geometric"] = s.ratio_geometric;
   d["ratio_speed"] = s.ratio_speed;
+  d["ratio_reference"] = slip_reference_ratio(s);
   d["slip"] = s.slip;
   d["traction"] = s.traction;
   d["psi"] = s.psi;

@@ -46,6 +46,7 @@ const std::map<std::string, Column>& column_values() {
         {ts::omega_s, [](const Sample& s, const Data&) { return s.omega_s; }},
         {ts::ratio_geometric, [](const Sample& s, const Data&) { return s.ratio_geometric; }},
         {ts::ratio_speed, [](const Sample& s, const Data&) { return s.ratio_speed; }},
+        {ts::ratio_reference, [](const Sample& s, const Data&) { return slip_reference_ratio(s); }},
         {ts::slip, [](const Sample& s, const Data&) { return s.slip; }},
         {ts::traction, [](const Sample& s, const Data&) { return s.traction; }},
         {ts::psi, [](const Sample& s, const Data&) { return s.psi; }},

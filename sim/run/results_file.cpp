@@ -20,7 +20,7 @@ std::string series_unit(const std::string& c) {
   static const std::map<std::string, std::string> units = {
       {t::time, "s"},          {t::Tp, "N m"},          {t::Ts, "N m"},          {t::Fp, "N"},
       {t::Fs, "N"},            {t::omega_p, "rad/s"},   {t::omega_s, "rad/s"},   {t::ratio_geometric, "1"},
-      {t::ratio_speed, "1"},   {t::slip, "1"},          {t::traction, "1"},      {t::psi, "1"},
+      {t::ratio_speed, "1"},   {t::ratio_reference, "1"},   {t::slip, "1"},          {t::traction, "1"},      {t::psi, "1"},
       {t::efficiency, "1"},    {t::band_tension, "N"},  {t::compression_lower, "N"}, {t::compression_upper, "N"},
       {t::drive_torque_p, "N m"}, {t::drive_torque_s, "N m"}, {t::input_work, "J"}, {t::output_work, "J"},
       {t::dissipated, "J"},    {t::stored, "J"},        {t::energy_balance_error, "1"}, {t::Rp_sheave, "m"},

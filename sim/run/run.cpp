@@ -28,8 +28,8 @@ namespace {
 // /series takes the same values).
 std::vector<double> timeseries_values(const Sample& s, const Data& d) {
   const Energy& e = d.energy;
-  return {s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, s.slip, s.traction, s.psi,
-          s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
+  return {s.time, s.Tp, s.Ts, s.Fp, s.Fs, s.omega_p, s.omega_s, s.ratio_geometric, s.ratio_speed, slip_reference_ratio(s), s.slip, s.traction,
+          s.psi, s.efficiency, s.band_tension, s.compression_lower, s.compression_upper, d.pulley[primary].drive_torque,
           d.pulley[secondary].drive_torque, s.input_work, s.output_work, s.dissipated, s.stored, s.energy_balance_error, s.Rp_sheave,
           s.Rs_sheave,
           // What the clamping actuator applies, and the slip its controller sees (docs/control.md).
@@ -276,7 +276,8 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
       }
       report.last = s;
       ++report.samples;
-      steady.add(s);
+      // The steady state is the held slip's: the zero-load phase before it is not part of it.
+      if (!zero_load_phase(m, d)) steady.add(s);
       if (ts.is_open()) ts.append(row);
       if (results) results->add_sample(m, d, values);
       if (steady.steady()) {
@@ -402,6 +403,18 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
     for (const auto& [name, value] : measured) j.measurement(name, value);
   } else {
     j.field(run_files::key::averages_left_out, left_out);
+  }
+  // What the slip counts from, and for the zero-load ratio how it was measured (ZeroLoadState).
+  j.field("slip_reference", m.opt.zero_load_reference ? "zero-load" : "geometric");
+  if (m.opt.zero_load_reference) {
+    const ZeroLoadState& z = d.zero_load;
+    j.key("zero_load").begin_object();
+    j.field("measured", z.measured != 0);
+    if (z.measured != 0) {
+      j.measurement("ratio", z.ratio).measurement("slip_against_geometric", 1.0 - z.ratio / m.opt.ratio);
+      j.field("settled", z.settled != 0).measurement("spread", z.spread).measurement("end_time", z.end_time);
+    }
+    j.end_object();
   }
   if (r.diverged_at_step >= 0) j.field("diverged_at_step", r.diverged_at_step);
   if (r.interrupted_by != 0) j.field("interrupted_by_signal", r.interrupted_by);

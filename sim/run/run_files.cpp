@@ -18,7 +18,7 @@ const std::vector<std::string>& timeseries_columns() {
   static const std::vector<std::string> c = [] {
     using namespace ts;
     std::vector<std::string> v = {time,       Tp,          Ts,           Fp,          Fs,          omega_p,
-                                  omega_s,    ratio_geometric, ratio_speed, slip,     traction,    psi,
+                                  omega_s,    ratio_geometric, ratio_speed, ratio_reference, slip,     traction,    psi,
                                   efficiency, band_tension, compression_lower, compression_upper, drive_torque_p,
                                   drive_torque_s, input_work, output_work, dissipated, stored, energy_balance_error,
                                   Rp_sheave,  Rs_sheave, clamping_force_s, control_slip};

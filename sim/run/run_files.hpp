@@ -36,6 +36,7 @@ const std::vector<std::string>& written_files();
 namespace ts {
 inline constexpr const char *time = "time", *Tp = "Tp", *Ts = "Ts", *Fp = "Fp", *Fs = "Fs", *omega_p = "omega_p",
                             *omega_s = "omega_s", *ratio_geometric = "ratio_geometric", *ratio_speed = "ratio_speed",
+                            *ratio_reference = "ratio_reference",
                             *slip = "slip", *traction = "traction", *psi = "psi", *efficiency = "efficiency",
                             *band_tension = "band_tension", *compression_lower = "compression_lower",
                             *compression_upper = "compression_upper", *drive_torque_p = "drive_torque_p",

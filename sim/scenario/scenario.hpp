@@ -122,6 +122,9 @@ struct Scenario {
     double speed_control_bandwidth = 0;   // of the speed controllers [Hz]
     std::string secondary_load;           // "torque" (primary_torque / ratio) or "speed"
     double slip = 0;                      // target slip when the secondary is speed-controlled [-]
+    std::string slip_reference;           // "geometric" (rg) or "zero-load" (rs0, thesis eq 3.26-3.28)
+    double zero_load_max_time = 0;        // cap of the zero-load phase [s]
+    double zero_load_tolerance = 0;       // spread of its last three windows' speed ratios [-]
     std::string primary_sheave;           // "position" (ratio held) or "force"
     std::string secondary_sheave;         // "force" or "position"
     double primary_clamping_force = 0;    // Fp when the primary sheave is force-controlled [N]

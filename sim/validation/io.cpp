@@ -59,8 +59,10 @@ RunAverages average_time_series(const CsvColumns& ts, double from, double Rs, do
   a.psi = a.Fs.mean != 0 ? a.Fp.mean / a.Fs.mean : 0.0;
   a.psi_error = ratio_standard_error(a.Fp, a.Fs);
   const double rs = a.omega_p.mean != 0 ? a.omega_s.mean / a.omega_p.mean : 0.0;
-  a.slip = 1.0 - rs / a.ratio_geometric;
-  a.slip_error = ratio_standard_error(a.omega_s, a.omega_p) / a.ratio_geometric;
+  // Runs from before the ratio_reference column count from rg, as they held their slip.
+  a.ratio_reference = ts.has(rf::ts::ratio_reference) ? batch_mean(column(rf::ts::ratio_reference)).mean : a.ratio_geometric;
+  a.slip = 1.0 - rs / a.ratio_reference;
+  a.slip_error = ratio_standard_error(a.omega_s, a.omega_p) / a.ratio_reference;
   const MeanWithError& fmin = a.Fp.mean < a.Fs.mean ? a.Fp : a.Fs;
   a.traction = fmin.mean > 0 ? a.Ts.mean * cos_beta / (2.0 * fmin.mean * Rs) : 0.0;
   a.traction_error = std::fabs(a.traction) * std::sqrt(std::pow(a.Ts.standard_error / std::max(std::fabs(a.Ts.mean), 1e-12), 2) +

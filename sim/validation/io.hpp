@@ -22,6 +22,7 @@ struct RunAverages {
   int samples = 0;
   MeanWithError Tp, Ts, Fp, Fs, omega_p, omega_s, band_tension, compression_lower, compression_upper;
   double ratio_geometric = 0;
+  double ratio_reference = 0;  // what the slip counts from: rs0 of a zero-load phase, else rg
   double psi = 0, psi_error = 0;
   double slip = 0, slip_error = 0;
   double traction = 0, traction_error = 0;  // mu_eff of eq 3.1 with Rs of the held ratio

@@ -394,7 +394,12 @@ ReportSection validate_traction(ValidationContext& c) {
   sec.plot_kind = "traction";
   sec.plot_dir = dir;
   sec.markdown =
-      "Ratio held, Fs applied, primary speed-controlled, secondary speed-controlled to the set slip nu = 1 - rs/rg; the element level gives "
+      "Ratio held, Fs applied, primary speed-controlled, secondary speed-controlled to the set slip " +
+      std::string(c.scenario->operation.slip_reference == "zero-load"
+                      ? "nu = 1 - rs/rs0, counted from the zero-load ratio rs0 each run measures first with its secondary free (thesis eq "
+                        "3.26-3.28; summary.json's zero_load)"
+                      : "nu = 1 - rs/rg") +
+      "; the element level gives "
       "the torque, mu_eff = Ts cos(beta) / (2 min(Fp, Fs) Rs) (eq 3.1). The play-slip model (3.4-3.7) is evaluated at the measured "
       "torque: the band between the thesis's model (with the play counted from the assembly tension, as the element-level belt has it) "
       "and the same plus the compliances it leaves out (centrifugal band stretch, block stack compression), over the pushbelt family. "

@@ -21,7 +21,7 @@ namespace rf = run_files;
 // The headers as documented; a change to a column list must change these on purpose.
 TEST(RunFiles, HeadersAreTheDocumentedFormats) {
   EXPECT_EQ(rf::header_line(rf::timeseries_columns()),
-            "time,Tp,Ts,Fp,Fs,omega_p,omega_s,ratio_geometric,ratio_speed,slip,traction,psi,efficiency,band_tension,"
+            "time,Tp,Ts,Fp,Fs,omega_p,omega_s,ratio_geometric,ratio_speed,ratio_reference,slip,traction,psi,efficiency,band_tension,"
             "compression_lower,compression_upper,drive_torque_p,drive_torque_s,input_work,output_work,dissipated,stored,"
             "energy_balance_error,Rp_sheave,Rs_sheave,clamping_force_s,control_slip,dissipated_block_pulley,dissipated_block_block,dissipated_block_ring,"
             "dissipated_ring_ring,dissipated_ring_damping,dissipated_sheave_damping,dissipated_sheave_deflection\n");

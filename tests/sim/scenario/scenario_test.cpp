@@ -168,6 +168,20 @@ TEST(Scenario, MissingAndBrokenFilesAreRefused) {
   EXPECT_NE(std::string(error_of("operation:\n  ratio: 1\n  ratio: 2\n").what()).find("twice"), std::string::npos);
 }
 
+// The zero-load ratio of a held slip is measured over three whole windows; a torque-loaded
+// secondary has no held slip, and the key leaves it as it is (like operation.slip).
+TEST(Scenario, ZeroLoadReferenceOfAHeldSlipNeedsThreeWindows) {
+  const Scenario torque = load_scenario(std::nullopt, {{"operation.slip_reference", "zero-load"}, {"operation.zero_load.max_time", "0.001"}});
+  EXPECT_FALSE(build_model(torque).opt.zero_load_reference);
+  const InputError short_phase = error_of(
+      "operation:\n  slip_reference: zero-load\n  secondary_load: speed\n  zero_load:\n    max_time: 0.02\n"
+      "simulation:\n  average_window: 0.01\n");
+  EXPECT_EQ(short_phase.key(), "operation.zero_load.max_time");
+  EXPECT_NE(std::string(short_phase.what()).find(">= 0.03 s"), std::string::npos) << short_phase.what();
+  EXPECT_EQ(error_of("operation:\n  slip_reference: rigid\n").key(), "operation.slip_reference");
+  EXPECT_EQ(error_of("operation:\n  zero_load:\n    tolerance: 0.02\n").key(), "operation.zero_load.tolerance");
+}
+
 TEST(Scenario, DocumentationFileIsCurrent) {
   EXPECT_EQ(test::slurp(std::string(PUSHBELT_SOURCE_DIR) + "/docs/scenario.md"), scenario_documentation())
       << "run `make docs` to regenerate docs/scenario.md";
