@@ -186,15 +186,15 @@ operation:
   speed_control_bandwidth: 200  # Hz, stiff: the operating point holds
   secondary_load: torque        # load torque primary_torque / ratio
   slip: 0.01                    # used when secondary_load is speed
-  slip_reference: geometric     # of a held slip: rg; zero-load: rs0 measured with the secondary free (eq 3.26-3.28)
-  zero_load:                    # the free phase of slip_reference zero-load
-    max_time: 0.2               # s
-    tolerance: 3.0e-4           # spread of the last three windows' speed ratios
+  slip_reference: geometric     # slip against rg; zero-load: rs0 measured with the secondary free first (eq 3.26-3.28)
   primary_sheave: position      # ratio held, Fp measured (Psi = Fp / Fs)
   secondary_sheave: force       # Fs applied
   primary_clamping_force: 20000 # N, used when primary_sheave is force
   load_damping: 2.0             # N m s/rad: a dynamometer's damping of the belt's slip oscillation
   load_damping_time: 0.05       # s: around a mean speed tracked this slowly
+  zero_load:                    # the free phase of slip_reference zero-load
+    max_time: 0.2               # s
+    tolerance: 3.0e-4           # spread of the last three windows' speed ratios
   torque_shock:                 # on the secondary load, thesis fig 5.5 (factor 1: none)
     factor: 1.0
     start_time: 0.2             # s

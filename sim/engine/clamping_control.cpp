@@ -18,13 +18,15 @@ struct Reading {
 };
 
 // The sensors: slip from the shaft speeds and the geometric ratio of the primary sheave position
-// (the thesis's estimator, eq 3.3), Psi from the belt's axial forces on the two moveable sheaves.
+// (the thesis's estimator, eq 3.3; with a zero-load phase its rs0, eq 3.28), Psi from the belt's axial forces on the two moveable sheaves.
 Reading read_sensors(const Model& m, const Data& d) {
   Reading r;
   r.path = measured_path(m, d);
   r.wp = d.pulley[primary].omega;
   const double ws = d.pulley[secondary].omega;
-  if (r.path.ratio > 0 && r.wp != 0) r.slip = 1.0 - ws / (r.wp * r.path.ratio);
+  // rg, or rs0 once a zero-load phase has measured it (the thesis's estimate of rg, eq 3.27).
+  const double reference = d.zero_load.measured != 0 ? d.zero_load.ratio : r.path.ratio;
+  if (reference > 0 && r.wp != 0) r.slip = 1.0 - ws / (r.wp * reference);
   const double Fp = m.pulley[primary].moveable_side() * d.pulley[primary].axial_force_moveable;
   const double Fs = m.pulley[secondary].moveable_side() * d.pulley[secondary].axial_force_moveable;
   if (Fp > 0 && Fs > 0) r.psi = Fp / Fs;
@@ -67,7 +69,7 @@ void sample_controller(const Model& m, Data& d) {
     const double capacity = c.safety_factor * std::fabs(c.demanded_torque) + c.safety_torque;
     command = safety_factor_secondary_force(1.0, capacity, r.path.Rp, m.pulley[secondary].cos_beta, c.mu_max, s.psi);
   } else if (c.mode == ClampingMode::slip) {
-    const ClampingControlModel::SlipTarget& set = c.target(d.time);
+    const ClampingControlModel::SlipTarget& set = c.target(operating_time(m, d));
     const PiGains g = scheduled_gains(m, set, r, s.psi);
     s.kp = g.kp;
     s.ki = g.ki;
@@ -86,7 +88,7 @@ double secondary_clamping_force(const Model& m, Data& d) {
   ClampingControlState& s = d.control;
   if (c.mode == ClampingMode::fixed) return pm.clamping_force;
   if (s.engaged == 0) {
-    if (d.time < c.start_time) return pm.clamping_force;
+    if (operating_time(m, d) < c.start_time) return pm.clamping_force;
     // Bumpless take-over: the actuator and the integral start from the force that holds now, the
     // filters from the readings of now.
     const Reading r = read_sensors(m, d);

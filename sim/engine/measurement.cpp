@@ -118,7 +118,7 @@ const char* averaged_name(int i) {
 SteadyState::SteadyState(double window, double tolerance, double earliest, double cos_beta)
     : window_(window), tolerance_(tolerance), earliest_(earliest), cos_beta_(cos_beta) {}
 
-void SteadyState::add(const Sample& s) {
+void SteadyState::add(const Sample& s, double clock_start) {
   last_ = s;
   const auto v = averaged_values(s);
   if (steady_) {
@@ -138,7 +138,7 @@ void SteadyState::add(const Sample& s) {
           for (int b = 0; b < 3; ++b) last_change_ = std::max(last_change_, relative_change(recent_[a][i], recent_[b][i], floors[i]));
         }
       }
-      if (!steady_ && last_change_ < tolerance_ && window_start_ >= earliest_) {
+      if (!steady_ && last_change_ < tolerance_ && window_start_ >= earliest_ + clock_start) {
         steady_ = true;
         steady_since_ = s.time;
       }

@@ -68,7 +68,9 @@ const char* averaged_name(int i);
 class SteadyState {
  public:
   SteadyState(double window, double tolerance, double earliest, double cos_beta);
-  void add(const Sample& s);
+  // clock_start: when the run's operating clock started (the end of a zero-load phase, else 0);
+  // the earliest steady window counts from it.
+  void add(const Sample& s, double clock_start = 0);
   bool steady() const { return steady_; }
   double steady_since() const { return steady_since_; }
   // Mean of the samples since the run became steady (or of the last full window when it never did,

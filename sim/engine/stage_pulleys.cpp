@@ -35,7 +35,8 @@ double speed_control(const PulleyModel& pm, PulleyState& ps, double target, doub
 // The serial work of the pulley stage (a few dozen operations).
 void update_pulleys(const Model& m, Data& d) {
   const double dt = m.opt.dt;
-  const double ramp = load_ramp(m, d.time);
+  const double clock = operating_time(m, d);
+  const double ramp = load_ramp(m, clock);
   // Belt reactions, summed over the blocks in belt order.
   for (int pi = 0; pi < 2; ++pi) {
     d.pulley[pi].belt_torque = 0;
@@ -53,7 +54,7 @@ void update_pulleys(const Model& m, Data& d) {
   for (int pi = 0; pi < 2; ++pi) {
     const PulleyModel& pm = m.pulley[pi];
     PulleyState& ps = d.pulley[pi];
-    if (pi == secondary && pm.shaft_control == ShaftControl::speed && zero_load_phase(m, d)) {
+    if (pi == secondary && zero_load_phase(m, d)) {
       // Ts = 0 by definition of the zero-load ratio: no motor torque, no damping.
       ps.drive_torque = 0;
       update_zero_load(m, d);
@@ -64,7 +65,7 @@ void update_pulleys(const Model& m, Data& d) {
     } else {
       // The primary drives (+), the secondary load brakes (-); a dynamometer also damps the
       // shaft's speed deviations from their slow mean, without biasing the mean torque.
-      ps.drive_torque = (pi == primary ? 1.0 : -1.0) * ramp * torque_shock(pm, d.time) * pm.torque_target -
+      ps.drive_torque = (pi == primary ? 1.0 : -1.0) * ramp * torque_shock(pm, clock) * pm.torque_target -
                         pm.load_damping * (ps.omega - ps.mean_speed);
       ps.mean_speed += dt / pm.load_damping_time * (ps.omega - ps.mean_speed);
     }

@@ -62,6 +62,10 @@ double secondary_clamping_force(const Model& m, Data& d);
 bool zero_load_phase(const Model& m, const Data& d);
 void update_zero_load(const Model& m, Data& d);
 double held_slip_reference(const Model& m, const Data& d);
+// The operating clock: the time since the zero-load phase ended (-infinity while it lasts), or
+// the run's time without one. The load ramp, the torque shock, the clamping controller's start
+// and its setpoint step count on it, so a run with the phase is the same run, begun later.
+double operating_time(const Model& m, const Data& d);
 
 // The calling thread's blocks, ring nodes and ring layers in the step's loops.
 inline IndexRange my_blocks(const Model& m, const Data& d) { return my_range(d.partition, d.partition.block_cut, m.block.count); }

@@ -1,17 +1,25 @@
-// The zero-load ratio of a held-slip run (operation.slip_reference: zero-load). The thesis defines
-// slip against the speed ratio the variator runs at without load, rs0 = rs at Ts = 0 (Definition
-// 11, eq 3.26-3.28), because deflecting sheaves move the running radii away from the rigid
-// geometry's: on the plate model at OD the free belt runs 2.6 % slower than rg says. So the run
-// lets the speed-controlled secondary run free first, measures rs0 from the shaft speeds, and only
-// then holds its slip, counted from rs0.
+// The zero-load ratio (operation.slip_reference: zero-load). The thesis defines slip against the
+// speed ratio the variator runs at without load, rs0 = rs at Ts = 0 (Definition 11, eq
+// 3.26-3.28), because deflecting sheaves move the running radii away from the rigid geometry's: on
+// the plate model at OD the free belt runs 2.8 % slower than rg says. So the run lets the
+// secondary run free first and measures rs0 from the shaft speeds. Then a held slip counts from
+// rs0, and a torque-loaded run begins its load ramp, with its slip (and the slip controller's)
+// counted from rs0. The phase is also the torque runs' warm start: the free secondary settles
+// its speed without the load damping, which would push into a drifting shaft.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/engine/stages.hpp"
 
 namespace pushbelt {
 
 bool zero_load_phase(const Model& m, const Data& d) { return m.opt.zero_load_reference && d.zero_load.measured == 0; }
+
+double operating_time(const Model& m, const Data& d) {
+  if (!m.opt.zero_load_reference) return d.time;
+  return d.zero_load.measured != 0 ? d.time - d.zero_load.end_time : -std::numeric_limits<double>::infinity();
+}
 
 double held_slip_reference(const Model& m, const Data& d) {
   return d.zero_load.measured != 0 ? d.zero_load.ratio : m.opt.ratio;
@@ -57,8 +65,10 @@ void update_zero_load(const Model& m, Data& d) {
   z.settled = z.spread <= m.opt.zero_load_tolerance ? 1 : 0;
   z.end_time = d.time + dt;
   z.measured = 1;
-  // The speed controller takes over from the free shaft's speed: no integral wound up before.
+  // The speed controller or the load takes over from the free shaft's speed: no integral wound up
+  // before, and the load damping's mean speed is the speed of now.
   d.pulley[secondary].speed_error_integral = 0;
+  d.pulley[secondary].mean_speed = d.pulley[secondary].omega;
 }
 
 }  // namespace pushbelt

@@ -451,7 +451,7 @@ Model build_model(const Scenario& s) {
   m.opt.wrap_bins = s.simulation.wrap_bins;
   m.opt.threads = s.simulation.threads;
   m.opt.slip_target = s.operation.slip;
-  m.opt.zero_load_reference = s.operation.slip_reference == "zero-load" && s.operation.secondary_load == "speed";
+  m.opt.zero_load_reference = s.operation.slip_reference == "zero-load";
   m.opt.zero_load_max_time = s.operation.zero_load_max_time;
   m.opt.zero_load_tolerance = s.operation.zero_load_tolerance;
   m.opt.ratio = s.operation.ratio;

@@ -500,11 +500,16 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     fail("simulation.sample_interval", "longer than simulation.end_time (" + short_number(s.simulation.end_time) + " s): the run would take no sample",
          "0 < value <= " + short_number(s.simulation.end_time) + " s");
   }
-  // The zero-load ratio of a held slip is measured over whole windows.
-  if (s.operation.slip_reference == "zero-load" && s.operation.secondary_load == "speed" &&
-      s.operation.zero_load_max_time < 3 * s.simulation.average_window) {
-    fail("operation.zero_load.max_time", "shorter than three windows of simulation.average_window (" + short_number(s.simulation.average_window) + " s)",
-         ">= " + short_number(3 * s.simulation.average_window) + " s");
+  // The zero-load ratio is measured over whole windows, with the primary held at its speed.
+  if (s.operation.slip_reference == "zero-load") {
+    if (s.operation.zero_load_max_time < 3 * s.simulation.average_window) {
+      fail("operation.zero_load.max_time", "shorter than three windows of simulation.average_window (" + short_number(s.simulation.average_window) + " s)",
+           ">= " + short_number(3 * s.simulation.average_window) + " s");
+    }
+    if (s.operation.primary_drive != "speed") {
+      fail("operation.slip_reference", "'zero-load' runs the belt by the speed-held primary while the secondary is free; this primary is torque-driven",
+           "geometric (or operation.primary_drive: speed)");
+    }
   }
   if (s.operation.primary_drive == "torque" && s.operation.secondary_load == "torque") {
     fail("operation.secondary_load", "with a torque-driven primary the secondary must be speed-controlled (else nothing sets the speed)",

@@ -422,15 +422,10 @@ Table build_table() {
   t.real("operation.slip", "-", open_interval(-1, 1), "Target slip nu = 1 - rs/r_ref when the secondary is speed-controlled; r_ref as slip_reference says.",
          [](Scenario& s) -> double& { return s.operation.slip; });
   t.text("operation.slip_reference", "geometric|zero-load",
-         "What a held slip (secondary_load: speed) counts from: 'geometric' (rg of the rigid path, eq 3.3) or 'zero-load' (the secondary first runs free, Ts = 0, "
-         "until its speed ratio settles; that ratio rs0 is thesis eq 3.26-3.28's estimate of rg, and it differs from rg where sheaves deflect).",
+         "What slip counts from: 'geometric' (rg of the rigid path, eq 3.3) or 'zero-load' (the secondary first runs free, Ts = 0, "
+         "until its speed ratio settles; that ratio rs0 is thesis eq 3.26-3.28's estimate of rg, and it differs from rg where sheaves deflect). "
+         "After the phase a held slip counts from rs0, or a torque load begins its ramp (the ramp, shock, controller start and setpoint step count from the phase's end).",
          [](Scenario& s) -> std::string& { return s.operation.slip_reference; });
-  t.real("operation.zero_load.max_time", "s", positive(),
-         "Longest zero-load phase; at least three simulation.average_window. A phase that reaches it ends unsettled (summary.json says so).",
-         [](Scenario& s) -> double& { return s.operation.zero_load_max_time; });
-  t.real("operation.zero_load.tolerance", "-", open_interval(0, 0.01),
-         "The zero-load phase ends when its last three windows' speed ratios agree within this relative spread.",
-         [](Scenario& s) -> double& { return s.operation.zero_load_tolerance; });
   t.text("operation.primary_sheave", "position|force",
          "Primary moveable sheave: 'position' (held at the ratio, axial force measured: Psi = Fp/Fs) or 'force' (primary_clamping_force).",
          [](Scenario& s) -> std::string& { return s.operation.primary_sheave; });
@@ -444,6 +439,12 @@ Table build_table() {
          [](Scenario& s) -> double& { return s.operation.load_damping; });
   t.real("operation.load_damping_time", "s", positive(), "Time constant of the mean speed the load damping works around (it does not bias the mean).",
          [](Scenario& s) -> double& { return s.operation.load_damping_time; });
+  t.real("operation.zero_load.max_time", "s", positive(),
+         "Longest zero-load phase; at least three simulation.average_window. A phase that reaches it ends unsettled (summary.json says so).",
+         [](Scenario& s) -> double& { return s.operation.zero_load_max_time; });
+  t.real("operation.zero_load.tolerance", "-", open_interval(0, 0.01),
+         "The zero-load phase ends when its last three windows' speed ratios agree within this relative spread.",
+         [](Scenario& s) -> double& { return s.operation.zero_load_tolerance; });
   t.real("operation.torque_shock.factor", "-", at_least(1),
          "Peak of a torque shock on a torque-controlled secondary load, in units of the load torque (1: no shock); thesis fig 5.5.",
          [](Scenario& s) -> double& { return s.operation.shock_factor; });

@@ -87,9 +87,9 @@ void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
   p.revolution_time = s.belt.length / (p.primary_speed * path.Rp);
   p.ramp_time = len.ramp * p.revolution_time;
   p.end_time = len.cap * p.revolution_time;
-  // A held slip counted from the zero-load ratio first measures it, with the secondary free: the
-  // cap of that phase comes on top of the held slip's own.
-  if (p.mode == PointMode::speed && s.operation.slip_reference == "zero-load") p.end_time += s.operation.zero_load_max_time;
+  // A zero-load scenario first measures rs0, with the secondary free: the cap of that phase comes
+  // on top of the point's own.
+  if (s.operation.slip_reference == "zero-load") p.end_time += s.operation.zero_load_max_time;
   p.average_length = len.average * p.revolution_time;
   p.sets = {{"operation.ratio", text(p.ratio)},
             {"operation.primary_speed", text(p.primary_speed)},

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "sim/engine/belt_assembly.hpp"
@@ -123,6 +124,35 @@ TEST(ZeroLoad, ReferenceBeltRunsFreeThenHoldsItsSlipAgainstTheRatioItMeasured) {
   EXPECT_EQ(s.ratio_zero_load, d.zero_load.ratio);
   EXPECT_EQ(slip_reference_ratio(s), d.zero_load.ratio);
   EXPECT_NEAR(s.slip, 1.0 - s.ratio_speed / d.zero_load.ratio, 1e-12);
+}
+
+// A torque-loaded run with the phase is the same run begun later: the secondary is free until rs0
+// is measured, then the load ramp starts from zero on the operating clock (half way up after half
+// the ramp: the raised cosine's middle), and the sample's slip counts from rs0.
+TEST(ZeroLoad, TorqueRunBeginsItsLoadRampWhenThePhaseEnds) {
+  const Model m = scenes::reference_model({{"operation.primary_torque", "80"},
+                                           {"operation.load_damping", "0"},
+                                           {"operation.slip_reference", "zero-load"},
+                                           {"operation.zero_load.max_time", "0.006"},
+                                           {"simulation.average_window", "0.002"},
+                                           {"simulation.ramp_time", "0.002"}});
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  while (zero_load_phase(m, d)) {
+    EXPECT_EQ(operating_time(m, d), -std::numeric_limits<double>::infinity());
+    step(m, d);
+    ASSERT_EQ(d.pulley[secondary].drive_torque, 0.0) << "at t = " << d.time;
+    ASSERT_LT(d.time, 0.01) << "the phase outlived its cap";
+  }
+  const double end = d.zero_load.end_time;
+  EXPECT_NEAR(operating_time(m, d), d.time - end, 1e-15);
+  while (d.time < end + 0.001 - 0.5 * m.opt.dt) step(m, d);
+  // The step's torque was set at its start, d.time - dt on the operating clock.
+  const double clock = d.time - m.opt.dt - end;
+  EXPECT_NEAR(d.pulley[secondary].drive_torque, -80.0 * load_ramp(m, clock), 1e-9);
+  EXPECT_NEAR(load_ramp(m, clock), 0.5, 0.01);
+  const Sample s = measure(m, d);
+  EXPECT_EQ(slip_reference_ratio(s), d.zero_load.ratio);
 }
 
 }  // namespace

@@ -168,11 +168,12 @@ TEST(Scenario, MissingAndBrokenFilesAreRefused) {
   EXPECT_NE(std::string(error_of("operation:\n  ratio: 1\n  ratio: 2\n").what()).find("twice"), std::string::npos);
 }
 
-// The zero-load ratio of a held slip is measured over three whole windows; a torque-loaded
-// secondary has no held slip, and the key leaves it as it is (like operation.slip).
-TEST(Scenario, ZeroLoadReferenceOfAHeldSlipNeedsThreeWindows) {
-  const Scenario torque = load_scenario(std::nullopt, {{"operation.slip_reference", "zero-load"}, {"operation.zero_load.max_time", "0.001"}});
-  EXPECT_FALSE(build_model(torque).opt.zero_load_reference);
+// The zero-load ratio is measured over three whole windows, the belt run by the speed-held primary.
+TEST(Scenario, ZeroLoadReferenceNeedsThreeWindowsAndASpeedHeldPrimary) {
+  const InputError torque = error_of(
+      "operation:\n  slip_reference: zero-load\n  primary_drive: torque\n  secondary_load: speed\n");
+  EXPECT_EQ(torque.key(), "operation.slip_reference");
+  EXPECT_NE(std::string(torque.what()).find("torque-driven"), std::string::npos) << torque.what();
   const InputError short_phase = error_of(
       "operation:\n  slip_reference: zero-load\n  secondary_load: speed\n  zero_load:\n    max_time: 0.02\n"
       "simulation:\n  average_window: 0.01\n");
