@@ -92,5 +92,25 @@ TEST(ValidationIo, TangentialSlidingSpeedCountsTheTangentialShareOfEveryBlockSam
   EXPECT_EQ(mean_tangential_sliding_speed(WrapProfile{}), 0.0);
 }
 
+// A time series of constant speeds wp = 100, ws = 220 rad/s over rg 2.25 and, when given, a
+// ratio_reference column rs0 = 2.2: the slip counts from rs0 (0 here), else from rg (1 - 220/225).
+CsvColumns constant_series(bool with_reference) {
+  std::string text = "time,Tp,Ts,Fp,Fs,omega_p,omega_s,band_tension,compression_lower,compression_upper,ratio_geometric,";
+  text += std::string(with_reference ? "ratio_reference," : "") + "stored,input_work,output_work\n";
+  for (int i = 0; i < 20; ++i) {
+    text += std::to_string(0.001 * i) + ",10,22,30000,20000,100,220,1000,0,0,2.25," + (with_reference ? "2.2," : "") + "0,0,0\n";
+  }
+  return CsvColumns::parse(text, "timeseries.csv");
+}
+
+TEST(ValidationIo, SlipCountsFromTheReferenceColumnWhenTheRunHasIt) {
+  const RunAverages zero_load = average_time_series(constant_series(true), 0.0, 0.03, 0.98);
+  EXPECT_EQ(zero_load.ratio_reference, 2.2);
+  EXPECT_NEAR(zero_load.slip, 0.0, 1e-12);
+  const RunAverages geometric = average_time_series(constant_series(false), 0.0, 0.03, 0.98);
+  EXPECT_EQ(geometric.ratio_reference, 2.25);
+  EXPECT_NEAR(geometric.slip, 1.0 - 2.2 / 2.25, 1e-12);
+}
+
 }  // namespace
 }  // namespace pushbelt

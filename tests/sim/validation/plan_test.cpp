@@ -1,0 +1,42 @@
+// The validation plan's run lengths: a scenario that measures its zero-load ratio first gives
+// every point that phase's cap on top of the point's own motion cap (the motion itself unchanged).
+#include "sim/validation/plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sim/scenario/scenario.hpp"
+
+namespace pushbelt {
+namespace {
+
+std::string set_value(const OperatingPoint& p, const std::string& key) {
+  for (const auto& [k, v] : p.sets) {
+    if (k == key) return v;
+  }
+  return "";
+}
+
+TEST(ValidationPlan, ZeroLoadPhaseComesOnTopOfEveryPointsMotionCap) {
+  const std::vector<ValidationCase> cases = {ValidationCase::psi, ValidationCase::traction};
+  const ValidationPlan plain = make_validation_plan(load_scenario(std::nullopt), true, cases);
+  const ValidationPlan phased =
+      make_validation_plan(load_scenario(std::nullopt, {{"operation.slip_reference", "zero-load"}, {"operation.zero_load.max_time", "0.15"}}),
+                           true, cases);
+  ASSERT_EQ(plain.points.size(), phased.points.size());
+  int torque = 0, speed = 0;
+  for (std::size_t i = 0; i < plain.points.size(); ++i) {
+    const OperatingPoint &a = plain.points[i], &b = phased.points[i];
+    ASSERT_EQ(a.id, b.id);
+    EXPECT_NEAR(b.end_time, a.end_time + 0.15, 1e-12) << a.id;
+    EXPECT_NEAR(std::stod(set_value(b, "simulation.end_time")), b.end_time, 1e-9 * b.end_time) << a.id;
+    EXPECT_EQ(a.ramp_time, b.ramp_time) << a.id;  // the ramp counts on the operating clock
+    (a.mode == PointMode::torque ? torque : speed)++;
+  }
+  EXPECT_GT(torque, 0);
+  EXPECT_GT(speed, 0);
+}
+
+}  // namespace
+}  // namespace pushbelt
