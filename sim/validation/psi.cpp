@@ -93,6 +93,7 @@ std::string status_note(const PointResult& r) {
   if (r.status == "steady") note = "steady";
   else if (r.status == "end_time") note = "not steady at the cap";
   else if (r.status == "diverged") note = "diverged: " + (r.summary ? r.summary->diagnosis : std::string());
+  else if (r.status == "runaway") note = "ran away (|slip| above 50 %): not at its torque";
   else if (r.status == "not run") note = "not run (--report-only)";
   if (!r.unreadable.empty()) note += "; left out, unreadable: " + r.unreadable;
   return note;
@@ -211,6 +212,7 @@ ReportSection validate_psi(ValidationContext& c) {
     }
 
     double positive_diff = std::nan("");  // largest |Psi_dem - Psi_pushbelt| over tau in [0, 0.8]
+    std::string positive_missing;         // a planned point of that range without a usable run
     std::vector<double> dem, pushbelt, cont, slow, stack_to_tol, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
     std::vector<double> load_ratios, spirals_p, spirals_s;
     ZeroTorquePoint zero;
@@ -218,13 +220,21 @@ ReportSection validate_psi(ValidationContext& c) {
     for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
       if (p->ratio != r.ratio) continue;
       const PointResult& res = c.result(*p);
-      if (!res.usable()) {
+      // A run that ran away slides at whatever torque its friction gives, not at the point's: no Psi of it.
+      if (!res.usable() || res.status == "runaway") {
         rows += table_row({r.name, format_value(p->tau), "-", "-", "-", "-", "-", "-", "-", "-", status_note(res)});
+        if (p->tau >= 0 && p->tau <= 0.8 && positive_missing.empty()) positive_missing = p->id + " (" + status_note(res) + ")";
         continue;
       }
       const RunAverages& a = *res.averages;
       const double Tp = a.Tp.mean, Fs = a.Fs.mean;
       const double tau = Tp / family.fit.reference_torque(Fs, Tp >= 0 ? 1 : -1);
+      // A point that carries much less (or more) than its planned torque leaves its part of the
+      // positive range unlooked at: more than a quarter of the capacity off (a frictionless
+      // ablation's torque points carry none).
+      if (p->tau >= 0 && p->tau <= 0.8 && std::fabs(tau - p->tau) > 0.25 && positive_missing.empty()) {
+        positive_missing = p->id + " (measured tau " + format_value(tau) + ": not at its torque)";
+      }
       const double psi_pb = psi_at(family.fit, Tp, Fs), psi_slow = psi_at(slower, Tp, Fs), psi_cont = psi_at(continuous, Tp, Fs);
       const double psi_stack = psi_at(stack, Tp, Fs);
       const double tol = family_spread(family, [&](const PsiSolver& m) { return psi_at(m, Tp, Fs); }) + 3.0 * a.psi_error;
@@ -338,7 +348,11 @@ ReportSection validate_psi(ValidationContext& c) {
     // The physics issue's criterion over positive torque: the element level within 0.10 of the
     // thesis's fitted pushbelt model, a fixed bound (not the model family's spread).
     const std::string positive_key = key + ".pushbelt.max_abs_diff_positive_torque";
-    if (std::isnan(positive_diff)) {
+    // Over the whole range or not at all: a check over fewer points than planned would pass where it
+    // did not look (and an ablation that loses its torque points would seem to pass it).
+    if (!positive_missing.empty()) {
+      c.metrics.add({positive_key, std::nan(""), "-", {}, {}, "nothing to compare: no usable run at " + positive_missing});
+    } else if (std::isnan(positive_diff)) {
       c.metrics.add({positive_key, positive_diff, "-", {}, {}, "nothing to compare: no usable run with tau from 0 to 0.8"});
     } else {
       c.metrics.add({positive_key, positive_diff, "-", {}, 0.10,

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <unistd.h>
 #include <sstream>
@@ -68,7 +69,10 @@ struct QuickPsi {
 };
 
 // A finished run as `pushbelt run` leaves it: constant forces whose ratio is `psi`.
-void write_synthetic_run(const std::string& dir, const std::string& scenario_yaml, const OperatingPoint& p, double Fs, double psi) {
+// Tp: the torque the run carries (the point's own unless given).
+void write_synthetic_run(const std::string& dir, const std::string& scenario_yaml, const OperatingPoint& p, double Fs, double psi,
+                         std::optional<double> torque = std::nullopt) {
+  const double Tp = torque.value_or(p.primary_torque);
   fs::create_directories(dir);
   std::ofstream(dir + "/scenario.yaml") << scenario_yaml;
   std::ofstream ts(dir + "/timeseries.csv");
@@ -77,7 +81,7 @@ void write_synthetic_run(const std::string& dir, const std::string& scenario_yam
   const int n = 200;
   for (int i = 0; i <= n; ++i) {
     const double t = p.end_time * i / n;
-    ts << t << "," << p.primary_torque << "," << p.primary_torque / p.ratio << "," << psi * Fs << "," << Fs << "," << p.primary_speed << ","
+    ts << t << "," << Tp << "," << Tp / p.ratio << "," << psi * Fs << "," << Fs << "," << p.primary_speed << ","
        << 0.99 * p.ratio * p.primary_speed << "," << p.ratio << ",2500,0,0," << t << "," << t << ",1\n";
   }
   std::ofstream(dir + "/summary.json") << "{\n  \"status\": \"steady\",\n  \"Fs\": " << Fs
@@ -90,6 +94,7 @@ double metric_value(const std::string& json, const std::string& key) {
   const auto k = json.find("\"" + key + "\"");
   if (k == std::string::npos) return std::nan("");
   const auto v = json.find("\"value\": ", k);
+  if (v == std::string::npos || v > json.find('}', k)) return std::nan("");  // a metric with nothing to compare has none
   return std::stod(json.substr(v + 9));
 }
 
@@ -104,13 +109,15 @@ std::string metric_status(const std::string& json, const std::string& key) {
 }
 
 // Writes synthetic runs with Psi = psi_of(point, the pushbelt model's Psi there), runs validate on them.
-std::string validate_synthetic_psi(const std::string& out, const std::function<double(const OperatingPoint&, double)>& psi_of) {
+std::string validate_synthetic_psi(const std::string& out, const std::function<double(const OperatingPoint&, double)>& psi_of,
+                                   const std::function<double(const OperatingPoint&)>& torque_of = nullptr) {
   const QuickPsi q;
   const RunnerConfig rc = q.runner(out);
   for (const OperatingPoint& p : q.plan.points) {
     const PsiSolver model = belt_solver(q.scenario, BeltModelKind::pushbelt, p.ratio);
     const double Fs = q.scenario.operation.secondary_clamping_force;
-    write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, psi_of(p, model.solve(p.primary_torque, Fs)->psi));
+    const double Tp = torque_of ? torque_of(p) : p.primary_torque;
+    write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, psi_of(p, model.solve(Tp, Fs)->psi), Tp);
   }
   // No plots: matplotlib takes seconds and is not what this test checks.
   setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
@@ -228,6 +235,23 @@ TEST(CmdValidate, PsiOverPositiveTorqueIsCheckedWithinATenthOfTheFittedModel) {
   if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
     for (const char* d : {"_near", "_above", "_below"}) fs::remove_all(out + d);
   }
+}
+
+// The check covers its whole torque range or nothing: runs whose +0.5 points carry no torque (as a
+// frictionless ablation's do) leave that part of the range unlooked at, so however close their
+// Psi, the metric is not a pass.
+TEST(CmdValidate, PsiOverPositiveTorqueIsNotPassedByPointsThatLostTheirTorque) {
+  const std::string out = "/tmp/pushbelt_validate_lost_torque_" + std::to_string(::getpid());
+  const std::string json = validate_synthetic_psi(
+      out, [](const OperatingPoint&, double model) { return model + 0.01; },
+      [](const OperatingPoint& p) { return p.tau > 0.25 ? 0.0 : p.primary_torque; });
+  for (const char* r : {"low", "med", "od"}) {
+    const std::string key = std::string("psi.") + r + ".pushbelt.max_abs_diff_positive_torque";
+    EXPECT_TRUE(std::isnan(metric_value(json, key))) << json;
+    EXPECT_EQ(metric_status(json, key), "reported") << json;
+  }
+  EXPECT_NE(json.find("psi_od_tau+0.50 (measured tau 0: not at its torque)"), std::string::npos) << json;
+  if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) fs::remove_all(out);
 }
 
 // A failed check passes the validation only as a reduced-model simplification: an ablation (a
