@@ -18,7 +18,8 @@ struct Reading {
 };
 
 // The sensors: slip from the shaft speeds and the geometric ratio of the primary sheave position
-// (the thesis's estimator, eq 3.3; with a zero-load phase its rs0, eq 3.28), Psi from the belt's axial forces on the two moveable sheaves.
+// (the thesis's estimator, eq 3.3; with a zero-load phase its rs0, eq 3.28), Psi from the belt's
+// axial forces on the two moveable sheaves.
 Reading read_sensors(const Model& m, const Data& d) {
   Reading r;
   r.path = measured_path(m, d);

@@ -55,10 +55,11 @@ struct ClampingControlState {
   double kp = 0, ki = 0;     // the gains of the last sample (scheduled)
 };
 
-// The zero-load phase of a held-slip run (operation.slip_reference: zero-load; thesis Definition
-// 11, eq 3.26-3.28): the secondary runs free until the speed ratio of its windows settles, and
-// that zero-load ratio rs0 is what the held slip and the measured slip count from. Under deflecting
-// sheaves the belt runs on other radii than the rigid geometry gives, so rs0 differs from rg.
+// The zero-load phase of a run (operation.slip_reference: zero-load; thesis Definition 11, eq
+// 3.26-3.28): the secondary runs free until the speed ratio of its windows settles, and that
+// zero-load ratio rs0 is what a held slip, the measured slip and the slip controller count from.
+// Under deflecting sheaves the belt runs on other radii than the rigid geometry gives, so rs0
+// differs from rg.
 struct ZeroLoadState {
   double measured = 0;              // 1 once the phase has ended
   double window_start = 0;          // [s]

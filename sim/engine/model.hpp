@@ -168,9 +168,9 @@ struct Options {
   int wrap_bins = 0;
   int threads = 0;
   double slip_target = 0;     // secondary speed control
-  // Held slip against the zero-load ratio (ZeroLoadState in data.hpp) instead of rg: the free
-  // phase lasts until the last three windows' speed ratios agree within the tolerance, at most
-  // zero_load_max_time.
+  // Slip against the zero-load ratio (ZeroLoadState in data.hpp) instead of rg: the free phase
+  // before the operating point lasts until the last three windows' speed ratios agree within the
+  // tolerance, at most zero_load_max_time.
   bool zero_load_reference = false;
   double zero_load_max_time = 0;   // [s]
   double zero_load_tolerance = 0;  // relative spread [-]

@@ -56,9 +56,9 @@ double torque_shock(const PulleyModel& pm, double t);
 // clamping controller's (sim/engine/clamping_control.cpp). Serial, from the pulley stage.
 double secondary_clamping_force(const Model& m, Data& d);
 
-// The zero-load phase of a held-slip run (sim/engine/zero_load.cpp): whether the secondary still
-// runs free, one step of its measurement (serial, from the pulley stage), and the ratio the held
-// slip counts from: rs0 once measured, else the rigid path's rg.
+// The zero-load phase (sim/engine/zero_load.cpp): whether the secondary still runs free, one step
+// of its measurement (serial, from the pulley stage), and the ratio a held slip counts from: rs0
+// once measured, else the rigid path's rg.
 bool zero_load_phase(const Model& m, const Data& d);
 void update_zero_load(const Model& m, Data& d);
 double held_slip_reference(const Model& m, const Data& d);
