@@ -26,7 +26,8 @@ Reading read_sensors(const Model& m, const Data& d) {
   r.wp = d.pulley[primary].omega;
   const double ws = d.pulley[secondary].omega;
   // rg, or rs0 once a zero-load phase has measured it (the thesis's estimate of rg, eq 3.27).
-  const double reference = d.zero_load.measured != 0 ? d.zero_load.ratio : r.path.ratio;
+  const double rs0 = zero_load_ratio(d);
+  const double reference = rs0 > 0 ? rs0 : r.path.ratio;
   if (reference > 0 && r.wp != 0) r.slip = 1.0 - ws / (r.wp * reference);
   const double Fp = m.pulley[primary].moveable_side() * d.pulley[primary].axial_force_moveable;
   const double Fs = m.pulley[secondary].moveable_side() * d.pulley[secondary].axial_force_moveable;

@@ -61,6 +61,8 @@ double secondary_clamping_force(const Model& m, Data& d);
 // once measured, else the rigid path's rg.
 bool zero_load_phase(const Model& m, const Data& d);
 void update_zero_load(const Model& m, Data& d);
+// rs0 once the phase has measured it, else 0 (no phase, or not ended yet).
+double zero_load_ratio(const Data& d);
 double held_slip_reference(const Model& m, const Data& d);
 // The operating clock: the time since the zero-load phase ended (-infinity while it lasts), or
 // the run's time without one. The load ramp, the torque shock, the clamping controller's start

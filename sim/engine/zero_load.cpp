@@ -21,8 +21,11 @@ double operating_time(const Model& m, const Data& d) {
   return d.zero_load.measured != 0 ? d.time - d.zero_load.end_time : -std::numeric_limits<double>::infinity();
 }
 
+double zero_load_ratio(const Data& d) { return d.zero_load.measured != 0 ? d.zero_load.ratio : 0.0; }
+
 double held_slip_reference(const Model& m, const Data& d) {
-  return d.zero_load.measured != 0 ? d.zero_load.ratio : m.opt.ratio;
+  const double rs0 = zero_load_ratio(d);
+  return rs0 > 0 ? rs0 : m.opt.ratio;
 }
 
 namespace {

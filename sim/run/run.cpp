@@ -277,7 +277,8 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
       report.last = s;
       ++report.samples;
       // The steady state is the operating point's: the zero-load phase before it is not part of it.
-      if (!zero_load_phase(m, d)) steady.add(s, m.opt.zero_load_reference ? d.zero_load.end_time : 0.0);
+      // Its earliest window counts from the start of the operating clock (0 without a phase).
+      if (!zero_load_phase(m, d)) steady.add(s, d.time - operating_time(m, d));
       if (ts.is_open()) ts.append(row);
       if (results) results->add_sample(m, d, values);
       if (steady.steady()) {

@@ -213,6 +213,9 @@ ReportSection validate_psi(ValidationContext& c) {
 
     double positive_diff = std::nan("");  // largest |Psi_dem - Psi_pushbelt| over tau in [0, 0.8]
     std::string positive_missing;         // a planned point of that range without a usable run
+    auto miss_positive = [&](const OperatingPoint& p, const std::string& why) {
+      if (p.tau >= 0 && p.tau <= 0.8 && positive_missing.empty()) positive_missing = p.id + " (" + why + ")";
+    };
     std::vector<double> dem, pushbelt, cont, slow, stack_to_tol, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
     std::vector<double> load_ratios, spirals_p, spirals_s;
     ZeroTorquePoint zero;
@@ -223,7 +226,7 @@ ReportSection validate_psi(ValidationContext& c) {
       // A run that ran away slides at whatever torque its friction gives, not at the point's: no Psi of it.
       if (!res.usable() || res.status == "runaway") {
         rows += table_row({r.name, format_value(p->tau), "-", "-", "-", "-", "-", "-", "-", "-", status_note(res)});
-        if (p->tau >= 0 && p->tau <= 0.8 && positive_missing.empty()) positive_missing = p->id + " (" + status_note(res) + ")";
+        miss_positive(*p, status_note(res));
         continue;
       }
       const RunAverages& a = *res.averages;
@@ -232,9 +235,7 @@ ReportSection validate_psi(ValidationContext& c) {
       // A point that carries much less (or more) than its planned torque leaves its part of the
       // positive range unlooked at: more than a quarter of the capacity off (a frictionless
       // ablation's torque points carry none).
-      if (p->tau >= 0 && p->tau <= 0.8 && std::fabs(tau - p->tau) > 0.25 && positive_missing.empty()) {
-        positive_missing = p->id + " (measured tau " + format_value(tau) + ": not at its torque)";
-      }
+      if (std::fabs(tau - p->tau) > 0.25) miss_positive(*p, "measured tau " + format_value(tau) + ": not at its torque");
       const double psi_pb = psi_at(family.fit, Tp, Fs), psi_slow = psi_at(slower, Tp, Fs), psi_cont = psi_at(continuous, Tp, Fs);
       const double psi_stack = psi_at(stack, Tp, Fs);
       const double tol = family_spread(family, [&](const PsiSolver& m) { return psi_at(m, Tp, Fs); }) + 3.0 * a.psi_error;
