@@ -42,17 +42,22 @@ struct ExperimentOptions {
   std::optional<int> jobs;
 };
 
-// A finished case's resolved scenario and time series (nothing when the run left none).
+// A finished case's resolved scenario and time series (nothing when the run left none). The plan's
+// times count on the operating clock, which starts at `clock` of the run's time (the end of a
+// zero-load phase; 0 for slip against rg): the windows are the plan's plus `clock`, and the tables
+// write the operating clock's time.
 struct CaseData {
   const SlipControlCase* c = nullptr;
   Scenario scenario;
   std::optional<CsvColumns> ts;
   std::string dir;
+  double clock = 0;
 };
 
-// Every case's scenario resolves and its controller is accepted before any run starts.
-void check_cases(const ExperimentOptions& o, const std::vector<SlipControlCase>& cases) {
-  for (const SlipControlCase& c : cases) {
+// Every case's scenario resolves and its controller is accepted before any run starts; a zero-load
+// scenario's cases get the phase's cap on top of their end.
+void resolve_cases(const ExperimentOptions& o, std::vector<SlipControlCase>& cases) {
+  for (SlipControlCase& c : cases) {
     std::vector<Override> sets = o.scenario.overrides();
     sets.insert(sets.end(), c.sets.begin(), c.sets.end());
     const Scenario s = load_scenario(o.scenario.file_or_reference(), sets);
@@ -62,10 +67,18 @@ void check_cases(const ExperimentOptions& o, const std::vector<SlipControlCase>&
     } catch (const InputError& e) {
       throw InputError("experiment slip-control", 0, c.id, e.what());
     }
+    add_zero_load_phase(s, c);
   }
 }
 
 std::vector<double> column(const CaseData& d, const char* name) { return d.ts->finite_numbers(name); }
+
+// The case's time on the operating clock.
+std::vector<double> operating_time(const CaseData& d) {
+  std::vector<double> t = column(d, run_files::ts::time);
+  for (double& x : t) x -= d.clock;
+  return t;
+}
 
 void write_table(const fs::path& path, const CsvTable& t) { atomic_write_file(path.string(), t.text()); }
 
@@ -83,7 +96,7 @@ void efficiency_outputs(const fs::path& dir, const SlipControlPlan& plan, const 
       for (const ClampingStrategy& st : plan.strategies) {
         for (const auto& [id, d] : data) {
           if (d.c->step || d.c->ratio.name != r.name || d.c->torque != T || d.c->strategy != st.name || !d.ts) continue;
-          const HoldMeasurement h = measure_hold(*d.ts, d.scenario, plan.hold_start, plan.hold_end);
+          const HoldMeasurement h = measure_hold(*d.ts, d.scenario, d.clock + plan.hold_start, d.clock + plan.hold_end);
           const MinimumForceTorques below = minimum_force_torques(d.scenario, h.Fp / h.Fs);  // at the measured Psi
           const double T_min = st.name == strategy_slip ? below.slip : below.safety;
           by[st.name] = h;
@@ -132,10 +145,10 @@ void shock_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::
   j.key("shock").begin_array();
   for (const auto& [id, d] : data) {
     if (!d.c->shock || !d.ts) continue;
-    const std::vector<double> time = column(d, run_files::ts::time), slip = smoothed(column(d, run_files::ts::slip), 20);
+    const std::vector<double> time = operating_time(d), slip = smoothed(column(d, run_files::ts::slip), 20);
     const std::vector<double> Ts = column(d, run_files::ts::Ts), F = column(d, run_files::ts::clamping_force_s);
     const bool slip_ctrl = d.c->strategy == strategy_slip;
-    const double before = measure_hold(*d.ts, d.scenario, plan.hold_start, plan.hold_end).slip;
+    const double before = measure_hold(*d.ts, d.scenario, d.clock + plan.hold_start, d.clock + plan.hold_end).slip;
     const ShockMeasurement m = measure_shock(time, slip, t0, t1, slip_ctrl ? d.c->ratio.setpoint : before, hold_band);
     for (std::size_t i = 0; i < time.size(); ++i) {
       if (time[i] >= t0 - 0.05) series.add({d.c->strategy, time[i], slip[i], Ts[i], F[i]});
@@ -144,8 +157,9 @@ void shock_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::
     int beyond = 0, count = 0;
     double use = 0;
     const std::string h5 = (fs::path(d.dir) / run_files::results).string();
-    for (const FvPass& p : fv_passes(h5, t0, t1 + plan.fv_after_shock, P)) {
-      passes.add({d.c->strategy, double(p.block), double(p.pulley), p.entry_time, p.exit_time, p.peak_force, p.slip_at_peak_force, p.peak_slip,
+    for (const FvPass& p : fv_passes(h5, d.clock + t0, d.clock + t1 + plan.fv_after_shock, P)) {
+      passes.add({d.c->strategy, double(p.block), double(p.pulley), p.entry_time - d.clock, p.exit_time - d.clock, p.peak_force,
+                  p.slip_at_peak_force, p.peak_slip,
                   p.force_at_peak_slip, p.boundary_use});
       beyond += p.boundary_use > 1 ? 1 : 0;
       ++count;
@@ -156,7 +170,7 @@ void shock_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::
     const double window = t1 + plan.fv_after_shock - t0;
     int beyond_before = 0, count_before = 0;
     double use_before = 0;
-    for (const FvPass& p : fv_passes(h5, t0 - window, t0, P)) {
+    for (const FvPass& p : fv_passes(h5, d.clock + t0 - window, d.clock + t0, P)) {
       beyond_before += p.boundary_use > 1 ? 1 : 0;
       ++count_before;
       use_before = std::max(use_before, p.boundary_use);
@@ -188,7 +202,7 @@ void step_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::m
   CsvTable series({"time", "slip", "normalised"});
   for (const auto& [id, d] : data) {
     if (!d.c->step || !d.ts) continue;
-    const std::vector<double> time = column(d, run_files::ts::time), slip = smoothed(column(d, run_files::ts::slip), 20);
+    const std::vector<double> time = operating_time(d), slip = smoothed(column(d, run_files::ts::slip), 20);
     const std::vector<double> traction = column(d, run_files::ts::traction);
     const StepMeasurement m = measure_step(time, slip, plan.hold_end, plan.setpoint_step);
     const StepMeasurement mu = measure_step(time, traction, plan.hold_end, 1.0);  // its before and after means
@@ -220,8 +234,8 @@ int experiment_command(const ExperimentOptions& o) {
   if (o.jobs && (*o.jobs < 1 || *o.jobs > 256)) bad_option("--jobs", std::to_string(*o.jobs) + " is out of range", "1 <= value <= 256");
   o.scenario.load();  // bad input stops here, before anything runs
   const SlipControlPlan plan = select_slip_control_cases(o.quick ? quick_slip_control_plan() : full_slip_control_plan(), o.ratios, o.torques);
-  const std::vector<SlipControlCase> cases = slip_control_cases(plan);
-  check_cases(o, cases);
+  std::vector<SlipControlCase> cases = slip_control_cases(plan);
+  resolve_cases(o, cases);
   prepare_output_directory(o.out, "the slip-control experiment");
   const MpiSession mpi;
   const fs::path dir = o.out, runs = dir / "runs";
@@ -255,10 +269,15 @@ int experiment_command(const ExperimentOptions& o) {
         // A case that did not finish, or diverged, is left out of the tables (the runner has said why).
         const fs::path ts = fs::path(d.dir) / run_files::timeseries;
         const std::optional<RunSummary> summary = read_run_summary((fs::path(d.dir) / run_files::summary).string());
-        if (summary && summary->status != "diverged" && fs::exists(ts)) {
+        if (summary && summary->status != "diverged" && !std::isfinite(summary->operating_clock_start)) {
+          std::fprintf(stderr, "pushbelt experiment slip-control: case %s left out: its zero-load phase did not end, so its operating "
+                       "clock never started\n", c.id.c_str());
+          status = std::max(status, exit_case_failed);
+        } else if (summary && summary->status != "diverged" && fs::exists(ts)) {
           try {
+            d.clock = summary->operating_clock_start;
             d.ts = CsvColumns::read(ts.string());
-            measure_hold(*d.ts, d.scenario, plan.hold_start, plan.hold_end);  // reaches the window
+            measure_hold(*d.ts, d.scenario, d.clock + plan.hold_start, d.clock + plan.hold_end);  // reaches the window
           } catch (const InputError& e) {
             std::fprintf(stderr, "pushbelt experiment slip-control: case %s left out: %s\n", c.id.c_str(), e.what());
             d.ts.reset();

@@ -34,6 +34,11 @@ std::optional<RunSummary> read_run_summary(const std::string& path) {
     const double none = std::nan("");
     s.energy_balance_error = averages ? root[rf::key::energy_balance_error].as<double>() : none;
     s.Fs = averages ? root[rf::key::Fs].as<double>() : none;
+    if (root["slip_reference"] && root["slip_reference"].as<std::string>() == "zero-load") {
+      const YAML::Node z = root["zero_load"];
+      const bool ended = z && z["measured"] && z["measured"].as<bool>() && z["end_time"] && !z["end_time"].IsNull();
+      s.operating_clock_start = ended ? z["end_time"].as<double>() : none;
+    }
     return s;
   } catch (const YAML::Exception&) {
     return std::nullopt;

@@ -16,6 +16,9 @@ struct RunSummary {
   double play = 0, block_mass = 0;
   double energy_balance_error = 0;
   double Fs = 0;  // the run's own average (the validation forms its own from the time series)
+  // Where the operating clock starts (docs/sheaves.md, "The zero-load ratio"): 0 for slip against
+  // rg, the end of the zero-load phase for slip against rs0, NaN when that phase never ended.
+  double operating_clock_start = 0;
 };
 
 // The summary of a finished run: nullopt when summary.json is missing or incomplete (a run that

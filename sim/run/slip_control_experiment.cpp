@@ -158,6 +158,14 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
   return out;
 }
 
+void add_zero_load_phase(const Scenario& s, SlipControlCase& c) {
+  if (s.operation.slip_reference != "zero-load") return;
+  c.end_time += s.operation.zero_load_max_time;
+  for (Override& o : c.sets) {
+    if (o.key == "simulation.end_time") o.value = exact_number(c.end_time);
+  }
+}
+
 HoldMeasurement measure_hold(const CsvColumns& ts, const Scenario& s, double t0, double t1) {
   namespace c = run_files::ts;
   const std::vector<double> time = ts.finite_numbers(c::time), slip = ts.finite_numbers(c::slip);

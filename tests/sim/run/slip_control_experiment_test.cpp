@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sim/core/input_error.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace pushbelt {
 namespace {
@@ -54,6 +55,29 @@ TEST(SlipControlExperiment, FullPlanIsEveryRatioTorqueAndStrategyWithTheEventsAt
   // The CK2's minimum: 0.66 MPa on 124 cm^2.
   EXPECT_NEAR(plan.minimum_clamping_force, 8184, 1e-9);
   EXPECT_EQ(slip_control_cases(quick_slip_control_plan()).size(), 2u);  // the two shocks
+}
+
+// The plan's times are the operating clock's; on a zero-load scenario that clock starts after the
+// free phase, so every case runs the phase's cap longer, and its resolved scenario says so.
+TEST(SlipControlExperiment, ZeroLoadScenarioGivesEveryCaseThePhasesCapOnTop) {
+  const SlipControlPlan plan = full_slip_control_plan();
+  const std::vector<Override> zero_load = {{"operation.slip_reference", "zero-load"}, {"operation.zero_load.max_time", "0.15"}};
+  for (SlipControlCase c : slip_control_cases(plan)) {
+    const double planned = c.end_time;
+    std::vector<Override> sets = zero_load;
+    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+    SlipControlCase plain = c;
+    add_zero_load_phase(load_scenario(std::nullopt, c.sets), plain);  // slip against rg: unchanged
+    EXPECT_EQ(plain.end_time, planned) << c.id;
+    add_zero_load_phase(load_scenario(std::nullopt, sets), c);
+    EXPECT_NEAR(c.end_time, planned + 0.15, 1e-12) << c.id;
+    sets = zero_load;
+    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+    const Scenario s = load_scenario(std::nullopt, sets);
+    EXPECT_NEAR(s.simulation.end_time, planned + 0.15, 1e-12) << c.id;
+    // The events keep their operating-clock times: the phase moves them in the run, not in the plan.
+    EXPECT_NEAR(s.control.slip_step_time, plan.hold_end, 1e-12) << c.id;
+  }
 }
 
 TEST(SlipControlExperiment, APartOfThePlanKeepsItsCaseIdsAndItsEventsOnlyAtTheirTorque) {

@@ -245,5 +245,22 @@ TEST(ValidationIo, SummaryCutShortIsNotFinished) {
   EXPECT_FALSE(read_run_summary("/nonexistent/summary.json"));
 }
 
+// The operating clock starts at 0 for slip against rg, at the zero-load phase's end for slip
+// against rs0, and nowhere (NaN) when that phase never ended.
+TEST(ValidationIo, SummaryGivesWhereTheOperatingClockStarts) {
+  const std::string head =
+      "{\n  \"status\": \"end_time\",\n  \"Fs\": 20000,\n  \"energy_balance_error\": 0.001,\n  \"blocks\": 361,\n"
+      "  \"play\": 0.0002,\n  \"block_mass\": 0.0028,\n  \"sim_time\": 0.5,\n  \"wall_time\": 50,\n  \"steady_since\": -1,\n";
+  const std::string tail = "  \"stage_seconds\": {}\n}\n";
+  const test::TempFile geometric(head + "  \"slip_reference\": \"geometric\",\n" + tail, ".json");
+  EXPECT_EQ(read_run_summary(geometric.path())->operating_clock_start, 0.0);
+  const test::TempFile ended(head + "  \"slip_reference\": \"zero-load\",\n  \"zero_load\": {\"measured\": true, \"ratio\": 0.99, "
+                             "\"slip_against_geometric\": 0.01, \"settled\": true, \"spread\": 1e-4, \"end_time\": 0.125},\n" + tail,
+                             ".json");
+  EXPECT_DOUBLE_EQ(read_run_summary(ended.path())->operating_clock_start, 0.125);
+  const test::TempFile open(head + "  \"slip_reference\": \"zero-load\",\n  \"zero_load\": {\"measured\": false},\n" + tail, ".json");
+  EXPECT_TRUE(std::isnan(read_run_summary(open.path())->operating_clock_start));
+}
+
 }  // namespace
 }  // namespace pushbelt
