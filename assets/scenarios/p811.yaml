@@ -195,6 +195,7 @@ operation:
   zero_load:                    # the free phase of slip_reference zero-load
     max_time: 0.2               # s
     tolerance: 3.0e-4           # spread of the last three windows' speed ratios
+    second_clamping_force: 0    # N; rs0 measured at this Fs too, linear in Fs (eq 3.29); 0: none
   torque_shock:                 # on the secondary load, thesis fig 5.5 (factor 1: none)
     factor: 1.0
     start_time: 0.2             # s

@@ -9,10 +9,10 @@ namespace pushbelt {
 // was written (gcc's libstdc++ on x86-64, where the project builds). A changed size means a member
 // was added or removed: put it in the list below, then update the size here.
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(Data) == 2928, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
+static_assert(sizeof(Data) == 2968, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
 static_assert(sizeof(PulleyState) == 11 * 8, "PulleyState changed: update io(StateArchive&, PulleyState&)");
 static_assert(sizeof(ClampingControlState) == 9 * 8, "ClampingControlState changed: update io(StateArchive&, ClampingControlState&)");
-static_assert(sizeof(ZeroLoadState) == 12 * 8, "ZeroLoadState changed: update io(StateArchive&, ZeroLoadState&)");
+static_assert(sizeof(ZeroLoadState) == 17 * 8, "ZeroLoadState changed: update io(StateArchive&, ZeroLoadState&)");
 static_assert(sizeof(ContactPoint) == 144, "ContactPoint changed: update io(StateArchive&, ContactPoint&)");
 static_assert(sizeof(Energy) == 12 * 8, "Energy changed: update io(StateArchive&, Energy&)");
 static_assert(sizeof(Accumulators) == 11 * 24, "Accumulators changed: update io(StateArchive&, Accumulators&)");
@@ -34,6 +34,7 @@ void io(StateArchive& a, ClampingControlState& s) {
 
 void io(StateArchive& a, ZeroLoadState& s) {
   io_all(a, s.measured, s.window_start, s.sum_ws, s.sum_wp, s.recent, s.windows, s.ratio, s.spread, s.end_time, s.settled);
+  io_all(a, s.stage, s.stage_start, s.ratio_second, s.spread_second, s.settled_second);
 }
 
 // Contact history and results.

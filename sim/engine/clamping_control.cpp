@@ -26,7 +26,7 @@ Reading read_sensors(const Model& m, const Data& d) {
   r.wp = d.pulley[primary].omega;
   const double ws = d.pulley[secondary].omega;
   // rg, or rs0 once a zero-load phase has measured it (the thesis's estimate of rg, eq 3.27).
-  const double rs0 = zero_load_ratio(d);
+  const double rs0 = zero_load_ratio(m, d);
   const double reference = rs0 > 0 ? rs0 : r.path.ratio;
   if (reference > 0 && r.wp != 0) r.slip = 1.0 - ws / (r.wp * reference);
   const double Fp = m.pulley[primary].moveable_side() * d.pulley[primary].axial_force_moveable;
@@ -88,6 +88,8 @@ double secondary_clamping_force(const Model& m, Data& d) {
   const ClampingControlModel& c = m.control;
   const PulleyModel& pm = m.pulley[secondary];
   ClampingControlState& s = d.control;
+  // The zero-load phase's first stage measures rs0 at its second force.
+  if (zero_load_at_second_force(m, d)) return m.opt.zero_load_second_force;
   if (c.mode == ClampingMode::fixed) return pm.clamping_force;
   if (s.engaged == 0) {
     if (operating_time(m, d) < c.start_time) return pm.clamping_force;

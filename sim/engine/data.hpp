@@ -70,6 +70,12 @@ struct ZeroLoadState {
   double spread = 0;                // their largest relative spread when the phase ended [-]
   double end_time = 0;              // when the phase ended [s]
   double settled = 0;               // 1 when the spread met the tolerance, 0 when the phase hit its cap
+  // With operation.zero_load.second_clamping_force the phase has two stages: first at that force,
+  // then at the scenario's. Each has its own windows and cap.
+  double stage = 0;                 // 0: at the second force (when there is one), 1: at the scenario's
+  double stage_start = 0;           // when the stage began [s]
+  double ratio_second = 0;          // rs0 at the second force [-]
+  double spread_second = 0, settled_second = 0;  // that stage's spread and whether it settled
 };
 
 // Where a point found its partner on a ring layer: segment (node index in the layer) and the

@@ -46,7 +46,7 @@ Sample measure(const Model& m, const Data& d) {
   s.omega_s = d.pulley[secondary].omega;
   const BeltPath path = measured_path(m, d);
   s.ratio_geometric = path.ratio;
-  s.ratio_zero_load = zero_load_ratio(d);
+  s.ratio_zero_load = zero_load_ratio(m, d);
   s.Rs = path.Rs;
   s.Rp_sheave = m.pulley[primary].radius_for_c(d.pulley[primary].c);
   s.Rs_sheave = m.pulley[secondary].radius_for_c(d.pulley[secondary].c);

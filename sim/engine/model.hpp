@@ -174,6 +174,9 @@ struct Options {
   bool zero_load_reference = false;
   double zero_load_max_time = 0;   // [s]
   double zero_load_tolerance = 0;  // relative spread [-]
+  // A second secondary force at which the phase measures rs0 first (0: none) [N]; rs0 is then
+  // linear in the secondary's actuator force through the two points (thesis eq 3.29).
+  double zero_load_second_force = 0;
   double ratio = 0;           // operating ratio rg = Rp / Rs of the rigid path
   unsigned disabled = 0;      // Part bits switched off
   bool on(Part p) const { return (disabled & unsigned(p)) == 0; }

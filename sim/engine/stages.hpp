@@ -61,8 +61,14 @@ double secondary_clamping_force(const Model& m, Data& d);
 // once measured, else the rigid path's rg.
 bool zero_load_phase(const Model& m, const Data& d);
 void update_zero_load(const Model& m, Data& d);
-// rs0 once the phase has measured it, else 0 (no phase, or not ended yet).
-double zero_load_ratio(const Data& d);
+// Whether the phase is in its first stage, at operation.zero_load.second_clamping_force (the
+// secondary's actuator gives that force then).
+bool zero_load_at_second_force(const Model& m, const Data& d);
+// rs0 once the phase has measured it, else 0 (no phase, or not ended yet). With a second force
+// rs0 is the line through the two stages' ratios at the secondary force Fs [N]; zero_load_ratio
+// takes the actuator's force of the moment (the last step's).
+double zero_load_ratio_at(const Model& m, const Data& d, double Fs);
+double zero_load_ratio(const Model& m, const Data& d);
 double held_slip_reference(const Model& m, const Data& d);
 // The operating clock: the time since the zero-load phase ended (-infinity while it lasts), or
 // the run's time without one. The load ramp, the torque shock, the clamping controller's start

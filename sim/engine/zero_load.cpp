@@ -6,6 +6,14 @@
 // rs0, and a torque-loaded run begins its load ramp, with its slip (and the slip controller's)
 // counted from rs0. The phase is also the torque runs' warm start: the free secondary settles
 // its speed without the load damping, which would push into a drifting shaft.
+//
+// rs0 depends on the clamping force (eq 3.29: the thesis's estimator looks rs0 up over Fs), because
+// the sheaves deflect in proportion to it: on the plate model at MED rs0 lies 0.75 % below rg at
+// 20 kN and 0.45 % at 9.85 kN. A slip controller that moves Fs by half would read its slip 0.3 %
+// off, the whole of its +-0.3 % band. With operation.zero_load.second_clamping_force the phase
+// measures rs0 at that force first, then at the scenario's, and the slip counts from the line
+// through the two at the secondary actuator's force of the moment (linear beyond them too: the
+// plate's deflection is linear in its load).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,10 +29,25 @@ double operating_time(const Model& m, const Data& d) {
   return d.zero_load.measured != 0 ? d.time - d.zero_load.end_time : -std::numeric_limits<double>::infinity();
 }
 
-double zero_load_ratio(const Data& d) { return d.zero_load.measured != 0 ? d.zero_load.ratio : 0.0; }
+bool zero_load_at_second_force(const Model& m, const Data& d) {
+  return zero_load_phase(m, d) && m.opt.zero_load_second_force > 0 && d.zero_load.stage == 0;
+}
+
+double zero_load_ratio_at(const Model& m, const Data& d, double Fs) {
+  const ZeroLoadState& z = d.zero_load;
+  if (z.measured == 0) return 0.0;
+  const double F2 = m.opt.zero_load_second_force;
+  if (!(F2 > 0)) return z.ratio;
+  const double F1 = m.pulley[secondary].clamping_force;
+  return z.ratio + (z.ratio_second - z.ratio) * (Fs - F1) / (F2 - F1);
+}
+
+double zero_load_ratio(const Model& m, const Data& d) {
+  return zero_load_ratio_at(m, d, d.pulley[secondary].clamping_force_applied);
+}
 
 double held_slip_reference(const Model& m, const Data& d) {
-  const double rs0 = zero_load_ratio(d);
+  const double rs0 = zero_load_ratio(m, d);
   return rs0 > 0 ? rs0 : m.opt.ratio;
 }
 
@@ -57,12 +80,24 @@ void update_zero_load(const Model& m, Data& d) {
     z.sum_ws = z.sum_wp = 0;
     z.window_start = d.time + dt;
   }
-  // The cap ends the phase on the step it is reached, with the last three closed windows (the
+  // The cap ends the stage on the step it is reached, with the last three closed windows (the
   // scenario keeps it at three windows or more: operation.zero_load.max_time).
-  const bool capped = d.time + dt >= m.opt.zero_load_max_time - 0.5 * dt;
+  const bool capped = d.time + dt >= z.stage_start + m.opt.zero_load_max_time - 0.5 * dt;
   if (z.windows < 3 || (!closes && !capped)) return;
   const auto [spread, mean] = spread_and_mean(z.recent);
   if (spread > m.opt.zero_load_tolerance && !capped) return;
+  if (zero_load_at_second_force(m, d)) {
+    // rs0 at the second force; the scenario's force comes back, and with it fresh windows.
+    z.ratio_second = mean;
+    z.spread_second = spread;
+    z.settled_second = spread <= m.opt.zero_load_tolerance ? 1 : 0;
+    z.stage = 1;
+    z.stage_start = z.window_start = d.time + dt;
+    z.windows = 0;
+    z.sum_ws = z.sum_wp = 0;
+    z.recent = {};
+    return;
+  }
   z.spread = spread;
   z.ratio = mean;
   z.settled = z.spread <= m.opt.zero_load_tolerance ? 1 : 0;

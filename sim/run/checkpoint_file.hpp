@@ -20,7 +20,7 @@
 namespace pushbelt {
 
 // Bump when the payload's layout changes: an older file is then refused, not misread.
-inline constexpr std::uint64_t checkpoint_version = 4;
+inline constexpr std::uint64_t checkpoint_version = 5;
 
 // What the run loop (sim/run/run.cpp) keeps between steps besides Data and the measurements.
 struct RunLoopState {

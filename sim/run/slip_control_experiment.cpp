@@ -160,7 +160,7 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan) {
 
 void add_zero_load_phase(const Scenario& s, SlipControlCase& c) {
   if (s.operation.slip_reference != "zero-load") return;
-  c.end_time += s.operation.zero_load_max_time;
+  c.end_time += zero_load_phase_cap(s);
   for (Override& o : c.sets) {
     if (o.key == "simulation.end_time") o.value = exact_number(c.end_time);
   }

@@ -99,8 +99,8 @@ struct SlipControlCase {
 std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan);
 // The plan's times count on the operating clock. On a scenario whose slip counts from the zero-load
 // ratio (operation.slip_reference: zero-load), that clock starts when the free phase that measures
-// rs0 ends (docs/sheaves.md), so the phase's cap (operation.zero_load.max_time) comes on top of the
-// case's end; `s` is the case's resolved scenario. Nothing changes for slip against rg.
+// rs0 ends (docs/sheaves.md), so the phase's cap (zero_load_phase_cap) comes on top of the case's
+// end; `s` is the case's resolved scenario. Nothing changes for slip against rg.
 void add_zero_load_phase(const Scenario& s, SlipControlCase& c);
 
 // Means over a run's hold window [t0, t1] of timeseries.csv.

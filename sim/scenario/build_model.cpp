@@ -454,6 +454,7 @@ Model build_model(const Scenario& s) {
   m.opt.zero_load_reference = s.operation.slip_reference == "zero-load";
   m.opt.zero_load_max_time = s.operation.zero_load_max_time;
   m.opt.zero_load_tolerance = s.operation.zero_load_tolerance;
+  m.opt.zero_load_second_force = s.operation.zero_load_second_force;
   m.opt.ratio = s.operation.ratio;
   m.opt.disabled = disabled_parts(s.simulation.disable, s.source);
   build_sheave_deflection(s, m);

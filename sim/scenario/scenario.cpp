@@ -511,6 +511,23 @@ void check_consistency(const Scenario& s, const Entries& entries) {
            "geometric (or operation.primary_drive: speed)");
     }
   }
+  // rs0 at a second force: the phase sets that force on the secondary's actuator, and a line
+  // through two points needs them apart (a tenth of the scenario's force at least).
+  if (const double F2 = s.operation.zero_load_second_force; F2 > 0) {
+    const double F1 = s.operation.secondary_clamping_force;
+    if (s.operation.slip_reference != "zero-load") {
+      fail("operation.zero_load.second_clamping_force", "is a force of the zero-load phase, and operation.slip_reference is not 'zero-load'",
+           "0 (or operation.slip_reference: zero-load)");
+    }
+    if (s.operation.secondary_sheave != "force") {
+      fail("operation.zero_load.second_clamping_force", "needs a force-controlled secondary sheave (operation.secondary_sheave: force)", "0");
+    }
+    if (std::fabs(F2 - F1) < 0.1 * F1) {
+      fail("operation.zero_load.second_clamping_force",
+           "within a tenth of operation.secondary_clamping_force (" + short_number(F1) + " N): two forces that close give no slope",
+           "0, or value <= " + short_number(0.9 * F1) + " N, or value >= " + short_number(1.1 * F1) + " N");
+    }
+  }
   if (s.operation.primary_drive == "torque" && s.operation.secondary_load == "torque") {
     fail("operation.secondary_load", "with a torque-driven primary the secondary must be speed-controlled (else nothing sets the speed)",
          "speed");
@@ -554,6 +571,11 @@ Override parse_override(const std::string& arg) {
     throw InputError("--set", 0, excerpt(arg), "expected key.path=value", "key.path=value, keys as in docs/scenario.md");
   }
   return {arg.substr(0, eq), arg.substr(eq + 1)};
+}
+
+double zero_load_phase_cap(const Scenario& s) {
+  if (s.operation.slip_reference != "zero-load") return 0.0;
+  return (s.operation.zero_load_second_force > 0 ? 2.0 : 1.0) * s.operation.zero_load_max_time;
 }
 
 Scenario load_scenario(const std::optional<std::string>& file, const std::vector<Override>& overrides) {

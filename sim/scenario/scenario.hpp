@@ -125,6 +125,7 @@ struct Scenario {
     std::string slip_reference;           // "geometric" (rg) or "zero-load" (rs0, thesis eq 3.26-3.28)
     double zero_load_max_time = 0;        // cap of the zero-load phase [s]
     double zero_load_tolerance = 0;       // spread of its last three windows' speed ratios [-]
+    double zero_load_second_force = 0;    // a second Fs at which rs0 is measured first (eq 3.29); 0: none [N]
     std::string primary_sheave;           // "position" (ratio held) or "force"
     std::string secondary_sheave;         // "force" or "position"
     double primary_clamping_force = 0;    // Fp when the primary sheave is force-controlled [N]
@@ -232,6 +233,11 @@ Override parse_override(const std::string& arg);
 // and the consistency between keys. Throws InputError (file, line, key, allowed range) on any
 // problem; the first problem found is reported.
 Scenario load_scenario(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});
+
+// The longest a zero-load phase runs before the operating clock starts [s]: 0 for slip against rg,
+// operation.zero_load.max_time per stage otherwise (two with a second clamping force). A plan of
+// runs adds it to each run's end.
+double zero_load_phase_cap(const Scenario& s);
 
 // The resolved scenario as YAML, every key with its value and a comment saying where it came from.
 std::string resolved_scenario_yaml(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});

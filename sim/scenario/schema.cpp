@@ -445,6 +445,11 @@ Table build_table() {
   t.real("operation.zero_load.tolerance", "-", open_interval(0, 0.01),
          "The zero-load phase ends when its last three windows' speed ratios agree within this relative spread.",
          [](Scenario& s) -> double& { return s.operation.zero_load_tolerance; });
+  t.real("operation.zero_load.second_clamping_force", "N", non_negative(),
+         "A second secondary clamping force at which the zero-load phase measures rs0 first (thesis eq 3.29: rs0 depends on Fs on "
+         "deflecting sheaves); the slip then counts from rs0 interpolated linearly in the secondary's actuator force. 0: rs0 at "
+         "operation.secondary_clamping_force only.",
+         [](Scenario& s) -> double& { return s.operation.zero_load_second_force; });
   t.real("operation.torque_shock.factor", "-", at_least(1),
          "Peak of a torque shock on a torque-controlled secondary load, in units of the load torque (1: no shock); thesis fig 5.5.",
          [](Scenario& s) -> double& { return s.operation.shock_factor; });

@@ -89,7 +89,7 @@ void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
   p.end_time = len.cap * p.revolution_time;
   // A zero-load scenario first measures rs0, with the secondary free: the cap of that phase comes
   // on top of the point's own.
-  if (s.operation.slip_reference == "zero-load") p.end_time += s.operation.zero_load_max_time;
+  p.end_time += zero_load_phase_cap(s);
   p.average_length = len.average * p.revolution_time;
   p.sets = {{"operation.ratio", text(p.ratio)},
             {"operation.primary_speed", text(p.primary_speed)},

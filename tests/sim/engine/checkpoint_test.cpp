@@ -85,6 +85,29 @@ TEST(Checkpoint, RestoredZeroLoadPhaseStepsOnToTheSameBits) {
   EXPECT_EQ(after.zero_load.settled, 0.0);
 }
 
+// The same with rs0 measured at a second force first: saved in the second stage (the first capped
+// at step 150, the second caps at 300), with the first stage's ratio and the actuator back at the
+// scenario's force.
+TEST(Checkpoint, RestoredSecondStageOfTheZeroLoadPhaseStepsOnToTheSameBits) {
+  const double dt = test::reference_model().opt.dt;
+  const Model m = test::reference_model({{"operation.secondary_load", "speed"},
+                                         {"operation.slip_reference", "zero-load"},
+                                         {"operation.zero_load.second_clamping_force", "12000"},
+                                         {"simulation.average_window", std::to_string(45 * dt)},
+                                         {"operation.zero_load.max_time", std::to_string(150 * dt)},
+                                         {"operation.zero_load.tolerance", "1e-12"}});
+  Data before = scenes::loaded_belt(m, 100);
+  EXPECT_EQ(before.zero_load.stage, 0.0);
+  EXPECT_EQ(before.pulley[secondary].clamping_force_applied, 12000.0);
+  before = scenes::loaded_belt(m, 200);
+  EXPECT_EQ(before.zero_load.stage, 1.0);
+  EXPECT_GT(before.zero_load.ratio_second, 0.0);
+  EXPECT_EQ(before.pulley[secondary].clamping_force_applied, 20000.0);
+  expect_restored_run_continues_bit_for_bit(m);
+  const Data after = scenes::loaded_belt(m, 350);
+  EXPECT_EQ(after.zero_load.measured, 1.0);
+}
+
 TEST(Checkpoint, DoublesKeepEveryBit) {
   // Values a decimal text would round or lose: subnormal, signed zero, infinity, the largest.
   std::vector<double> v = {5e-324, -0.0, std::numeric_limits<double>::infinity(), 1.7976931348623157e308, 0.1 + 0.2};

@@ -75,6 +75,55 @@ TEST(ZeroLoad, DriftingRatioRunsToTheCapAndEndsUnsettled) {
   EXPECT_NEAR(d.zero_load.spread, 2 * 0.01 * 0.05 / (1.0 - 0.05 * 0.085), 1e-6);
 }
 
+// With a second clamping force the phase measures rs0 there first, the secondary's actuator giving
+// that force, then at the scenario's force over fresh windows; rs0 is then the line through the two
+// (eq 3.29) at the actuator's force of the moment, beyond the two forces too.
+TEST(ZeroLoad, SecondForceStageComesFirstAndTheLineThroughBothGivesRs0) {
+  Model m = window_model(1.0);
+  m.pulley[secondary].clamping_force = 20000;
+  m.opt.zero_load_second_force = 10000;
+  Data d;
+  double stage_switch = -1;
+  while (zero_load_phase(m, d) && d.time < 1.0) {
+    const bool first = zero_load_at_second_force(m, d);
+    EXPECT_EQ(secondary_clamping_force(m, d), first ? 10000.0 : 20000.0) << "at t = " << d.time;
+    d.pulley[primary].omega = 150;
+    d.pulley[secondary].omega = 150 * (first ? 0.995 : 0.990);  // less deflection at the smaller force
+    update_zero_load(m, d);
+    if (first && !zero_load_at_second_force(m, d)) stage_switch = d.time + m.opt.dt;
+    d.time += m.opt.dt;
+  }
+  ASSERT_FALSE(zero_load_phase(m, d));
+  EXPECT_NEAR(stage_switch, 0.03, 1.5 * m.opt.dt);
+  EXPECT_NEAR(d.zero_load.end_time, 0.06, 3 * m.opt.dt);  // three fresh windows after the switch
+  EXPECT_NEAR(d.zero_load.ratio_second, 0.995, 1e-12);
+  EXPECT_NEAR(d.zero_load.ratio, 0.990, 1e-12);
+  EXPECT_EQ(d.zero_load.settled_second, 1);
+  EXPECT_NEAR(zero_load_ratio_at(m, d, 20000), 0.990, 1e-12);
+  EXPECT_NEAR(zero_load_ratio_at(m, d, 10000), 0.995, 1e-12);
+  EXPECT_NEAR(zero_load_ratio_at(m, d, 15000), 0.9925, 1e-12);
+  EXPECT_NEAR(zero_load_ratio_at(m, d, 5000), 0.9975, 1e-12);  // extrapolated: deflection is linear in force
+  d.pulley[secondary].clamping_force_applied = 12500;
+  EXPECT_NEAR(zero_load_ratio(m, d), 0.99375, 1e-12);
+  EXPECT_EQ(held_slip_reference(m, d), zero_load_ratio(m, d));
+}
+
+// Each stage has its own cap: a ratio that never settles ends the first stage at the cap and the
+// phase at twice the cap.
+TEST(ZeroLoad, EachStageRunsToItsOwnCap) {
+  Model m = window_model(0.1);
+  m.pulley[secondary].clamping_force = 20000;
+  m.opt.zero_load_second_force = 10000;
+  Data d;
+  run_phase(m, d, [](double t) { return std::pair{150.0, 150.0 * 2.2 * (1.0 - 0.05 * t)}; }, 1.0);
+  EXPECT_FALSE(zero_load_phase(m, d));
+  EXPECT_NEAR(d.zero_load.stage_start, 0.1, 1.5 * m.opt.dt);
+  EXPECT_NEAR(d.zero_load.end_time, 0.2, 3 * m.opt.dt);
+  EXPECT_EQ(d.zero_load.settled_second, 0);
+  EXPECT_EQ(d.zero_load.settled, 0);
+  EXPECT_GT(d.zero_load.ratio_second, d.zero_load.ratio);  // the first stage saw the earlier, larger ratio
+}
+
 // The reference belt at MED, its secondary speed-controlled to 1 % of slip against rs0: while the
 // phase lasts the secondary motor gives no torque at all; then rs0 is the ratio of the integrated
 // shaft speeds over the phase's last three windows (integrated here, independently), and the

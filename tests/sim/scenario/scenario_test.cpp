@@ -183,6 +183,28 @@ TEST(Scenario, ZeroLoadReferenceNeedsThreeWindowsAndASpeedHeldPrimary) {
   EXPECT_EQ(error_of("operation:\n  zero_load:\n    tolerance: 0.02\n").key(), "operation.zero_load.tolerance");
 }
 
+// rs0 at a second clamping force (eq 3.29) belongs to a zero-load phase on a force-held secondary
+// sheave, at a force far enough from the scenario's (20 kN) to give a slope.
+TEST(Scenario, SecondZeroLoadForceNeedsThePhaseAForceHeldSheaveAndADistinctForce) {
+  const std::string key = "operation.zero_load.second_clamping_force";
+  const InputError geometric = error_of("operation:\n  zero_load:\n    second_clamping_force: 10000\n");
+  EXPECT_EQ(geometric.key(), key);
+  EXPECT_NE(std::string(geometric.what()).find("slip_reference"), std::string::npos) << geometric.what();
+  const std::string phase = "operation:\n  slip_reference: zero-load\n  secondary_load: speed\n";
+  const InputError held = error_of(phase + "  secondary_sheave: position\n  zero_load:\n    second_clamping_force: 10000\n");
+  EXPECT_EQ(held.key(), key);
+  EXPECT_NE(std::string(held.what()).find("secondary_sheave"), std::string::npos) << held.what();
+  const InputError close = error_of(phase + "  zero_load:\n    second_clamping_force: 19000\n");
+  EXPECT_EQ(close.key(), key);
+  EXPECT_NE(std::string(close.what()).find("value <= 18000 N"), std::string::npos) << close.what();
+  EXPECT_EQ(error_of(phase + "  zero_load:\n    second_clamping_force: -1\n").key(), key);
+  // Two stages, each with its own cap.
+  const Scenario s = load_scenario(std::nullopt, {{"operation.slip_reference", "zero-load"}, {"operation.secondary_load", "speed"},
+                                                  {key, "10000"}, {"operation.zero_load.max_time", "0.15"}});
+  EXPECT_NEAR(zero_load_phase_cap(s), 0.3, 1e-15);
+  EXPECT_EQ(zero_load_phase_cap(load_scenario(std::nullopt)), 0.0);
+}
+
 TEST(Scenario, DocumentationFileIsCurrent) {
   EXPECT_EQ(test::slurp(std::string(PUSHBELT_SOURCE_DIR) + "/docs/scenario.md"), scenario_documentation())
       << "run `make docs` to regenerate docs/scenario.md";
