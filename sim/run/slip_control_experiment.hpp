@@ -100,7 +100,9 @@ std::vector<SlipControlCase> slip_control_cases(const SlipControlPlan& plan);
 // The plan's times count on the operating clock. On a scenario whose slip counts from the zero-load
 // ratio (operation.slip_reference: zero-load), that clock starts when the free phase that measures
 // rs0 ends (docs/sheaves.md), so the phase's cap (zero_load_phase_cap) comes on top of the case's
-// end; `s` is the case's resolved scenario. Nothing changes for slip against rg.
+// end. The phase also measures rs0 at the actuator's minimum force (the controllers take Fs down
+// there), unless the scenario gives its own operation.zero_load.second_clamping_force: two stages,
+// two caps. `s` is the case's resolved scenario. Nothing changes for slip against rg.
 void add_zero_load_phase(const Scenario& s, SlipControlCase& c);
 
 // Means over a run's hold window [t0, t1] of timeseries.csv.

@@ -58,25 +58,35 @@ TEST(SlipControlExperiment, FullPlanIsEveryRatioTorqueAndStrategyWithTheEventsAt
 }
 
 // The plan's times are the operating clock's; on a zero-load scenario that clock starts after the
-// free phase, so every case runs the phase's cap longer, and its resolved scenario says so.
+// free phase, so every case runs the phase's cap longer, and its resolved scenario says so. The
+// phase measures rs0 at the actuator's minimum force too (two stages, two caps), or at the
+// scenario's own second force.
 TEST(SlipControlExperiment, ZeroLoadScenarioGivesEveryCaseThePhasesCapOnTop) {
   const SlipControlPlan plan = full_slip_control_plan();
   const std::vector<Override> zero_load = {{"operation.slip_reference", "zero-load"}, {"operation.zero_load.max_time", "0.15"}};
-  for (SlipControlCase c : slip_control_cases(plan)) {
-    const double planned = c.end_time;
-    std::vector<Override> sets = zero_load;
+  std::vector<Override> own_force = zero_load;
+  own_force.push_back({"operation.zero_load.second_clamping_force", "12000"});
+  // The researcher's keys, then the case's (as the experiment resolves a case).
+  const auto resolve = [](std::vector<Override> sets, const SlipControlCase& c) {
     sets.insert(sets.end(), c.sets.begin(), c.sets.end());
-    SlipControlCase plain = c;
-    add_zero_load_phase(load_scenario(std::nullopt, c.sets), plain);  // slip against rg: unchanged
-    EXPECT_EQ(plain.end_time, planned) << c.id;
-    add_zero_load_phase(load_scenario(std::nullopt, sets), c);
-    EXPECT_NEAR(c.end_time, planned + 0.15, 1e-12) << c.id;
-    sets = zero_load;
-    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
-    const Scenario s = load_scenario(std::nullopt, sets);
-    EXPECT_NEAR(s.simulation.end_time, planned + 0.15, 1e-12) << c.id;
+    return load_scenario(std::nullopt, sets);
+  };
+  for (const SlipControlCase& planned : slip_control_cases(plan)) {
+    SlipControlCase plain = planned, phased = planned, own = planned;
+    add_zero_load_phase(resolve({}, plain), plain);  // slip against rg: unchanged
+    EXPECT_EQ(plain.end_time, planned.end_time) << planned.id;
+    add_zero_load_phase(resolve(zero_load, phased), phased);
+    EXPECT_NEAR(phased.end_time, planned.end_time + 2 * 0.15, 1e-12) << planned.id;
+    const Scenario s = resolve(zero_load, phased);
+    EXPECT_NEAR(s.simulation.end_time, phased.end_time, 1e-12) << planned.id;
+    EXPECT_EQ(s.operation.zero_load_second_force, plan.minimum_clamping_force) << planned.id;
     // The events keep their operating-clock times: the phase moves them in the run, not in the plan.
-    EXPECT_NEAR(s.control.slip_step_time, plan.hold_end, 1e-12) << c.id;
+    EXPECT_NEAR(s.control.slip_step_time, plan.hold_end, 1e-12) << planned.id;
+    // A second force of the scenario's own stays.
+    add_zero_load_phase(resolve(own_force, own), own);
+    const Scenario s_own = resolve(own_force, own);
+    EXPECT_EQ(s_own.operation.zero_load_second_force, 12000.0) << planned.id;
+    EXPECT_NEAR(s_own.simulation.end_time, planned.end_time + 2 * 0.15, 1e-12) << planned.id;
   }
 }
 
