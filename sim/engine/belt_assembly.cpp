@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "contact/ring_spline.hpp"
+#include "sim/engine/stages.hpp"
 
 namespace pushbelt {
 namespace {
@@ -115,12 +116,14 @@ void assemble_belt(const Model& m, Data& d) {
       const double R = pi == primary ? m.path.Rp : m.path.Rs;
       const double wrap = pi == primary ? m.path.wrap_primary : m.path.wrap_secondary;
       const double blocks_in_wrap = nb * R * wrap / pitch.length();
-      const double flank_force = pm.clamping_force / (blocks_in_wrap * pm.cos_beta);
+      // The force the actuator gives first: a zero-load phase with a second force starts there.
+      const double F = pi == secondary && zero_load_at_second_force(m, d) ? m.opt.zero_load_second_force : pm.clamping_force;
+      const double flank_force = F / (blocks_in_wrap * pm.cos_beta);
       // The per-point stiffness is the level's split over the rows, so this holds for any layout.
       const double per_point = 2.0 * flank_force / m.block.flank_points.size();
       const double penetration = per_point / m.block_pulley.stiffness;
       ps.c += -pm.moveable_side() * 2.0 * penetration / pm.cos_beta;
-      ps.clamping_force_applied = pm.clamping_force;
+      ps.clamping_force_applied = F;
     }
   }
 

@@ -108,6 +108,25 @@ TEST(ZeroLoad, SecondForceStageComesFirstAndTheLineThroughBothGivesRs0) {
   EXPECT_EQ(held_slip_reference(m, d), zero_load_ratio(m, d));
 }
 
+// The belt is assembled for the force its secondary gets first: with a second force, the sheave is
+// closed onto the blocks for that force (the flank compression that carries it), not the scenario's.
+TEST(ZeroLoad, BeltIsAssembledForTheSecondForceItStartsAt) {
+  const std::vector<Override> phase = {{"operation.secondary_load", "speed"}, {"operation.slip_reference", "zero-load"}};
+  std::vector<Override> second = phase;
+  second.push_back({"operation.zero_load.second_clamping_force", "10000"});
+  const Model m1 = scenes::reference_model(phase), m2 = scenes::reference_model(second);
+  Data d1 = make_data(m1), d2 = make_data(m2);
+  assemble_belt(m1, d1);
+  assemble_belt(m2, d2);
+  EXPECT_EQ(d1.pulley[secondary].clamping_force_applied, 20000.0);
+  EXPECT_EQ(d2.pulley[secondary].clamping_force_applied, 10000.0);
+  // The pre-closure is linear in the force: half the force, half the sheave's travel past c_target.
+  const double travel1 = d1.pulley[secondary].c - m1.pulley[secondary].c_target;
+  const double travel2 = d2.pulley[secondary].c - m2.pulley[secondary].c_target;
+  EXPECT_NE(travel1, 0.0);
+  EXPECT_NEAR(travel2, 0.5 * travel1, 1e-12 * std::fabs(travel1));
+}
+
 // Each stage has its own cap: a ratio that never settles ends the first stage at the cap and the
 // phase at twice the cap.
 TEST(ZeroLoad, EachStageRunsToItsOwnCap) {
