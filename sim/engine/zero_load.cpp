@@ -10,10 +10,10 @@
 // rs0 depends on the clamping force (eq 3.29: the thesis's estimator looks rs0 up over Fs), because
 // the sheaves deflect in proportion to it: on the plate model at MED the reference belt's rs0 lies
 // 0.77 % below rg at 20 kN and 0.13 % at 8.2 kN. A slip controller that takes Fs down to its
-// minimum would read its slip 0.6 % off, twice its +-0.3 % band. With operation.zero_load.second_clamping_force the phase
-// measures rs0 at that force first, then at the scenario's, and the slip counts from the line
-// through the two at the secondary actuator's force of the moment (linear beyond them too: the
-// plate's deflection is linear in its load).
+// minimum would read its slip 0.6 % off, twice its +-0.3 % band. With
+// operation.zero_load.second_clamping_force the phase measures rs0 at that force first, then at
+// the scenario's, and the slip counts from the line through the two at the secondary actuator's
+// force of the moment (linear beyond them too: the plate's deflection is linear in its load).
 #include <algorithm>
 #include <cmath>
 #include <limits>
