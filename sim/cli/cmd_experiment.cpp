@@ -80,6 +80,11 @@ std::vector<double> operating_time(const CaseData& d) {
   return t;
 }
 
+// The hold window's means of a case, on its operating clock.
+HoldMeasurement hold_of(const CaseData& d, const SlipControlPlan& plan) {
+  return measure_hold(*d.ts, d.scenario, d.clock + plan.hold_start, d.clock + plan.hold_end);
+}
+
 void write_table(const fs::path& path, const CsvTable& t) { atomic_write_file(path.string(), t.text()); }
 
 // Efficiency against torque, per ratio and strategy, and slip control's gain over each baseline.
@@ -96,7 +101,7 @@ void efficiency_outputs(const fs::path& dir, const SlipControlPlan& plan, const 
       for (const ClampingStrategy& st : plan.strategies) {
         for (const auto& [id, d] : data) {
           if (d.c->step || d.c->ratio.name != r.name || d.c->torque != T || d.c->strategy != st.name || !d.ts) continue;
-          const HoldMeasurement h = measure_hold(*d.ts, d.scenario, d.clock + plan.hold_start, d.clock + plan.hold_end);
+          const HoldMeasurement h = hold_of(d, plan);
           const MinimumForceTorques below = minimum_force_torques(d.scenario, h.Fp / h.Fs);  // at the measured Psi
           const double T_min = st.name == strategy_slip ? below.slip : below.safety;
           by[st.name] = h;
@@ -148,7 +153,7 @@ void shock_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::
     const std::vector<double> time = operating_time(d), slip = smoothed(column(d, run_files::ts::slip), 20);
     const std::vector<double> Ts = column(d, run_files::ts::Ts), F = column(d, run_files::ts::clamping_force_s);
     const bool slip_ctrl = d.c->strategy == strategy_slip;
-    const double before = measure_hold(*d.ts, d.scenario, d.clock + plan.hold_start, d.clock + plan.hold_end).slip;
+    const double before = hold_of(d, plan).slip;
     const ShockMeasurement m = measure_shock(time, slip, t0, t1, slip_ctrl ? d.c->ratio.setpoint : before, hold_band);
     for (std::size_t i = 0; i < time.size(); ++i) {
       if (time[i] >= t0 - 0.05) series.add({d.c->strategy, time[i], slip[i], Ts[i], F[i]});
@@ -277,7 +282,7 @@ int experiment_command(const ExperimentOptions& o) {
           try {
             d.clock = summary->operating_clock_start;
             d.ts = CsvColumns::read(ts.string());
-            measure_hold(*d.ts, d.scenario, d.clock + plan.hold_start, d.clock + plan.hold_end);  // reaches the window
+            hold_of(d, plan);  // reaches the window
           } catch (const InputError& e) {
             std::fprintf(stderr, "pushbelt experiment slip-control: case %s left out: %s\n", c.id.c_str(), e.what());
             d.ts.reset();

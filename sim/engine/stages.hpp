@@ -69,6 +69,8 @@ bool zero_load_at_second_force(const Model& m, const Data& d);
 // takes the actuator's force of the moment (the last step's).
 double zero_load_ratio_at(const Model& m, const Data& d, double Fs);
 double zero_load_ratio(const Model& m, const Data& d);
+// The line's slope d(rs0)/d(Fs) [1/N] once both stages are measured, else 0.
+double zero_load_ratio_slope(const Model& m, const Data& d);
 double held_slip_reference(const Model& m, const Data& d);
 // The operating clock: the time since the zero-load phase ended (-infinity while it lasts), or
 // the run's time without one. The load ramp, the torque shock, the clamping controller's start

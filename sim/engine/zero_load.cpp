@@ -33,13 +33,17 @@ bool zero_load_at_second_force(const Model& m, const Data& d) {
   return zero_load_phase(m, d) && m.opt.zero_load_second_force > 0 && d.zero_load.stage == 0;
 }
 
+double zero_load_ratio_slope(const Model& m, const Data& d) {
+  const ZeroLoadState& z = d.zero_load;
+  const double F2 = m.opt.zero_load_second_force;
+  if (z.measured == 0 || !(F2 > 0)) return 0.0;
+  return (z.ratio_second - z.ratio) / (F2 - m.pulley[secondary].clamping_force);
+}
+
 double zero_load_ratio_at(const Model& m, const Data& d, double Fs) {
   const ZeroLoadState& z = d.zero_load;
   if (z.measured == 0) return 0.0;
-  const double F2 = m.opt.zero_load_second_force;
-  if (!(F2 > 0)) return z.ratio;
-  const double F1 = m.pulley[secondary].clamping_force;
-  return z.ratio + (z.ratio_second - z.ratio) * (Fs - F1) / (F2 - F1);
+  return z.ratio + zero_load_ratio_slope(m, d) * (Fs - m.pulley[secondary].clamping_force);
 }
 
 double zero_load_ratio(const Model& m, const Data& d) {

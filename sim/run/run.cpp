@@ -417,10 +417,9 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
     }
     // The first stage's rs0 at the second force, and the line's slope through the two (eq 3.29).
     if (const double F2 = m.opt.zero_load_second_force; F2 > 0 && z.stage != 0) {
-      const double F1 = m.pulley[secondary].clamping_force;
       j.key("second_force").begin_object().field("clamping_force", F2).measurement("ratio", z.ratio_second);
       j.field("settled", z.settled_second != 0).measurement("spread", z.spread_second).measurement("stage_end_time", z.stage_start);
-      if (z.measured != 0) j.measurement("ratio_per_newton", (z.ratio - z.ratio_second) / (F1 - F2));
+      if (z.measured != 0) j.measurement("ratio_per_newton", zero_load_ratio_slope(m, d));
       j.end_object();
     }
     j.end_object();

@@ -162,13 +162,13 @@ void add_zero_load_phase(const Scenario& s, SlipControlCase& c) {
   if (s.operation.slip_reference != "zero-load") return;
   // Both strategies move Fs far below the phase's force, down to the actuator's minimum: rs0 is
   // measured there too, unless the scenario names its own second force (eq 3.29's table along Fs).
-  double cap = zero_load_phase_cap(s);
+  double second = s.operation.zero_load_second_force;
   const double F_min = s.control.minimum_clamping_force;
-  if (s.operation.zero_load_second_force == 0 && F_min <= 0.9 * s.operation.secondary_clamping_force) {
+  if (second == 0 && F_min <= 0.9 * s.operation.secondary_clamping_force) {
+    second = F_min;
     c.sets.push_back({"operation.zero_load.second_clamping_force", exact_number(F_min)});
-    cap = 2 * s.operation.zero_load_max_time;
   }
-  c.end_time += cap;
+  c.end_time += zero_load_phase_cap(s, second);
   for (Override& o : c.sets) {
     if (o.key == "simulation.end_time") o.value = exact_number(c.end_time);
   }

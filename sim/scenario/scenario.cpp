@@ -573,10 +573,12 @@ Override parse_override(const std::string& arg) {
   return {arg.substr(0, eq), arg.substr(eq + 1)};
 }
 
-double zero_load_phase_cap(const Scenario& s) {
+double zero_load_phase_cap(const Scenario& s, double second_force) {
   if (s.operation.slip_reference != "zero-load") return 0.0;
-  return (s.operation.zero_load_second_force > 0 ? 2.0 : 1.0) * s.operation.zero_load_max_time;
+  return (second_force > 0 ? 2.0 : 1.0) * s.operation.zero_load_max_time;
 }
+
+double zero_load_phase_cap(const Scenario& s) { return zero_load_phase_cap(s, s.operation.zero_load_second_force); }
 
 Scenario load_scenario(const std::optional<std::string>& file, const std::vector<Override>& overrides) {
   const Entries entries = collect(file, overrides);

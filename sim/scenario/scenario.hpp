@@ -236,8 +236,9 @@ Scenario load_scenario(const std::optional<std::string>& file, const std::vector
 
 // The longest a zero-load phase runs before the operating clock starts [s]: 0 for slip against rg,
 // operation.zero_load.max_time per stage otherwise (two with a second clamping force). A plan of
-// runs adds it to each run's end.
+// runs adds it to each run's end. The second form takes the second force a plan gives the runs.
 double zero_load_phase_cap(const Scenario& s);
+double zero_load_phase_cap(const Scenario& s, double second_force);
 
 // The resolved scenario as YAML, every key with its value and a comment saying where it came from.
 std::string resolved_scenario_yaml(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});
