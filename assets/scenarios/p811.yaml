@@ -93,6 +93,7 @@ belt:
     axial_integration: explicit # explicit springs, or implicit (cyclic tridiagonal solve per layer)
     implicit_theta: 1.0         # implicit only: 1 backward Euler, 0.5 midpoint
     fit_clearance: 0.0          # m, layers equally strained at assembly
+    fit_clamping_force: 20000   # N: the rings are cut to carry this force's tension at assembly
     axial_damping_ratio: 0.05   # fraction of critical
 
 friction:

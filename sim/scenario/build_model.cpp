@@ -109,15 +109,14 @@ BlockModel make_block(const Scenario& s) {
 
 }  // namespace
 
-// Assembly tension from the clamping force on the force-controlled pulley at zero torque: the
-// radial balance of a belt element on the arc, S / R = 2 q_N sin(beta), integrated over the wrap
-// alpha for the axial force F = q_N cos(beta) R alpha, gives S = 2 F tan(beta) / alpha.
-double assembly_tension(const Scenario& s, const BeltPath& path) {
-  const bool secondary_force = s.operation.secondary_sheave == "force";
-  const double force = secondary_force ? s.operation.secondary_clamping_force : s.operation.primary_clamping_force;
-  const double wrap = secondary_force ? path.wrap_secondary : path.wrap_primary;
-  return 2.0 * force * std::tan(s.variator.wedge_angle) / wrap;
-}
+// Tension the rings are cut to carry: that of belt.rings.fit_clamping_force at zero torque with
+// equal running radii. The radial balance of a belt element on the arc, S / R = 2 q_N sin(beta),
+// integrated over the wrap alpha for the axial force F = q_N cos(beta) R alpha, gives
+// S = 2 F tan(beta) / alpha, and alpha = pi on both pulleys at rg 1. The force and the ratio are
+// the belt's, not the scenario's: with the operating clamping force, a run at 9,850 N had rings
+// 6.2e-4 longer (3 layers) than one at 20 kN, another belt with its own free ratio and traction;
+// with the operating ratio's wrap, the reference's LOW and OD belts differed by 4e-5 and 6e-5.
+double ring_fit_tension(const Scenario& s) { return 2.0 * s.belt.rings.fit_clamping_force * std::tan(s.variator.wedge_angle) / pi; }
 
 namespace {
 
@@ -149,7 +148,7 @@ RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path
   r.density = in.density;
   r.EA = in.youngs_modulus * in.thickness * in.width;
   r.pack_z = {b.geom.pack_center_z(), -b.geom.pack_center_z()};
-  r.assembly_tension = assembly_tension(s, path);
+  r.assembly_tension = ring_fit_tension(s);
   const double strain = r.assembly_tension / (r.packs * r.layers * r.EA);
   for (int k = 0; k < r.layers; ++k) {
     const double h = b.geom.saddle_height + (k + 0.5) * in.thickness;

@@ -64,8 +64,9 @@ MinimumForceTorques minimum_force_torques(const Scenario& s, double psi);
 // time step above the critical estimate, a belt that cannot be assembled.
 Model build_model(const Scenario& s);
 
-// Tension of both ring packs together at assembly, S = 2 F tan(beta) / wrap for the clamping force
-// of the force-controlled pulley at zero torque: the state in which the belt has its play [N].
-double assembly_tension(const Scenario& s, const BeltPath& path);
+// Tension of both ring packs together that the rings' free lengths are cut for: S = 2 F tan(beta) /
+// pi, belt.rings.fit_clamping_force at zero torque and rg 1. The belt is assembled on the
+// operating path with its rings at this tension, the state in which it has its play [N].
+double ring_fit_tension(const Scenario& s);
 
 }  // namespace pushbelt

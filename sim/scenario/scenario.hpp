@@ -86,6 +86,7 @@ struct Scenario {
       std::string axial_integration;   // "explicit" or "implicit" (belt/ring_axial_implicit.hpp)
       double implicit_theta = 1;       // where in the step the implicit axial force is taken [-]
       double fit_clearance = 0;        // length of a layer over 2 pi t plus the one beneath [m]
+      double fit_clamping_force = 0;   // clamping force whose assembly tension sets the free lengths [N]
       double axial_damping_ratio = 0;  // of the axial springs between nodes [-]
     } rings;
   } belt;

@@ -351,6 +351,9 @@ Table build_table() {
   t.real("belt.rings.fit_clearance", "m", closed_interval(-1e-3, 1e-3),
          "Length by which each layer exceeds the one beneath beyond 2 pi t (0: all layers equally strained at assembly).",
          [](Scenario& s) -> double& { return s.belt.rings.fit_clearance; });
+  t.real("belt.rings.fit_clamping_force", "N", Range{0.0, Bound::open, 2e5, Bound::closed},
+         "Clamping force for which the rings are cut: their free lengths carry its zero-torque tension at equal running radii, S = 2 F tan(beta) / pi, on the belt's loop. A property of the belt, not of the operating point: runs at every clamping force and ratio run the same rings, and the belt is assembled with them at this tension (docs/element_model.md).",
+         [](Scenario& s) -> double& { return s.belt.rings.fit_clamping_force; });
   t.real("belt.rings.axial_damping_ratio", "-", closed_interval(0, 2), "Damping of the axial ring elasticity as a fraction of critical.",
          [](Scenario& s) -> double& { return s.belt.rings.axial_damping_ratio; });
 

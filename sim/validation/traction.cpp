@@ -70,7 +70,7 @@ std::optional<SlipBand> slip_band_of(const PointResult& r, const VariatorForces&
   const std::optional<PlaySlipPoint> p = play_slip(pp, path, s.variator.center_distance, s.variator.wedge_angle, f);
   if (!p) return std::nullopt;
   const double AE = pp.ring_stiffness;
-  const double play = r.summary->play + p->belt_lengthening - assembly_tension(s, path) * s.belt.length / AE;
+  const double play = r.summary->play + p->belt_lengthening - ring_fit_tension(s) * s.belt.length / AE;
   const double v = r.averages->omega_p.mean * path.Rp;
   const double centrifugal = belt_mass_per_length(s, *r.summary) * v * v * s.belt.length / AE;
   const double radius = p->gap_on_primary ? path.Rp : path.Rs;

@@ -30,8 +30,49 @@ TEST(Model, ReferenceBeltHasAbout360BlocksAndTheRingsNest) {
   for (int k = 1; k < m.ring.layers; ++k) {
     EXPECT_NEAR(m.ring.free_length[k] - m.ring.free_length[k - 1], 2 * M_PI * m.ring.thickness, 1e-6);
   }
-  // Pretension from the clamping force: S = 2 Fs tan(beta) / wrap_s.
-  EXPECT_NEAR(m.ring.assembly_tension, 2 * 20000 * std::tan(11 * M_PI / 180) / m.path.wrap_secondary, 1e-9);
+  // Pretension of the belt's fit force at rg 1, S = 2 F tan(beta) / pi; the reference runs at rg 1,
+  // where it is also the zero-torque tension of its 20 kN on either wrap.
+  EXPECT_NEAR(m.path.wrap_secondary, M_PI, 1e-12);
+  EXPECT_NEAR(m.ring.assembly_tension, 2 * 20000 * std::tan(11 * M_PI / 180) / M_PI, 1e-9);
+}
+
+// Chord loop of a layer curve of `length` at offset h on the path, its nodes `n` evenly spaced: each
+// chord on an arc of radius rho is shorter than its arc by (2 rho / l) sin(l / (2 rho)).
+double chord_loop(double length, int n, const BeltPath& path, double h) {
+  const double l = length / n;
+  double out = length;
+  for (const auto& [R, wrap] : {std::pair{path.Rp, path.wrap_primary}, std::pair{path.Rs, path.wrap_secondary}}) {
+    out -= (R + h) * wrap * (1.0 - 2.0 * (R + h) / l * std::sin(l / (2.0 * (R + h))));
+  }
+  return out;
+}
+
+// The rings are the belt's: a scenario at another clamping force or ratio runs the same rings, and
+// only belt.rings.fit_clamping_force changes their free lengths, by the strain of its tension,
+// L_free = L_loop / (1 + S / (packs layers E A)). The nodes' chords follow the operating path.
+TEST(Model, RingsAreCutForTheBeltsFitForceNotTheScenariosClampingForceOrRatio) {
+  const Model at_20kN = test::reference_model();
+  const Model at_9850N = test::reference_model({{"operation.secondary_clamping_force", "9850"}});
+  EXPECT_EQ(at_9850N.ring.free_length, at_20kN.ring.free_length);
+  EXPECT_EQ(at_9850N.ring.segment_rest, at_20kN.ring.segment_rest);
+  EXPECT_EQ(at_9850N.ring.assembly_tension, at_20kN.ring.assembly_tension);
+
+  const double full_pack = 2.0 * at_20kN.ring.layers * at_20kN.ring.EA;
+  const Model od = test::reference_model({{"operation.ratio", "2.25"}});
+  EXPECT_GT(std::abs(od.path.wrap_secondary - M_PI), 0.4);
+  EXPECT_EQ(od.ring.assembly_tension, at_20kN.ring.assembly_tension);
+  for (int k = 0; k < od.ring.layers; ++k) {
+    const double h = od.ring.offset[k];
+    const double curve = od.dims.belt_length + 2 * M_PI * h;
+    EXPECT_NEAR(od.ring.free_length[k], chord_loop(curve, od.ring.nodes, od.path, h) / (1.0 + od.ring.assembly_tension / full_pack), 1e-12);
+  }
+
+  const Model cut_at_10kN = test::reference_model({{"belt.rings.fit_clamping_force", "10000"}});
+  EXPECT_NEAR(cut_at_10kN.ring.assembly_tension, 0.5 * at_20kN.ring.assembly_tension, 1e-9);
+  for (int k = 0; k < at_20kN.ring.layers; ++k) {
+    EXPECT_NEAR(cut_at_10kN.ring.free_length[k] / at_20kN.ring.free_length[k],
+                (1.0 + at_20kN.ring.assembly_tension / full_pack) / (1.0 + cut_at_10kN.ring.assembly_tension / full_pack), 1e-12);
+  }
 }
 
 TEST(Model, CriticalStepIsBelowTheStiffestSingleSpring) {
