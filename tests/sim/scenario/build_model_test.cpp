@@ -12,6 +12,8 @@
 #include <fstream>
 
 #include "belt/block_pieces.hpp"
+#include "sim/engine/belt_assembly.hpp"
+#include "sim/engine/data.hpp"
 #include "contact/mesh_io.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -36,43 +38,47 @@ TEST(Model, ReferenceBeltHasAbout360BlocksAndTheRingsNest) {
   EXPECT_NEAR(m.ring.assembly_tension, 2 * 20000 * std::tan(11 * M_PI / 180) / M_PI, 1e-9);
 }
 
-// Chord loop of a layer curve of `length` at offset h on the path, its nodes `n` evenly spaced: each
-// chord on an arc of radius rho is shorter than its arc by (2 rho / l) sin(l / (2 rho)).
-double chord_loop(double length, int n, const BeltPath& path, double h) {
-  const double l = length / n;
-  double out = length;
-  for (const auto& [R, wrap] : {std::pair{path.Rp, path.wrap_primary}, std::pair{path.Rs, path.wrap_secondary}}) {
-    out -= (R + h) * wrap * (1.0 - 2.0 * (R + h) / l * std::sin(l / (2.0 * (R + h))));
+// The mean strain of each layer of the assembled belt, over its node chords.
+std::vector<double> assembled_layer_strain(const Model& m) {
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  std::vector<double> out;
+  const int n = m.ring.nodes;
+  for (int l = 0; l < m.ring.layer_count(); ++l) {
+    const std::size_t base = std::size_t(l) * n;
+    double loop = 0;
+    for (int i = 0; i < n; ++i) loop += (d.rings.pos[base + (i + 1) % n] - d.rings.pos[base + i]).norm();
+    out.push_back(loop / m.ring.free_length[l % m.ring.layers] - 1.0);
   }
   return out;
 }
 
 // The rings are the belt's: a scenario at another clamping force or ratio runs the same rings, and
-// only belt.rings.fit_clamping_force changes their free lengths, by the strain of its tension,
-// L_free = L_loop / (1 + S / (packs layers E A)). The nodes' chords follow the operating path.
+// only belt.rings.fit_clamping_force changes their free lengths, by the strain of its tension
+// S = 2 F tan(beta) / pi: L_free = L_loop / (1 + S / (packs layers E A)).
 TEST(Model, RingsAreCutForTheBeltsFitForceNotTheScenariosClampingForceOrRatio) {
   const Model at_20kN = test::reference_model();
   const Model at_9850N = test::reference_model({{"operation.secondary_clamping_force", "9850"}});
   EXPECT_EQ(at_9850N.ring.free_length, at_20kN.ring.free_length);
   EXPECT_EQ(at_9850N.ring.segment_rest, at_20kN.ring.segment_rest);
-  EXPECT_EQ(at_9850N.ring.assembly_tension, at_20kN.ring.assembly_tension);
 
   const double full_pack = 2.0 * at_20kN.ring.layers * at_20kN.ring.EA;
-  const Model od = test::reference_model({{"operation.ratio", "2.25"}});
-  EXPECT_GT(std::abs(od.path.wrap_secondary - M_PI), 0.4);
-  EXPECT_EQ(od.ring.assembly_tension, at_20kN.ring.assembly_tension);
-  for (int k = 0; k < od.ring.layers; ++k) {
-    const double h = od.ring.offset[k];
-    const double curve = od.dims.belt_length + 2 * M_PI * h;
-    EXPECT_NEAR(od.ring.free_length[k], chord_loop(curve, od.ring.nodes, od.path, h) / (1.0 + od.ring.assembly_tension / full_pack), 1e-12);
+  const double fit_strain = 2 * 20000 * std::tan(11 * M_PI / 180) / M_PI / full_pack;
+  const Model cut_at_10kN = test::reference_model({{"belt.rings.fit_clamping_force", "10000"}});
+  for (int k = 0; k < at_20kN.ring.layers; ++k) {
+    EXPECT_NEAR(cut_at_10kN.ring.free_length[k] / at_20kN.ring.free_length[k], (1.0 + fit_strain) / (1.0 + 0.5 * fit_strain), 1e-12);
   }
 
-  const Model cut_at_10kN = test::reference_model({{"belt.rings.fit_clamping_force", "10000"}});
-  EXPECT_NEAR(cut_at_10kN.ring.assembly_tension, 0.5 * at_20kN.ring.assembly_tension, 1e-9);
-  for (int k = 0; k < at_20kN.ring.layers; ++k) {
-    EXPECT_NEAR(cut_at_10kN.ring.free_length[k] / at_20kN.ring.free_length[k],
-                (1.0 + at_20kN.ring.assembly_tension / full_pack) / (1.0 + cut_at_10kN.ring.assembly_tension / full_pack), 1e-12);
-  }
+  // Assembled on its path, every layer carries the fit strain (3.03e-4), at MED to 3e-6 (the four
+  // chords across the arc-strand junctions); at LOW and OD to 1.5e-5, with the misaligned belt
+  // planes. Cut for the operating ratio, as before, LOW was 4.3e-5 below it and OD 6.0e-5 above.
+  const Model od = test::reference_model({{"operation.ratio", "2.25"}});
+  const Model low = test::reference_model({{"operation.ratio", "0.45"}});
+  ASSERT_GT(std::abs(od.path.wrap_secondary - M_PI), 0.4);
+  ASSERT_GT(std::abs(low.path.wrap_secondary - M_PI), 0.4);
+  for (const double e : assembled_layer_strain(at_20kN)) EXPECT_NEAR(e, fit_strain, 3e-6);
+  for (const double e : assembled_layer_strain(od)) EXPECT_NEAR(e, fit_strain, 1.5e-5);
+  for (const double e : assembled_layer_strain(low)) EXPECT_NEAR(e, fit_strain, 1.5e-5);
 }
 
 TEST(Model, CriticalStepIsBelowTheStiffestSingleSpring) {
