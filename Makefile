@@ -84,11 +84,14 @@ validate-quick: build
 
 # Creep-mode shifting with deformable sheaves, thesis figs 2.20-2.21 (docs/sheaves.md): the full
 # shift experiment, about 35 min on one core (finished cases are kept: a rerun resumes). A rule
-# without recipe, so `validate` gains it whatever else it runs.
+# without recipe, so `validate` gains it whatever else it runs. Its three ring layers are 0.74 mm
+# thick: the reference pack's 12 x 0.185 mm, so the belt keeps its axial stiffness, mass and so its
+# play at the 30 kN cases (three 0.185 mm layers gain 0.39 mm of play there, 12 gain 0.10 mm).
 validate: validate-shift
 validate-shift: build
 	OMP_NUM_THREADS=1 $(BUILD)/pushbelt shift-experiment assets/scenarios/p811_deformable.yaml \
-	  --set belt.rings.layers=3 --set belt.rings.nodes_per_layer=70 --jobs $(JOBS) --out $(VALIDATE_OUT)/shift
+	  --set belt.rings.layers=3 --set belt.rings.thickness=0.00074 --set belt.rings.nodes_per_layer=70 \
+	  --jobs $(JOBS) --out $(VALIDATE_OUT)/shift
 
 # Slip control against safety-factor clamping, thesis ch. 7 (docs/control.md): efficiency against
 # torque at LOW, MED and OD for three clamping strategies, a torque shock and a setpoint step, 37
