@@ -237,8 +237,8 @@ void step_outputs(const fs::path& dir, const SlipControlPlan& plan, const std::m
 int experiment_command(const ExperimentOptions& o) {
   if (o.out.empty()) bad_option("--out", "the experiment needs an output directory", "a writable directory path");
   if (o.jobs && (*o.jobs < 1 || *o.jobs > 256)) bad_option("--jobs", std::to_string(*o.jobs) + " is out of range", "1 <= value <= 256");
-  o.scenario.load();  // bad input stops here, before anything runs
-  const SlipControlPlan plan = select_slip_control_cases(o.quick ? quick_slip_control_plan() : full_slip_control_plan(), o.ratios, o.torques);
+  const Scenario s = o.scenario.load();  // bad input stops here, before anything runs
+  const SlipControlPlan plan = select_slip_control_cases(o.quick ? quick_slip_control_plan(s) : full_slip_control_plan(), o.ratios, o.torques);
   std::vector<SlipControlCase> cases = slip_control_cases(plan);
   resolve_cases(o, cases);
   prepare_output_directory(o.out, "the slip-control experiment");

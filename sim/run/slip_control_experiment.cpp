@@ -59,14 +59,14 @@ SlipControlPlan full_slip_control_plan() {
   return p;
 }
 
-SlipControlPlan quick_slip_control_plan() {
+SlipControlPlan quick_slip_control_plan(const Scenario& s) {
   SlipControlPlan p = full_slip_control_plan();
   p.quick = true;
   p.ratios = {{"med", 1.0, 0.02}};
   p.torques = {p.shock_torque};
   p.step_run = false;
   p.strategies = {p.strategies.front(), p.strategies.back()};
-  p.common = {{"belt.rings.layers", "3"}, {"belt.rings.nodes_per_layer", "60"}};
+  p.common = three_layer_rings(s, 60);
   return p;
 }
 

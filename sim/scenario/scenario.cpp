@@ -580,6 +580,12 @@ double zero_load_phase_cap(const Scenario& s, double second_force) {
 
 double zero_load_phase_cap(const Scenario& s) { return zero_load_phase_cap(s, s.operation.zero_load_second_force); }
 
+std::vector<Override> three_layer_rings(const Scenario& s, int nodes_per_layer) {
+  const double thickness = s.belt.rings.thickness * s.belt.rings.layers / 3.0;
+  return {{"belt.rings.layers", "3"}, {"belt.rings.thickness", exact_number(thickness)},
+          {"belt.rings.nodes_per_layer", std::to_string(nodes_per_layer)}};
+}
+
 Scenario load_scenario(const std::optional<std::string>& file, const std::vector<Override>& overrides) {
   const Entries entries = collect(file, overrides);
   Scenario s;

@@ -241,6 +241,12 @@ Scenario load_scenario(const std::optional<std::string>& file, const std::vector
 double zero_load_phase_cap(const Scenario& s);
 double zero_load_phase_cap(const Scenario& s, double second_force);
 
+// The overrides of a light belt for quick plans: three ring layers per pack, each as thick as
+// `layers / 3` of the scenario's, so the pack keeps its stiffness, mass and height, and
+// `nodes_per_layer` nodes. Thinner layers would stretch four times as much between the rings' fit
+// force and a run's own force and lose the belt's play (docs/element_model.md).
+std::vector<Override> three_layer_rings(const Scenario& s, int nodes_per_layer);
+
 // The resolved scenario as YAML, every key with its value and a comment saying where it came from.
 std::string resolved_scenario_yaml(const std::optional<std::string>& file, const std::vector<Override>& overrides = {});
 

@@ -212,8 +212,7 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
   plan.cases = cases;
   plan.common = {{"simulation.stop_at_steady_state", "true"}, {"simulation.threads", "1"}};
   if (quick) {
-    plan.common.push_back({"belt.rings.layers", "3"});
-    plan.common.push_back({"belt.rings.nodes_per_layer", "60"});
+    for (const Override& o : three_layer_rings(s, 60)) plan.common.push_back(o);
   }
   const Grids g = grids(quick);
 

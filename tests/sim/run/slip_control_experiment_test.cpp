@@ -54,7 +54,7 @@ TEST(SlipControlExperiment, FullPlanIsEveryRatioTorqueAndStrategyWithTheEventsAt
   EXPECT_EQ(steps, 1);
   // The CK2's minimum: 0.66 MPa on 124 cm^2.
   EXPECT_NEAR(plan.minimum_clamping_force, 8184, 1e-9);
-  EXPECT_EQ(slip_control_cases(quick_slip_control_plan()).size(), 2u);  // the two shocks
+  EXPECT_EQ(slip_control_cases(quick_slip_control_plan(load_scenario(std::nullopt))).size(), 2u);  // the two shocks
 }
 
 // The plan's times are the operating clock's; on a zero-load scenario that clock starts after the

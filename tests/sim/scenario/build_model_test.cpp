@@ -81,6 +81,27 @@ TEST(Model, RingsAreCutForTheBeltsFitForceNotTheScenariosClampingForceOrRatio) {
   for (const double e : assembled_layer_strain(low)) EXPECT_NEAR(e, fit_strain, 1.5e-5);
 }
 
+// The quick plans' light belt: three layers that together are the reference pack. Its stiffness,
+// mass and height are the pack's, so it stretches as much between the fit force and a run's own
+// force (and keeps the belt's play), and every layer is cut to the same fit strain.
+TEST(Model, ThreeLayerRingsAreTheReferencePackInThreeLayers) {
+  const Model full = test::reference_model();
+  const Model light = test::reference_model(three_layer_rings(load_scenario(std::nullopt), full.ring.nodes));
+  ASSERT_EQ(light.ring.layers, 3);
+  ASSERT_EQ(light.ring.nodes, full.ring.nodes);
+  auto pack_mass = [](const Model& m) {
+    double sum = 0;
+    for (int k = 0; k < m.ring.layers; ++k) sum += m.ring.node_mass[k] * m.ring.nodes;
+    return sum;
+  };
+  auto pack_top = [](const Model& m) { return m.ring.offset[m.ring.layers - 1] + 0.5 * m.ring.thickness; };
+  EXPECT_NEAR(light.ring.layers * light.ring.EA / (full.ring.layers * full.ring.EA), 1.0, 1e-12);
+  EXPECT_NEAR(pack_mass(light) / pack_mass(full), 1.0, 1e-3);  // the layers' loops differ by their radii
+  EXPECT_NEAR(pack_top(light), pack_top(full), 1e-12);
+  const double fit_strain = 2 * 20000 * std::tan(11 * M_PI / 180) / M_PI / (2.0 * full.ring.layers * full.ring.EA);
+  for (const double e : assembled_layer_strain(light)) EXPECT_NEAR(e, fit_strain, 3e-6);
+}
+
 TEST(Model, CriticalStepIsBelowTheStiffestSingleSpring) {
   const Model m = test::reference_model();
   // Whatever the coupling, the step cannot exceed 2 / omega of one ring segment's axial spring on
