@@ -5,6 +5,7 @@
 
 #include "contact/ring_spline.hpp"
 #include "sim/engine/stages.hpp"
+#include "sim/engine/step.hpp"
 
 namespace pushbelt {
 namespace {
@@ -179,6 +180,8 @@ void assemble_belt(const Model& m, Data& d) {
   }
   d.time = 0;
   d.step = 0;
+  // The energy books start here, from the assembled state's forces (sim/engine/step.hpp).
+  start_energy_books(m, d);
 }
 
 }  // namespace pushbelt

@@ -18,6 +18,7 @@ BeltCurve ring_layer_curve(const Model& m, int k);
 // Fills the state of d. Blocks sit evenly spaced along the pitch line (the play shared equally
 // between them), their rocking edges on it; ring nodes evenly spaced on their offset curves; the
 // force-controlled moveable sheaves start closed by the flank compression expected at their force.
+// The energy books start from this state (start_energy_books).
 void assemble_belt(const Model& m, Data& d);
 
 // The frame of a block whose rocking edge sits at a path point: geometry axes x = tangent,

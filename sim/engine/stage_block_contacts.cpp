@@ -118,7 +118,11 @@ void stage_block_sheave(const Model& m, Data& d) {
       const SheaveContact sc = sheave_contact(face, x);
       const double penetration = -sc.gap;
       if (!sc.on_face || !(penetration > 0)) {
-        release_contact(cp);
+        if (cp.active) {
+          power += open_contact(law, block_point_velocity(d, b, x) - sc.velocity, dt, cp);
+        } else {
+          release_contact(cp);
+        }
         if (record) clear_load(loads[j]);
         continue;
       }
@@ -198,7 +202,11 @@ void stage_block_pairs(const Model& m, Data& d) {
       const bool on_face = penetration < m.block.geom.thickness && g.y() > m.block.geom.bottom_y() - m.block.geom.thickness &&
                            g.y() < m.block.geom.top_y() + m.block.geom.thickness && std::fabs(g.z()) < m.block.geom.width;
       if (!(penetration > 0) || !on_face) {
-        release_contact(cp);
+        if (cp.active) {
+          power += open_contact(m.block_block, block_point_velocity(d, b, x) - block_point_velocity(d, a, x), dt, cp);
+        } else {
+          release_contact(cp);
+        }
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - block_point_velocity(d, a, x);
@@ -211,7 +219,10 @@ void stage_block_pairs(const Model& m, Data& d) {
     }
 
     // Nose of b in the hole of a: beyond the radial clearance the hole wall pushes it back.
+    // The nose's step is booked by the trapezoid of its force too, from its record before.
     ContactPoint& nc = d.nose[b];
+    const Vec3 nose_damper_before = normal_damper_force(m.nose.stiffness, nc.normal_force, nc.penetration) * nc.normal;
+    const bool nose_was_on = nc.active;
     release_contact(nc);
     const Vec3 nose = pb + Rb * m.block.nose_point;
     const Vec3 local = Ra.transpose() * (nose - pa) - m.block.hole_axis_point;
@@ -228,15 +239,22 @@ void stage_block_pairs(const Model& m, Data& d) {
       force_b += f;
       torque_b += (nose - pb).cross(f);
       torque_a -= (nose - pa).cross(f);
+      const Vec3 damper = normal_damper_force(m.nose.stiffness, r.force, offset - clearance) * -dir;
+      const double loss = step_dissipation(nose_damper_before, 0.0, damper, 0.0, v_rel, dt);
       nc.normal = -dir;
       nc.normal_force = r.force;
       nc.penetration = offset - clearance;
-      nc.power = r.dissipation;
-      nc.work += dt * r.dissipation;
+      nc.power = loss;
+      nc.work += dt * loss;
       nc.elastic = r.elastic_energy;
       nc.active = true;
       capture_contact(d, &ContactCapture::nose, std::size_t(b), nose, v_rel);
-      power += r.dissipation;
+      power += loss;
+    } else if (nose_was_on) {
+      const Vec3 v_rel = block_point_velocity(d, b, nose) - block_point_velocity(d, a, nose);
+      const double loss = step_dissipation(nose_damper_before, 0.0, Vec3::Zero(), 0.0, v_rel, dt);
+      nc.work += dt * loss;
+      power += loss;
     }
     d.power.pair[b] = power;
     d.acc.pair_force[b] = force_b;

@@ -54,6 +54,9 @@ void update_pulleys(const Model& m, Data& d) {
   for (int pi = 0; pi < 2; ++pi) {
     const PulleyModel& pm = m.pulley[pi];
     PulleyState& ps = d.pulley[pi];
+    // The works of the step are booked by the trapezoid of the torque and the actuator's force
+    // on the speeds now, as the contacts' are (contact/step_dissipation.hpp).
+    const double torque_before = ps.drive_torque, actuator_before = ps.clamping_force_applied;
     if (pi == secondary && zero_load_phase(m, d)) {
       // Ts = 0 by definition of the zero-load ratio: no motor torque, no damping.
       ps.drive_torque = 0;
@@ -69,7 +72,7 @@ void update_pulleys(const Model& m, Data& d) {
                         pm.load_damping * (ps.omega - ps.mean_speed);
       ps.mean_speed += dt / pm.load_damping_time * (ps.omega - ps.mean_speed);
     }
-    const double shaft_power = ps.drive_torque * ps.omega;
+    const double shaft_power = 0.5 * (torque_before + ps.drive_torque) * ps.omega;
     if (shaft_power >= 0) {
       d.energy.input_work += shaft_power * dt;
     } else {
@@ -79,7 +82,7 @@ void update_pulleys(const Model& m, Data& d) {
     if (pm.sheave_control == SheaveControl::force) {
       // The actuator pushes the moveable sheave towards the belt (against its side).
       ps.clamping_force_applied = pi == secondary ? secondary_clamping_force(m, d) : pm.clamping_force;
-      d.energy.input_work += ps.clamping_force_applied * (-pm.moveable_side() * ps.c_rate) * dt;
+      d.energy.input_work += 0.5 * (actuator_before + ps.clamping_force_applied) * (-pm.moveable_side() * ps.c_rate) * dt;
       d.energy.dissipated_sheave_damping += pm.sheave_damping * ps.c_rate * ps.c_rate * dt;
     } else {
       // Held in place: the actuator force is whatever the blocks push with.

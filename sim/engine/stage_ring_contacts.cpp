@@ -139,16 +139,19 @@ void stage_ring_segments(const Model& m, Data& d) {
   // With the implicit update the dampers act in the layer's solve (stage_ring_gather), which
   // also writes the segments' power then.
   const bool damped = m.opt.on(Part::ring_damping) && !m.ring.implicit_axial;
+  const bool explicit_axial = !m.ring.implicit_axial;
   for_each_node(my_nodes(m, d), n, layers, [&](const RingNode& node) {
     const int idx = node.idx;
     const std::size_t next = std::size_t(node.l) * n + next_in_loop(node.i, n);
     const double damping = damped ? m.ring.axial_damping[node.k] : 0.0;
     const SegmentForce f = segment_force(EA, m.ring.segment_rest[node.k], damping, d.rings.pos[idx], d.rings.pos[next],
                                          d.rings.vel[idx], d.rings.vel[next]);
+    // The explicit segment's damper is booked by the trapezoid of its force, as a contact's is
+    // (contact/step_dissipation.hpp).
+    if (explicit_axial) d.segment_power[idx] = segment_damper_dissipation(damping, d.segment_rate[idx], f.rate);
     d.segment_dir[idx] = f.direction;
     d.segment_rate[idx] = f.rate;
     d.segment_tension[idx] = f.tension;
-    d.segment_power[idx] = f.power;
     d.segment_elastic[idx] = f.elastic;
   });
 }
@@ -279,8 +282,7 @@ void stage_ring_ring(const Model& m, Data& d) {
     const double penetration = t - (x - sp.position).dot(normal);
     const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
     ContactPoint& cp = d.ring_ring[idx];
-    const PointContactResult r = point_contact(law, normal, penetration, v_rel, dt, cp.xi);
-    record_contact(cp, normal, penetration, r, dt);
+    const PointContactResult r = contact_step(law, normal, penetration, v_rel, dt, cp, cp.xi);
     capture_contact(d, &ContactCapture::ring_ring, idx, x, v_rel);
     set_coupling(coupling, sp, -r.force);
     d.power.ring_ring[idx] = r.power;

@@ -133,6 +133,12 @@ void evaluate_forces(const Model& m, Data& d) {
   stage_ring_gather(m, d);
 }
 
+void start_energy_books(const Model& m, Data& d) {
+  Data probe = d;
+  evaluate_forces(m, probe);
+  d.energy.initial_stored = kinetic_energy(m, probe) + elastic_energy(m, probe);
+}
+
 double elastic_energy(const Model& m, const Data& d) {
   double e = total_elastic(d.flank) + total_elastic(d.face) + total_elastic(d.nose) + total_elastic(d.saddle) +
              total_elastic(d.head) + total_elastic(d.ring_ring) + total_elastic(d.pillar);

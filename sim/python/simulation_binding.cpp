@@ -30,12 +30,7 @@ class Simulation {
     if (!(m_->opt.dt > 0) || !std::isfinite(m_->opt.dt)) check_run_plan(*m_);
     d_ = std::make_unique<Data>(make_data(*m_));
     py::gil_scoped_release nogil;
-    assemble_belt(*m_, *d_);
-    // The energy book starts from the assembled state, as run_simulation's does: kinetic plus
-    // elastic energy, the elastic part from one force evaluation on a copy.
-    Data probe = *d_;
-    evaluate_forces(*m_, probe);
-    d_->energy.initial_stored = kinetic_energy(*m_, probe) + elastic_energy(*m_, probe);
+    assemble_belt(*m_, *d_);  // the energy books start there too
   }
 
   // n steps without the GIL; Ctrl-C stops after the current step and raises KeyboardInterrupt.

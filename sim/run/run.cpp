@@ -64,14 +64,6 @@ void progress_bar(double fraction, const Sample& s, double wall, double eta) {
   (void)wall;
 }
 
-// Elastic energy of the assembled state: one force evaluation on a copy, so the run itself is not
-// touched.
-double stored_energy_at_start(const Model& m, const Data& d) {
-  Data probe = d;
-  evaluate_forces(m, probe);
-  return kinetic_energy(m, probe) + elastic_energy(m, probe);
-}
-
 // What a diverged run tells the user to try.
 constexpr const char* divergence_hint =
     "hint: a value of the scenario (a stiffness, mass, speed or load) is far outside what the model was built for, or the "
@@ -188,7 +180,7 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     // The interrupted run's summary goes first: a resumed run killed again leaves none.
     std::filesystem::remove(path_in(cfg.out_dir, run_files::summary), ec);
   } else {
-    d.energy.initial_stored = stored_energy_at_start(m, d);
+    start_energy_books(m, d);  // again: the caller may have set the state after the assembly
   }
   report.source = loop.source;
   // One force evaluation costs about what a step costs: the first estimate of the run's length.
