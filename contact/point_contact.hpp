@@ -8,6 +8,7 @@
 #include "contact/friction.hpp"
 #include "contact/normal_contact.hpp"
 #include "contact/spring_slider.hpp"
+#include "contact/step_dissipation.hpp"
 
 namespace pushbelt {
 
@@ -26,21 +27,37 @@ struct PointContactResult {
   Eigen::Vector3d friction = Eigen::Vector3d::Zero();  // its tangential part
   double normal_force = 0;
   double slip_speed = 0;
-  double power = 0;           // dissipated by the normal damper and by friction [W]
+  double power = 0;           // dissipated by the normal damper and by friction over the step [W]
   double friction_power = 0;  // the friction's part of it [W]
   double elastic = 0;         // energy in the normal and tangential springs [J]
   bool sliding = false;
 };
 
+// What a contact point carried at the step before, for its step's books: the normal damper's part
+// of its force (normal_damper_force times its normal) and its friction, both on the first body.
+// Zero for a contact that was open.
+struct ContactBefore {
+  Eigen::Vector3d damper = Eigen::Vector3d::Zero();
+  Eigen::Vector3d friction = Eigen::Vector3d::Zero();
+};
+
 // n: unit normal, the direction the contact pushes the first body; penetration > 0 in contact;
 // v_rel: velocity of the first body relative to the second at the contact; xi: spring-slider
 // displacement (world frame), projected here onto the tangent plane and updated; reset when the
-// contact opens.
+// contact opens. The power is the step's loss by the trapezoid of the forces
+// (contact/step_dissipation.hpp): the damper's, and the friction's less its spring's energy
+// change, the energy the projection and the opening take from the spring included.
 [[gnu::always_inline]] inline PointContactResult point_contact(const PointContactLaw& c, const Eigen::Vector3d& n, double penetration,
-                                        const Eigen::Vector3d& v_rel, double dt, Eigen::Vector3d& xi) {
+                                        const Eigen::Vector3d& v_rel, double dt, Eigen::Vector3d& xi,
+                                        const ContactBefore& before = {}) {
   PointContactResult r;
+  // A spring-slider's stored energy, before the projection below takes its normal part.
+  const double tangential_before = c.spring_slider ? 0.5 * c.tangential_stiffness * xi.squaredNorm() : 0.0;
   if (!(penetration > 0)) {
     xi.setZero();
+    // The step that opens it: half a step of what it carried, and the spring's energy let go.
+    r.friction_power = -0.5 * before.friction.dot(v_rel) + tangential_before / dt;
+    r.power = -0.5 * before.damper.dot(v_rel) + r.friction_power;
     return r;
   }
   const double vn = v_rel.dot(n);
@@ -59,8 +76,10 @@ struct PointContactResult {
   r.friction = t.force;
   r.force = nc.force * n + t.force;
   r.slip_speed = slip.norm();
-  r.power = nc.dissipation + t.dissipation;
-  r.friction_power = t.dissipation;
+  r.friction_power = step_dissipation(before.friction, tangential_before, t.force, t.elastic_energy, slip, dt);
+  // The damper's trapezoid, -(damper_before + d n) / 2 . v_rel, with n . v_rel = vn taken once.
+  const double damper = normal_damper_force(c.stiffness, nc.force, penetration);
+  r.power = -0.5 * (before.damper.dot(v_rel) + damper * vn) + r.friction_power;
   r.elastic = nc.elastic_energy + t.elastic_energy;
   r.sliding = t.sliding;
   return r;

@@ -13,10 +13,11 @@
 
 namespace pushbelt {
 
+// What a step of the law leaves. Its loss over the step is the books' (contact/step_dissipation.hpp):
+// the trapezoid of the force before and now on the sliding, less the spring's energy change.
 struct TangentialResult {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // on the first body, opposing its sliding
   bool sliding = false;
-  double dissipation = 0;     // friction power taken out of the relative motion, less the spring's storage rate [W]
   double elastic_energy = 0;  // 1/2 kt |xi|^2 [J]
 };
 
@@ -71,7 +72,6 @@ inline TangentialResult spring_slider(const FrictionLaw& law, double k, double c
     xi.setZero();
     return r;
   }
-  const double stored_before = 0.5 * k * xi.squaredNorm();
   const double speed = slip.norm();
   const double limit = sliding_limit(law, speed, fn, true);
   // Creep by implicit Euler, (xi_new - xi) / dt = slip - r xi_new: stable for any step.
@@ -91,9 +91,7 @@ inline TangentialResult spring_slider(const FrictionLaw& law, double k, double c
     xi = -r.force / k;
     r.sliding = true;
   }
-  // The friction force's work rate on the sliding, less what went into the spring, is dissipated.
   r.elastic_energy = 0.5 * k * xi.squaredNorm();
-  r.dissipation = -r.force.dot(slip) - (r.elastic_energy - stored_before) / dt;
   return r;
 }
 
@@ -101,7 +99,6 @@ inline TangentialResult direct_friction(const FrictionLaw& law, double fn, const
   TangentialResult r;
   r.force = -friction_force(law, slip, fn);
   r.sliding = slip.squaredNorm() > 0;
-  r.dissipation = -r.force.dot(slip);
   return r;
 }
 

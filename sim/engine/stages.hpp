@@ -8,7 +8,6 @@
 // own forces; nothing is summed with atomics, so the result is the same for any number of threads.
 #pragma once
 
-#include "contact/step_dissipation.hpp"
 #include "sim/engine/data.hpp"
 #include "sim/engine/model.hpp"
 
@@ -149,37 +148,27 @@ inline void capture_contact(Data& d, std::vector<ContactDetail> ContactCapture::
   if (d.capture.on) (d.capture.*which)[i] = {at, v_rel};
 }
 
-// The step's dissipation of a contact point by the trapezoid of its forces (contact/step_dissipation.hpp),
-// written into r: the normal damper's and the friction's, from the contact's record of the step
-// before (`before`, not yet overwritten) and its tangential spring's energy before and now.
-inline void book_step(const PointContactLaw& law, const ContactPoint& before, double tangential_before, double tangential_now,
-                      const Vec3& n, double penetration, const Vec3& v_rel, double dt, PointContactResult& r) {
-  const double damper_before = normal_damper_force(law.stiffness, before.normal_force, before.penetration);
-  const double damper_now = normal_damper_force(law.stiffness, r.normal_force, penetration);
-  const double normal = step_dissipation(damper_before * before.normal, 0.0, damper_now * n, 0.0, v_rel, dt);
-  r.friction_power = step_dissipation(before.friction, tangential_before, r.friction, tangential_now, v_rel - v_rel.dot(n) * n, dt);
-  r.power = normal + r.friction_power;
+// What the record of the step before gives a contact point's books (contact/point_contact.hpp).
+inline ContactBefore contact_before(const PointContactLaw& law, const ContactPoint& cp) {
+  return {normal_damper_force(law.stiffness, cp.normal_force, cp.penetration) * cp.normal, cp.friction};
 }
 
-// One contact point's step: the laws, the step's dissipation, the record. xi is the point's
+// One contact point's step: the laws with the step's books, and the record. xi is the point's
 // spring-slider displacement in the world frame, updated.
 inline PointContactResult contact_step(const PointContactLaw& law, const Vec3& n, double penetration, const Vec3& v_rel, double dt,
                                        ContactPoint& cp, Vec3& xi) {
-  const double half_kt = 0.5 * law.tangential_stiffness;
-  const double tangential_before = half_kt * xi.squaredNorm();
-  PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi);
-  book_step(law, cp, tangential_before, half_kt * xi.squaredNorm(), n, penetration, v_rel, dt, r);
+  const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi, contact_before(law, cp));
   record_contact(cp, n, penetration, r, dt);
   return r;
 }
 
 // A contact point found open this step whose record still holds a force: its last step's
-// dissipation (the half step of its damper and friction before, and the tangential spring's
-// energy it lets go) goes on its counters and is returned, and the record is cleared. v_rel: as
-// the contact would have seen it now.
+// dissipation (half a step of its damper and friction before, and the spring's energy it lets
+// go) goes on its counters and is returned, and the record is cleared. v_rel: as the contact
+// would have seen it now.
 inline double open_contact(const PointContactLaw& law, const Vec3& v_rel, double dt, ContactPoint& cp) {
-  PointContactResult r;
-  book_step(law, cp, 0.5 * law.tangential_stiffness * cp.xi.squaredNorm(), 0.0, cp.normal, 0.0, v_rel, dt, r);
+  Vec3 xi = cp.xi;  // only its length counts here
+  const PointContactResult r = point_contact(law, cp.normal, 0.0, v_rel, dt, xi, contact_before(law, cp));
   cp.work += dt * r.power;
   cp.friction_work += dt * r.friction_power;
   release_contact(cp);

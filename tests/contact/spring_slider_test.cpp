@@ -9,6 +9,7 @@
 
 #include "contact/normal_contact.hpp"
 #include "contact/point_contact.hpp"
+#include "contact/step_dissipation.hpp"
 
 namespace pushbelt {
 namespace {
@@ -51,13 +52,17 @@ TEST(SpringSlider, SticksWithoutDriftBelowTheLimit) {
 TEST(SpringSlider, SlidesAtTheLawAboveTheLimit) {
   Vec3 xi = Vec3::Zero();
   const double k = 1e7, fn = 1000.0, dt = 1e-6;
-  TangentialResult r;
+  TangentialResult r, before;
   const Vec3 slip(0.3, 0.4, 0.0);  // 0.5 m/s: far above v1, mu -> 0.08
-  for (int i = 0; i < 200; ++i) r = spring_slider(stribeck(), k, 0.0, fn, slip, dt, xi);
+  for (int i = 0; i < 200; ++i) {
+    before = r;
+    r = spring_slider(stribeck(), k, 0.0, fn, slip, dt, xi);
+  }
   EXPECT_TRUE(r.sliding);
   EXPECT_NEAR(r.force.norm(), stribeck_curve(stribeck(), 0.5) * fn, 1e-9);
   EXPECT_NEAR(r.force.normalized().dot(-slip.normalized()), 1.0, 1e-12);
-  EXPECT_NEAR(r.dissipation, r.force.norm() * 0.5, 1e-6);
+  // Sliding steadily, a step books the friction force times the sliding speed.
+  EXPECT_NEAR(step_dissipation(before.force, before.elastic_energy, r.force, r.elastic_energy, slip, dt), r.force.norm() * 0.5, 1e-6);
   // The static peak holds just off zero speed.
   EXPECT_NEAR(sliding_limit(stribeck(), 1e-9, fn, true), 100.0, 1e-9);
 }
@@ -85,11 +90,21 @@ TEST(SpringSlider, RelaxingStickForgetsItsHistoryAsAMaxwellElement) {
   const double k = 3e7, fn = 100.0, dt = 1e-6, tau = 1e-3;
   Vec3 xi(0.3e-6, 0, 0);  // 9 N, inside the 10 N stick limit
   TangentialResult r;
+  r.force = -k * xi;
+  r.elastic_energy = 0.5 * k * xi.squaredNorm();
+  const double held = r.elastic_energy;
+  double lost = 0;
   const int n = 3000;     // three relaxation times
-  for (int i = 0; i < n; ++i) r = spring_slider(stribeck(), k, 0.0, fn, Vec3::Zero(), dt, xi, tau);
+  for (int i = 0; i < n; ++i) {
+    const TangentialResult before = r;
+    r = spring_slider(stribeck(), k, 0.0, fn, Vec3::Zero(), dt, xi, tau);
+    lost += dt * step_dissipation(before.force, before.elastic_energy, r.force, r.elastic_energy, Vec3::Zero(), dt);
+  }
   EXPECT_FALSE(r.sliding);
   EXPECT_NEAR(-r.force.x() / 9.0, std::exp(-n * dt / tau), 2e-3);
-  EXPECT_GT(r.dissipation, 0.0);  // the creep dissipates what the spring gives up
+  // The creep dissipates what the spring gives up, and only that.
+  EXPECT_NEAR(lost, held - r.elastic_energy, 1e-12 * held);
+  EXPECT_GT(lost, 0.9 * held);
   // A steady creep of 0.1 mm/s from either side ends at the same force, k v tau = 3 N.
   for (double start : {-0.3e-6, 0.3e-6}) {
     Vec3 x(start, 0, 0);

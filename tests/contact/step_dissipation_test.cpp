@@ -91,13 +91,14 @@ TEST(StepDissipation, AStuckSpringSliderBooksNoLoss) {
   const double penetration = 1e-5;  // 1000 N normal: a limit of 100 N the spring never reaches
   for (int step = 0; step < 20000; ++step) {
     const Vec3 v_rel(v, 0, 0);
-    const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi);
+    // The contact's own books, from the friction it carried the step before.
+    const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi, ContactBefore{Vec3::Zero(), force_before});
     ASSERT_FALSE(r.sliding);
     // The normal spring holds its energy; only the tangential part changes.
     const Vec3 friction = r.friction;
     const double elastic = 0.5 * law.tangential_stiffness * xi.squaredNorm();
-    if (step > 0) trapezoid += dt * step_dissipation(force_before, elastic_before, friction, elastic, v_rel, dt);
-    start_rate += dt * r.friction_power;
+    trapezoid += dt * r.power;
+    start_rate += dt * (-friction.dot(v_rel) - (elastic - elastic_before) / dt);
     force_before = friction;
     elastic_before = elastic;
     v += dt * friction.x() / m;
