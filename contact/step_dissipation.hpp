@@ -5,9 +5,9 @@
 // velocities v_{n+1}, so the velocities v_n that step n's contacts see are the ones that moved the
 // bodies from step n-1 to n. The kinetic energy changes exactly by F_n (v_n + v_{n+1}) / 2 dt per
 // step; summed over the run and shifted by one step, that is the work of the force trapezoid
-// (F_{n-1} + F_n) / 2 on v_n. Booking each contact's step that way, less the change of its elastic
-// energy, makes the books close up to one step's boundary term (dt F v / 2) and the frame changes
-// of a step. Booking F_n . v_n instead (the rate at the start of the step) over-books every
+// (F_{n-1} + F_n) / 2 on v_n. Booking each damper's and each spring-slider's step that way (the
+// latter less its spring's energy change) books what the integrated motion loses to them, up to
+// one step's boundary term (dt F v / 2) and the frame changes of a step. Booking F_n . v_n instead (the rate at the start of the step) over-books every
 // vibration: a lightly damped contact's c v^2 is 2 / (1 + cos(omega dt)) times its true loss. With
 // the damping ratio of 0.28 a block's face modes have, that is 1.26 times at omega dt = 0.8 and 3.0
 // times at the 1.3 the fastest contact modes reach at the step's safety factor of 0.8

@@ -75,8 +75,9 @@ struct SlipControlPlan {
 // Fig 7.7: three ratios at 20, 50, 80 and 120 N m, three strategies, and the step run.
 SlipControlPlan full_slip_control_plan();
 // MED at 80 N m only (CI): the setpoint hold, Fs below the safety factor's and the shock, 3 ring
-// layers of 60 nodes per pack with the scenario's pack stiffness (three_layer_rings). No step run: its comparison with the linear loop does not pass yet
-// (docs/control.md), and `make validate` reports it.
+// layers of 60 nodes per pack with the scenario's pack stiffness (three_layer_rings). No step run:
+// its comparison with the linear loop does not pass yet (docs/control.md), and `make validate`
+// reports it.
 SlipControlPlan quick_slip_control_plan(const Scenario& s);
 // A part of `plan` for a researcher's question or a machine's hours: the named ratios (of the
 // plan's, in its order) and these torques in place of the plan's; empty keeps the plan's. The
