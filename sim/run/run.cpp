@@ -179,8 +179,6 @@ RunReport run_simulation(const Model& m, Data& d, const RunConfig& cfg) {
     }
     // The interrupted run's summary goes first: a resumed run killed again leaves none.
     std::filesystem::remove(path_in(cfg.out_dir, run_files::summary), ec);
-  } else {
-    start_energy_books(m, d);  // again: the caller may have set the state after the assembly
   }
   report.source = loop.source;
   // One force evaluation costs about what a step costs: the first estimate of the run's length.

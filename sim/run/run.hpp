@@ -91,7 +91,8 @@ struct RunReport {
   std::string wrap_csv;          // the text of wrap.csv: the distributions along the belt (also without out_dir)
 };
 
-// Runs from the assembled state in d until end_time (or steady, when asked) and writes the
+// Runs from the assembled state in d (assemble_belt, where its energy books start; or, with
+// config.resume, the checkpoint's) until end_time (or steady, when asked) and writes the
 // outputs, summary.json last. A diverging run stops with a diagnosis; what was written stays, and
 // d and the end files show its last healthy sample. Throws WriteError when an output cannot be
 // written (the run stops; there is no summary.json then).
