@@ -20,6 +20,7 @@ struct PointContactLaw {
   double stick_relaxation_time = 0;  // spring-slider creep time [s]; 0: none
   double stick_creep_velocity = 0;   // creep speed of a stuck contact at its sliding limit [m/s]; 0: none
   double stick_creep_length = 0;     // most creep a stuck contact makes between closing and opening [m]; 0: no bound
+  bool creep_free_running = false;   // the bound leaves the creep along the pair's running direction free (flanks)
   bool friction = true;  // false: a frictionless contact (the ablation switches of sim/engine)
 };
 
@@ -49,10 +50,12 @@ struct ContactBefore {
 // (contact/step_dissipation.hpp): the damper's, and the friction's less its spring's energy
 // change, the energy the projection and the opening take from the spring included. creep: the
 // creep the spring-slider has made since the contact closed (contact/spring_slider.hpp), updated,
-// reset with xi; needed by a law with a stick_creep_length.
+// reset with xi; needed by a law with a stick_creep_length. free_creep: the direction along which
+// the creep is not bounded (contact/spring_slider.hpp), or null.
 [[gnu::always_inline]] inline PointContactResult point_contact(const PointContactLaw& c, const Eigen::Vector3d& n, double penetration,
                                         const Eigen::Vector3d& v_rel, double dt, Eigen::Vector3d& xi,
-                                        const ContactBefore& before = {}, double* creep = nullptr) {
+                                        const ContactBefore& before = {}, double* creep = nullptr,
+                                        const Eigen::Vector3d* free_creep = nullptr) {
   PointContactResult r;
   // A spring-slider's stored energy, before the projection below takes its normal part.
   const double tangential_before = c.spring_slider ? 0.5 * c.tangential_stiffness * xi.squaredNorm() : 0.0;
@@ -73,7 +76,7 @@ struct ContactBefore {
     xi.setZero();
   } else {
     t = c.spring_slider ? spring_slider(c.law, c.tangential_stiffness, c.tangential_damping, nc.force, slip, dt, xi,
-                                        c.stick_relaxation_time, c.stick_creep_velocity, c.stick_creep_length, creep)
+                                        c.stick_relaxation_time, c.stick_creep_velocity, c.stick_creep_length, creep, free_creep)
                         : direct_friction(c.law, nc.force, slip);
   }
   r.normal_force = nc.force;

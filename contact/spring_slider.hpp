@@ -44,10 +44,14 @@ inline double sliding_limit(const FrictionLaw& law, double speed, double normal_
 // um of a block's travel, while an imbalance of the clamping forces would make an unbounded creep
 // slide on for as long as it lasts (docs/element_model.md, "Bounded creep"). creep_used carries
 // the creep made so far (reset with xi when the contact opens); it is needed when creep_length > 0.
-// 0: no bound.
+// 0: no bound. free_direction (a unit vector in the tangent plane, or null): the bound counts and
+// caps only the creep across it, and the creep along it stays free. A flank's running direction:
+// the arcs' micro-slip under torque is a steady creep along it that would use up the bound, while
+// the entry's memory and a clamping imbalance act across it (docs/element_model.md).
 inline TangentialResult spring_slider(const FrictionLaw& law, double stiffness, double damping, double normal_force,
                                       const Eigen::Vector3d& slip, double dt, Eigen::Vector3d& xi, double relaxation_time = 0,
-                                      double creep_velocity = 0, double creep_length = 0, double* creep_used = nullptr);
+                                      double creep_velocity = 0, double creep_length = 0, double* creep_used = nullptr,
+                                      const Eigen::Vector3d* free_direction = nullptr);
 
 // The creep rate r of the stuck spring (above) [1/s]; 0 for an elastic stick.
 inline double stick_creep_rate(double stiffness, double limit, double relaxation_time, double creep_velocity) {
@@ -58,12 +62,20 @@ inline double stick_creep_rate(double stiffness, double limit, double relaxation
 
 // The bounded creep's cap: the step's creep (from the stretched spring `held` to the relaxed
 // `trial`) shortened along its line to `left`, what is left of the bound; `creep` is what the step
-// makes. Out of line, so the common path of spring_slider stays as small as it was.
+// makes. With a free direction only the creep across it is counted and shortened. Out of line, so
+// the common path of spring_slider stays as small as it was.
 [[gnu::noinline]] inline Eigen::Vector3d cap_creep(const Eigen::Vector3d& held, const Eigen::Vector3d& trial, double left,
-                                                   double& creep) {
-  const double made = (held - trial).norm();
+                                                   double& creep, const Eigen::Vector3d* free_direction) {
+  if (!free_direction) {
+    const double made = (held - trial).norm();
+    creep = std::min(made, left);
+    return made > left ? Eigen::Vector3d(held + (trial - held) * (left / made)) : trial;
+  }
+  const Eigen::Vector3d step = trial - held;
+  const Eigen::Vector3d across = step - step.dot(*free_direction) * *free_direction;
+  const double made = across.norm();
   creep = std::min(made, left);
-  return made > left ? Eigen::Vector3d(held + (trial - held) * (left / made)) : trial;
+  return made > left ? Eigen::Vector3d(trial - across * (1.0 - left / made)) : trial;
 }
 
 // Friction straight from the law (no history): -friction_force(law, slip, FN).
@@ -88,7 +100,7 @@ inline double sliding_limit(const FrictionLaw& law, double speed, double fn, boo
 [[gnu::always_inline]] inline TangentialResult spring_slider(const FrictionLaw& law, double k, double c, double fn,
                                                              const Eigen::Vector3d& slip, double dt, Eigen::Vector3d& xi,
                                                              double relaxation_time, double creep_velocity, double creep_length,
-                                                             double* creep_used) {
+                                                             double* creep_used, const Eigen::Vector3d* free_direction) {
   TangentialResult r;
   if (!(fn > 0)) {
     xi.setZero();
@@ -98,12 +110,12 @@ inline double sliding_limit(const FrictionLaw& law, double speed, double fn, boo
   const double speed = slip.norm();
   const double limit = sliding_limit(law, speed, fn, true);
   // Creep by implicit Euler, (xi_new - xi) / dt = slip - r xi_new: stable for any step. A bounded
-  // creep makes only what is left of its length, along the same line.
+  // creep makes only what is left of its length (across its free direction, if it has one).
   const double rate = stick_creep_rate(k, limit, relaxation_time, creep_velocity);
   Eigen::Vector3d xi_trial = rate > 0 ? Eigen::Vector3d((xi + slip * dt) / (1.0 + dt * rate)) : Eigen::Vector3d(xi + slip * dt);
   const bool bounded = creep_length > 0 && creep_used && rate > 0;
   double creep = 0;
-  if (bounded) xi_trial = cap_creep(xi + slip * dt, xi_trial, creep_length - *creep_used, creep);
+  if (bounded) xi_trial = cap_creep(xi + slip * dt, xi_trial, creep_length - *creep_used, creep, free_direction);
   const Eigen::Vector3d trial = -k * xi_trial - c * slip;
   const double trial_norm = trial.norm();
   if (trial_norm <= limit) {

@@ -143,6 +143,7 @@ contact:                        # element-level simulator penalty contacts (esti
     stick_relaxation_time: 0    # s: 0 keeps the elastic stick without creep (docs/element_model.md)
     stick_creep_velocity: 0     # m/s: creep whose Maxwell time follows the load (docs/element_model.md); 0: none
     stick_creep_length: 0       # m: most creep between a contact's closing and opening; 0: no bound (docs/element_model.md)
+    stick_creep_bound: all      # all: the bound counts all creep; radial: only across the running direction
   block_block:                  # per face point: 4 points give about 1e9 N/m
     stiffness: 2.5e8
     restitution: 0.57174        # damping ratio 0.2 (contact/restitution.hpp); docs/element_model.md

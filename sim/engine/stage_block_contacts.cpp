@@ -127,13 +127,20 @@ void stage_block_sheave(const Model& m, Data& d) {
         continue;
       }
       const Vec3 v_rel = block_point_velocity(d, b, x) - sc.velocity;
-      const PointContactResult r = body_contact(law, R, sc.normal, penetration, v_rel, dt, cp);
+      const Vec3 arm = x - pm.axis;
+      // The running direction about the shaft, which a bounded creep may leave free: in a rigid cone
+      // face already, onto a deflected one projected.
+      Vec3 running;
+      if (law.creep_free_running) {
+        running = Vec3(-arm.y(), arm.x(), 0.0);
+        running = (running - running.dot(sc.normal) * sc.normal).normalized();
+      }
+      const PointContactResult r = body_contact(law, R, sc.normal, penetration, v_rel, dt, cp, law.creep_free_running ? &running : nullptr);
       capture_contact(d, &ContactCapture::flank, std::size_t(b) * np + j, x, v_rel);
       force += r.force;
       torque += (x - p).cross(r.force);
       power += r.power;
       // The sheave feels the opposite force; its torque about the shaft and axial push.
-      const Vec3 arm = x - pm.axis;
       reaction.torque -= arm.x() * r.force.y() - arm.y() * r.force.x();
       if (side == pm.fixed_side) {
         reaction.axial_fixed -= r.force.z();

@@ -154,10 +154,11 @@ inline ContactBefore contact_before(const PointContactLaw& law, const ContactPoi
 }
 
 // One contact point's step: the laws with the step's books, and the record. xi is the point's
-// spring-slider displacement in the world frame, updated.
+// spring-slider displacement in the world frame, updated. free_creep: the direction the bounded
+// creep leaves free (a flank's running direction), or null.
 inline PointContactResult contact_step(const PointContactLaw& law, const Vec3& n, double penetration, const Vec3& v_rel, double dt,
-                                       ContactPoint& cp, Vec3& xi) {
-  const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi, contact_before(law, cp), &cp.creep);
+                                       ContactPoint& cp, Vec3& xi, const Vec3* free_creep = nullptr) {
+  const PointContactResult r = point_contact(law, n, penetration, v_rel, dt, xi, contact_before(law, cp), &cp.creep, free_creep);
   record_contact(cp, n, penetration, r, dt);
   return r;
 }
@@ -178,9 +179,9 @@ inline double open_contact(const PointContactLaw& law, const Vec3& v_rel, double
 // A contact point fixed to a body of rotation R: its spring-slider displacement is kept in the
 // body frame, so it turns with the body; evaluated, recorded, and the result returned.
 inline PointContactResult body_contact(const PointContactLaw& law, const Mat3& R, const Vec3& n, double penetration,
-                                       const Vec3& v_rel, double dt, ContactPoint& cp) {
+                                       const Vec3& v_rel, double dt, ContactPoint& cp, const Vec3* free_creep = nullptr) {
   Vec3 xi = R * cp.xi;
-  const PointContactResult r = contact_step(law, n, penetration, v_rel, dt, cp, xi);
+  const PointContactResult r = contact_step(law, n, penetration, v_rel, dt, cp, xi, free_creep);
   cp.xi = R.transpose() * xi;
   return r;
 }

@@ -421,6 +421,7 @@ Model build_model(const Scenario& s) {
   saddle.stiffness /= m.block.saddle_per_pack;
   saddle.tangential_stiffness /= m.block.saddle_per_pack;
   m.block_pulley = make_contact(flank, s.friction.block_pulley, s.contact.tangential, m.block.mass / flank_pts);
+  m.block_pulley.creep_free_running = s.contact.flank_creep_bound == "radial";
   m.block_saddle = make_contact(saddle, s.friction.block_ring, s.contact.tangential, ring_mass_per_block / m.block.saddle_per_pack);
   m.block_block = make_contact(s.contact.block_block, s.friction.block_block, s.contact.tangential, 0.5 * m.block.mass / 4.0);
   m.block_ring = make_contact(s.contact.block_ring, s.friction.block_ring, s.contact.tangential, ring_mass_per_block);

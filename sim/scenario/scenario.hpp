@@ -109,6 +109,7 @@ struct Scenario {
     bool ring_pillar_enabled = false;
     std::string ring_ring_normal; // "blocks" (the layer beneath as a band across the blocks) or "belt-plane"
     std::string tangential;       // "spring-slider" or "law"
+    std::string flank_creep_bound; // "all" or "radial": what contact.block_pulley's creep bound counts
     int flank_points = 0;         // contact points per flank, over its height
     int flank_rows = 0;           // rows of them across the block thickness
     int saddle_points = 0;        // contact points per saddle, across the thickness

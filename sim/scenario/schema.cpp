@@ -391,6 +391,11 @@ Table build_table() {
             [](Scenario& s) -> int& { return s.contact.saddle_points; });
   t.section("contact.block_pulley", "Block flanks against the sheave faces.");
   t.contact("contact.block_pulley", "per flank level on a sheave (contact.flank_points levels per flank; the level's contact.flank_rows points share it evenly, so the block's flank stiffness does not depend on the rows)", [](Scenario& s) -> ContactParams& { return s.contact.block_pulley; });
+  t.text("contact.block_pulley.stick_creep_bound", "all|radial",
+         "What stick_creep_length bounds on a flank: 'all' its whole creep; 'radial' only the creep across the running "
+         "direction (along the sheave face's generatrix, the direction of the entry's memory and of a clamping imbalance), "
+         "so the arcs' micro-slip under torque creeps freely along it (docs/element_model.md).",
+         [](Scenario& s) -> std::string& { return s.contact.flank_creep_bound; });
   t.section("contact.block_block", "Front face of a block against the back face of the next.");
   t.contact("contact.block_block", "per front-face point (two on the rocking edge, two at the head)",
             [](Scenario& s) -> ContactParams& { return s.contact.block_block; }, Table::Damping::restitution);

@@ -207,5 +207,48 @@ TEST(SpringSlider, BoundedCreepForgetsAStretchThenHoldsASteadyLoad) {
   EXPECT_LT(std::fabs(v_bounded), 1e-9);
 }
 
+TEST(SpringSlider, BoundWithAFreeDirectionCapsOnlyTheCreepAcrossIt) {
+  const double k = 3e7, fn = 100.0, dt = 1e-6, tau = 1e-3, length = 2e-6;
+  const double mass = 0.01, c = 0.4 * std::sqrt(k * mass);
+  const Vec3 running(1, 0, 0);
+  // A 10 g mass pushed on a damped contact (limit 10 N) by `push`, symplectic Euler over 0.1 s.
+  auto travel = [&](const Vec3& push, const Vec3* free_direction, Vec3& speed, double& creep) {
+    Vec3 x = Vec3::Zero(), v = Vec3::Zero(), xi = Vec3::Zero();
+    creep = 0;
+    for (int i = 0; i < 100000; ++i) {
+      const TangentialResult r = spring_slider(stribeck(), k, c, fn, v, dt, xi, tau, 0.0, length, &creep, free_direction);
+      v += dt * (push + r.force) / mass;
+      x += dt * v;
+      EXPECT_FALSE(r.sliding);
+    }
+    speed = v;
+    return x;
+  };
+  // Along the free direction the bound takes nothing: the unbounded Maxwell element, to the bits.
+  Vec3 v_free, v_along;
+  double creep_free = 0, creep_along = 0;
+  travel(Vec3(4, 0, 0), nullptr, v_free, creep_free);
+  Vec3 xi_unbounded = Vec3::Zero(), x_unbounded = Vec3::Zero(), v_unbounded = Vec3::Zero();
+  for (int i = 0; i < 100000; ++i) {
+    const TangentialResult r = spring_slider(stribeck(), k, c, fn, v_unbounded, dt, xi_unbounded, tau);
+    v_unbounded += dt * (Vec3(4, 0, 0) + r.force) / mass;
+    x_unbounded += dt * v_unbounded;
+  }
+  const Vec3 x_along = travel(Vec3(4, 0, 0), &running, v_along, creep_along);
+  EXPECT_EQ(x_along.x(), x_unbounded.x());
+  EXPECT_LT(creep_along, 1e-15);
+  EXPECT_EQ(creep_free, length);  // without the free direction the same push uses the bound up
+  EXPECT_NEAR(v_along.x() / (4.0 / (k * tau + c)), 1.0, 1e-6);
+  // Pushed at 45 degrees: along the running direction it creeps on as if unbounded; across it,
+  // it stops after the bound and the spring's stretch, as the bounded element does.
+  Vec3 v_both;
+  double creep_both = 0;
+  const Vec3 x_both = travel(Vec3(3, 3, 0), &running, v_both, creep_both);
+  EXPECT_NEAR(v_both.x() / (3.0 / (k * tau + c)), 1.0, 1e-6);
+  EXPECT_EQ(creep_both, length);
+  EXPECT_NEAR(x_both.y() / (length + 3.0 / k), 1.0, 1e-3);
+  EXPECT_LT(std::fabs(v_both.y()), 1e-9);
+}
+
 }  // namespace
 }  // namespace pushbelt

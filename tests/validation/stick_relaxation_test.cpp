@@ -67,9 +67,10 @@ Settled press_into_groove(const Model& m, double start, double F, double duratio
 }
 
 // The creep laws as the tests set them, whatever the reference's defaults.
-std::vector<Override> flank_creep(double tau, double length) {
+std::vector<Override> flank_creep(double tau, double length, const std::string& bound = "all") {
   return {{"contact.block_pulley.stick_relaxation_time", std::to_string(tau)},
-          {"contact.block_pulley.stick_creep_length", std::to_string(length)}};
+          {"contact.block_pulley.stick_creep_length", std::to_string(length)},
+          {"contact.block_pulley.stick_creep_bound", bound}};
 }
 
 TEST(StickRelaxation, RadialFrictionInARigidGrooveRelaxesWhateverTheEntry) {
@@ -156,6 +157,34 @@ TEST(StickRelaxation, BoundedCreepForgetsTheEntryAndHoldsASteadyPush) {
   EXPECT_GT(crept.speed, 0.5 * creep_speed);
   EXPECT_LT(held.travel - held.travel_mid, 0.1 * length);
   EXPECT_GT(crept.travel - crept.travel_mid, 1.5 * length);
+}
+
+// The bound across the running direction only (contact.block_pulley.stick_creep_bound radial):
+// the entry's friction is radial, so it relaxes as with the whole bound; a push along the running
+// direction, as the arcs' torque loads a block, is not bounded, so the block creeps through it as
+// the unbounded creep does (to 1e-6), while the whole bound holds it.
+TEST(StickRelaxation, RadialBoundForgetsTheEntryAndLeavesTheRunningCreepFree) {
+  const double F = 40.0, tau = 3e-5, length = 2e-5, duration = 0.03, seated = 0.003;
+  const Model radial = test::reference_model(flank_creep(tau, length, "radial"));
+  const Model unbounded = test::reference_model(flank_creep(tau, 0.0));
+  const Model bounded = test::reference_model(flank_creep(tau, length));
+  const PulleyModel& pm = radial.pulley[secondary];
+  for (double start : {5e-6, -8e-6}) {
+    const Settled s = press_into_groove(radial, start, F, duration);
+    EXPECT_LT(std::fabs(s.radial_friction), 0.02 * F) << "entry " << start;
+    EXPECT_NEAR(s.normal * pm.sin_beta, F, 0.02 * F) << "entry " << start;
+  }
+  const double push = 0.5 * radial.block_pulley.law.mu_static * F / pm.sin_beta;
+  const Settled free_run = press_into_groove(radial, 5e-6, F, duration, push, seated);
+  const Settled crept = press_into_groove(unbounded, 5e-6, F, duration, push, seated);
+  const Settled held = press_into_groove(bounded, 5e-6, F, duration, push, seated);
+  std::printf("radial bound: travel %.6g m, speed %.6g m/s; unbounded: %.6g m, %.6g m/s; whole bound: %.3g m\n", free_run.travel,
+              free_run.speed, crept.travel, crept.speed, held.travel);
+  EXPECT_NEAR(free_run.travel / crept.travel, 1.0, 1e-6);
+  EXPECT_NEAR(free_run.speed / crept.speed, 1.0, 1e-6);
+  // Over the second half of the run it moves on by a few L; the whole bound by a fraction of one.
+  EXPECT_GT(free_run.travel - free_run.travel_mid, 1.5 * length);
+  EXPECT_LT(held.travel - held.travel_mid, 0.1 * length);
 }
 
 }  // namespace
