@@ -209,9 +209,17 @@ bool in_choices(const std::string& value, const std::string& choices) {
   return false;
 }
 
+// What a key takes, by its kind: a text key's choices, a switch's two values, a number's range.
+std::string allowed_values(const KeySpec& key, const std::string& unit) {
+  if (std::holds_alternative<TextField>(key.field)) return key.choices.empty() ? "any text" : choices_text(key.choices);
+  if (std::holds_alternative<BoolField>(key.field)) return "true, false";
+  if (std::holds_alternative<AutoRealField>(key.field)) return "auto or " + key.range.describe(unit);
+  return key.range.describe(unit);
+}
+
 // Converts one entry by its schema row and stores it in the scenario.
 void assign(const KeySpec& key, const Entry& e, Scenario& s) {
-  if (e.null) throw InputError(e.file, e.line, key.path, "missing value", key.range.describe(key.unit));
+  if (e.null) throw InputError(e.file, e.line, key.path, "missing value", allowed_values(key, key.unit));
   std::visit(
       [&](const auto& field) {
         using F = std::decay_t<decltype(field)>;
@@ -667,16 +675,7 @@ std::string scenario_documentation() {
       }
       out << "| key | unit | allowed | reference | meaning |\n|---|---|---|---|---|\n";
     }
-    std::string allowed;
-    if (std::holds_alternative<TextField>(key.field)) {
-      allowed = key.choices.empty() ? "any text" : choices_text(key.choices);
-    } else if (std::holds_alternative<BoolField>(key.field)) {
-      allowed = "true, false";
-    } else if (std::holds_alternative<AutoRealField>(key.field)) {
-      allowed = "auto or " + key.range.describe("");
-    } else {
-      allowed = key.range.describe("");
-    }
+    const std::string allowed = allowed_values(key, "");
     out << "| `" << key.path.substr(section.size() + 1) << "` | " << (key.unit.empty() ? "-" : key.unit) << " | " << allowed
         << " | " << entries.at(key.path).text << " | " << key.doc << " |\n";
   }

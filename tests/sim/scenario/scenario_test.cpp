@@ -114,6 +114,11 @@ TEST(Scenario, MissingValueIsRefused) {
   EXPECT_EQ(e.key(), "operation.ratio");
   EXPECT_EQ(e.line(), 4);
   EXPECT_NE(std::string(e.what()).find("missing value"), std::string::npos);
+  // Each kind of key names what it takes: a choice its choices, a switch its two values.
+  const InputError choice = error_of("contact:\n  block_pulley:\n    stick_creep_bound:\n");
+  EXPECT_NE(std::string(choice.what()).find("allowed: all, radial"), std::string::npos) << choice.what();
+  const InputError on_off = error_of("contact:\n  ring_pillar:\n    enabled:\n");
+  EXPECT_NE(std::string(on_off.what()).find("allowed: true, false"), std::string::npos) << on_off.what();
 }
 
 TEST(Scenario, OutOfRangeValuesNameTheAllowedRange) {
