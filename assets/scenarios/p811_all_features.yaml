@@ -24,6 +24,7 @@ contact:
   block_pulley:
     stick_relaxation_time: 3.0e-5  # s: a stuck flank creeps, so the groove forgets a block's entry
     stick_creep_length: 2.0e-5  # m: by at most 20 um per contact, so rigid sheaves do not shift
+    stick_creep_bound: radial   # the bound counts the creep across the running direction only
   ring_ring:                    # per node at a node per block: the same stiffness per length of
     stiffness: 7.5e6            # belt as 3e7 N/m per node at 90 nodes (docs/element_model.md)
     tangential_stiffness: 5.0e6

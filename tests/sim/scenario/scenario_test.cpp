@@ -67,6 +67,8 @@ TEST(Scenario, AllFeaturesScenarioTurnsEveryFeatureOn) {
   EXPECT_EQ(s.contact.saddle_points, 2);
   EXPECT_DOUBLE_EQ(s.contact.block_pulley.stick_relaxation_time, 3.0e-5);
   EXPECT_DOUBLE_EQ(s.contact.block_pulley.stick_creep_length, 2.0e-5);
+  EXPECT_EQ(s.contact.flank_creep_bound, "radial");
+  EXPECT_TRUE(build_model(s).block_pulley.creep_free_running);
   // A layer contact per node at one node per block: the reference's stiffness per length of belt,
   // k n the same as at its 90 nodes (3e7 N/m and 2e7 N/m per node), to the file's two digits.
   const Scenario ref = load_scenario(std::nullopt);
