@@ -186,6 +186,39 @@ void add_zero_torque_check(ValidationContext& c, const NamedRatio& r, const Zero
                               ". Spiral, radial friction use and compression per point: the Psi table.");
 }
 
+// Where the largest deviation from the pushbelt model is its zero-torque point, and there the
+// model's own Psi(0) lies off alpha_p / alpha_s by more than the tolerance while the element
+// level passes its check against alpha_p / alpha_s: no element level passes both checks at that
+// point, and the cause is measured when every other point is within its tolerance.
+struct ZeroTorqueModels {
+  double pushbelt = std::nan(""), stack = std::nan(""), tolerance = std::nan("");
+};
+void diagnose_zero_torque_offset(ValidationContext& c, const NamedRatio& r, const std::string& key, const std::vector<double>& ratio_to_tol,
+                                 std::size_t zero_index, const ZeroTorqueModels& zero) {
+  const double zero_pb = zero.pushbelt, zero_tol = zero.tolerance;
+  const Metric* dev = c.metrics.find(key + ".pushbelt.max_dev_over_tol");
+  const Metric* anchor = c.metrics.find(key + ".zero_torque_over_wrap_ratio");
+  if (!dev || dev->passed() || dev->diagnosed() || !anchor || !anchor->checked() || !anchor->passed()) return;
+  if (zero_index >= ratio_to_tol.size() || !std::isfinite(zero_pb) || !(zero_tol > 0)) return;
+  const BeltPath path = belt_path_for_ratio(c.scenario->variator_dims(), r.ratio);
+  const double wrap_ratio = path.wrap_primary / path.wrap_secondary;
+  if (!(std::fabs(zero_pb - wrap_ratio) > zero_tol)) return;
+  double others = 0;
+  for (std::size_t i = 0; i < ratio_to_tol.size(); ++i) {
+    if (i != zero_index) others = std::max(others, ratio_to_tol[i]);
+  }
+  if (!(others <= 1.0)) return;
+  c.metrics.diagnose(key + ".pushbelt.max_dev_over_tol",
+                     "the zero-torque point, where the two references part: the pushbelt model's Psi(0) is " + format_value(zero_pb) +
+                         ", off alpha_p / alpha_s = " + format_value(wrap_ratio) + " by " + format_value(std::fabs(zero_pb - wrap_ratio)) +
+                         ", more than this check's tolerance there (" + format_value(zero_tol) +
+                         "), while the element level passes its check against alpha_p / alpha_s (" + format_value(anchor->value) +
+                         "): no Psi(0) passes both. The model's inactive arcs keep the band friction on the sheaves' static "
+                         "friction; with it relaxed (the `stack` line) its Psi(0) is " + format_value(zero.stack) +
+                         ". Every other point is within " +
+                         format_value(others) + " of its tolerance");
+}
+
 }  // namespace
 
 ReportSection validate_psi(ValidationContext& c) {
@@ -219,6 +252,8 @@ ReportSection validate_psi(ValidationContext& c) {
     std::vector<double> dem, pushbelt, cont, slow, stack_to_tol, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
     std::vector<double> load_ratios, spirals_p, spirals_s;
     ZeroTorquePoint zero;
+    double zero_pb = std::nan(""), zero_stack = std::nan(""), zero_tol = std::nan("");  // the models and the tolerance at the Tp = 0 point
+    std::size_t zero_index = std::size_t(-1);                 // that point's place in ratio_to_tol
     const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
     for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
       if (p->ratio != r.ratio) continue;
@@ -283,6 +318,12 @@ ReportSection validate_psi(ValidationContext& c) {
       if (std::isfinite(psi_pb)) {
         dem.push_back(a.psi);
         pushbelt.push_back(psi_pb);
+        if (p->tau == 0) {
+          zero_index = ratio_to_tol.size();
+          zero_pb = psi_pb;
+          zero_stack = psi_stack;
+          zero_tol = tol;
+        }
         ratio_to_tol.push_back(deviation_over_tolerance(a.psi - psi_pb, tol));
         if (tau >= -0.01 && tau <= 0.8) {
           const double diff = std::fabs(a.psi - psi_pb);
@@ -346,6 +387,7 @@ ReportSection validate_psi(ValidationContext& c) {
                             "themselves differ (primary over secondary " + format_value(mean_of(load_ratios)) + ", mean over the points).");
     }
     add_zero_torque_check(c, r, zero);
+    diagnose_zero_torque_offset(c, r, key, ratio_to_tol, zero_index, {zero_pb, zero_stack, zero_tol});
     // The physics issue's criterion over positive torque: the element level within 0.10 of the
     // thesis's fitted pushbelt model, a fixed bound (not the model family's spread).
     const std::string positive_key = key + ".pushbelt.max_abs_diff_positive_torque";

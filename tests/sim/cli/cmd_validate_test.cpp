@@ -98,15 +98,19 @@ double metric_value(const std::string& json, const std::string& key) {
   return std::stod(json.substr(v + 9));
 }
 
-// The status ("pass", "fail", ...) metrics.json gives the metric `key`.
-std::string metric_status(const std::string& json, const std::string& key) {
+// A text field of the metric `key` in metrics.json ("" when it has none).
+std::string metric_text(const std::string& json, const std::string& key, const std::string& field) {
   const auto k = json.find("\"" + key + "\"");
   if (k == std::string::npos) return "";
-  const auto at = json.find("\"status\": \"", k);
+  const std::string opening = "\"" + field + "\": \"";
+  const auto at = json.find(opening, k);
   if (at == std::string::npos || at > json.find('}', k)) return "";
-  const auto begin = at + 11;
+  const auto begin = at + opening.size();
   return json.substr(begin, json.find('"', begin) - begin);
 }
+
+// The status ("pass", "fail", ...) metrics.json gives the metric `key`.
+std::string metric_status(const std::string& json, const std::string& key) { return metric_text(json, key, "status"); }
 
 // Writes synthetic runs with Psi = psi_of(point, the pushbelt model's Psi there), runs validate on them.
 std::string validate_synthetic_psi(const std::string& out, const std::function<double(const OperatingPoint&, double)>& psi_of,
@@ -213,6 +217,39 @@ TEST(CmdValidate, ZeroTorquePsiIsCheckedAgainstTheWrapRatio) {
   if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
     fs::remove_all(out + "_at");
     fs::remove_all(out + "_above");
+  }
+}
+
+// The two references of Psi(0) part at LOW and OD: the fitted pushbelt model's Psi(0) lies 5-7 %
+// off alpha_p / alpha_s, where the zero-torque check wants the element level. Synthetic runs on
+// the model except at Tp = 0, where they give the wrap ratio, fail the model comparison there and
+// only there: the cause is measured. Move another point off the model, or the Tp = 0 point off
+// the wrap ratio, and it is not.
+TEST(CmdValidate, ZeroTorquePointOffTheModelAndOnTheWrapRatioIsAMeasuredCause) {
+  const std::string out = "/tmp/pushbelt_validate_zero_offset_" + std::to_string(::getpid());
+  const Scenario ref = load_scenario(std::nullopt);
+  auto wraps = [&](const OperatingPoint& p) {
+    const BeltPath path = belt_path_for_ratio(ref.variator_dims(), p.ratio);
+    return path.wrap_primary / path.wrap_secondary;
+  };
+  const std::string on_wraps =
+      validate_synthetic_psi(out + "_on", [&](const OperatingPoint& p, double model) { return p.tau == 0 ? wraps(p) : model; });
+  const std::string other_off = validate_synthetic_psi(
+      out + "_other", [&](const OperatingPoint& p, double model) { return p.tau == 0 ? wraps(p) : p.tau > 0 ? model + 0.15 : model; });
+  const std::string zero_off =
+      validate_synthetic_psi(out + "_zero", [&](const OperatingPoint& p, double model) { return p.tau == 0 ? 1.04 * wraps(p) : model; });
+  for (const char* r : {"low", "od"}) {
+    const std::string key = std::string("psi.") + r + ".pushbelt.max_dev_over_tol";
+    EXPECT_EQ(metric_status(on_wraps, key), "fail") << on_wraps;
+    EXPECT_NE(metric_text(on_wraps, key, "diagnosis").find("the zero-torque point, where the two references part"), std::string::npos)
+        << on_wraps;
+    EXPECT_EQ(metric_status(other_off, key), "fail") << other_off;
+    EXPECT_EQ(metric_text(other_off, key, "diagnosis").find("zero-torque point"), std::string::npos) << other_off;
+    EXPECT_EQ(metric_status(zero_off, key), "fail") << zero_off;
+    EXPECT_EQ(metric_text(zero_off, key, "diagnosis").find("zero-torque point"), std::string::npos) << zero_off;
+  }
+  if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
+    for (const char* d : {"_on", "_other", "_zero"}) fs::remove_all(out + d);
   }
 }
 
