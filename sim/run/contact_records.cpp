@@ -22,7 +22,7 @@ const char* contact_kind_name(ContactKind k) {
 void ContactRows::clear() {
   for (auto* v : {&kind, &first, &second, &point}) v->clear();
   for (auto* v : {&position, &normal, &slip_velocity, &friction, &penetration, &penetration_rate, &mu, &normal_force,
-                  &friction_power, &power, &dissipated, &friction_work}) {
+                  &friction_power, &power, &dissipated, &friction_work, &creep}) {
     v->clear();
   }
 }
@@ -114,6 +114,7 @@ void add_row(ContactRows& out, ContactKind kind, int first, int second, int poin
   out.power.push_back(cp.power);
   out.dissipated.push_back(work);
   out.friction_work.push_back(friction_work);
+  out.creep.push_back(cp.creep);
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ struct ContactRows {
   std::vector<int> kind, first, second, point;
   std::vector<double> position, normal, slip_velocity, friction;  // [m], [-], [m/s], [N]
   std::vector<double> penetration, penetration_rate, mu, normal_force, friction_power, power, dissipated, friction_work;
+  std::vector<double> creep;  // the spring-slider's creep since the contact closed (a law with stick_creep_length) [m]
   long long size() const { return (long long)kind.size(); }
   void clear();
 };

@@ -37,7 +37,7 @@ long history_steps(const Model& m, const HistoryOptions& o) {
 
 // The flat tables of /contacts, one per column of ContactRows.
 struct ResultsFile::ContactTables {
-  H5Table kind, first, second, point, position, normal, slip_velocity, friction, penetration, penetration_rate, mu, normal_force,
+  H5Table kind, first, second, point, position, normal, slip_velocity, friction, penetration, penetration_rate, mu, normal_force, creep,
       friction_power, power, dissipated, friction_work;
 };
 
@@ -100,6 +100,7 @@ void ResultsFile::open_tables(bool create, const Model& m) {
   c.power = flat("power", 1, H5Type::f64, "W");
   c.dissipated = flat("dissipated", 1, H5Type::f64, "J");
   c.friction_work = flat("friction_work", 1, H5Type::f64, "J");
+  c.creep = flat("creep", 1, H5Type::f64, "m");
 
   fv_ = std::make_unique<FvTables>();
   FvTables& f = *fv_;
@@ -149,6 +150,7 @@ ResultsFile::ResultsFile(const Model& m, const std::string& path, const HistoryO
   file_.set_attribute("/contacts", "normal", "the direction the contact pushes the first body");
   file_.set_attribute("/contacts", "dissipated", "energy the contact point dissipated (friction and normal damping) since its previous row");
   file_.set_attribute("/contacts", "friction_work", "the friction's part of it");
+  file_.set_attribute("/contacts", "creep", "the spring-slider's creep since the contact closed, as its stick_creep_length counts it");
   // Which ring node follows which, for the layers' polylines (closed loops): node l n + i to l n + i + 1.
   const int n = m.ring.nodes;
   std::vector<int> lines;
@@ -224,7 +226,7 @@ ResultsFile::ResultsFile(const Model& m, const std::string& path, const std::str
   }
   ContactTables& c = *contact_;
   for (H5Table* t : {&c.kind, &c.first, &c.second, &c.point, &c.position, &c.normal, &c.slip_velocity, &c.friction, &c.penetration,
-                     &c.penetration_rate, &c.mu, &c.normal_force, &c.friction_power, &c.power, &c.dissipated, &c.friction_work}) {
+                     &c.penetration_rate, &c.mu, &c.normal_force, &c.friction_power, &c.power, &c.dissipated, &c.friction_work, &c.creep}) {
     t->truncate(p.contact_rows);
   }
   FvTables& f = *fv_;
@@ -307,6 +309,7 @@ void ResultsFile::add_record(const Model& m, const Data& d, bool captured) {
   c.friction.append(rows_.friction), c.penetration.append(rows_.penetration), c.penetration_rate.append(rows_.penetration_rate);
   c.mu.append(rows_.mu), c.normal_force.append(rows_.normal_force), c.friction_power.append(rows_.friction_power);
   c.power.append(rows_.power), c.dissipated.append(rows_.dissipated), c.friction_work.append(rows_.friction_work);
+  c.creep.append(rows_.creep);
   // The F-v samples of the record: every block in a groove, in the pass it is in.
   write_passes(m, d);
   fv_samples_.clear();

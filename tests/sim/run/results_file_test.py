@@ -207,6 +207,32 @@ class Selection(unittest.TestCase):
             self.assertEqual(f["/blocks/position"].shape[1], 361)
 
 
+class Creep(unittest.TestCase):
+    def test_the_creep_made_is_recorded_and_never_beyond_its_bound(self):
+        # The reference's flanks stick elastically: no creep anywhere. A bounded creep of 2 um is
+        # used up by many flank contacts within 1.5 ms (a block wedging in makes several um) and
+        # exceeded by none, counted whole or across the running direction only.
+        with h5py.File(os.path.join(RUN, "results.h5"), "r") as f:
+            self.assertEqual(f["/contacts/creep"].attrs["unit"], "m")
+            self.assertTrue(np.all(f["/contacts/creep"][:] == 0))
+        bound = 2e-6
+        for counted in ("all", "radial"):
+            out = os.path.join(WORK, "creep_" + counted)
+            subprocess.run([BINARY, "run", "--quiet", "--out", out, "--set", "simulation.end_time=0.0015", "--history-interval", "5e-4",
+                            "--set", "contact.block_pulley.stick_relaxation_time=3e-5",
+                            "--set", f"contact.block_pulley.stick_creep_length={bound}",
+                            "--set", f"contact.block_pulley.stick_creep_bound={counted}"], check=True,
+                           env=dict(os.environ, OMP_NUM_THREADS="1"))
+            with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+                kind, creep = f["/contacts/kind"][:], f["/contacts/creep"][:]
+                closed = (kind == 0) & (f["/contacts/normal_force"][:] > 0)
+                self.assertGreater(closed.sum(), 1000)
+                self.assertTrue(np.all(creep[closed] >= 0), counted)
+                self.assertLessEqual(creep[closed].max(), bound * (1 + 1e-12), counted)
+                self.assertGreater(np.mean(creep[closed] >= bound * (1 - 1e-12)), 0.1, counted)
+                self.assertTrue(np.all(creep[kind != 0] == 0), counted)  # only the flanks creep here
+
+
 class Xdmf(unittest.TestCase):
     def test_every_path_and_shape_is_in_the_hdf5_file(self):
         tree = ET.parse(os.path.join(RUN, "results.xmf"))
