@@ -215,8 +215,7 @@ void diagnose_zero_torque_offset(ValidationContext& c, const NamedRatio& r, cons
                          "), while the element level passes its check against alpha_p / alpha_s (" + format_value(anchor->value) +
                          "): no Psi(0) passes both. The model's inactive arcs keep the band friction on the sheaves' static "
                          "friction; with it relaxed (the `stack` line) its Psi(0) is " + format_value(zero.stack) +
-                         ". Every other point is within " +
-                         format_value(others) + " of its tolerance");
+                         ". Every other point is within " + format_value(others) + " of its tolerance");
 }
 
 }  // namespace
@@ -252,8 +251,8 @@ ReportSection validate_psi(ValidationContext& c) {
     std::vector<double> dem, pushbelt, cont, slow, stack_to_tol, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
     std::vector<double> load_ratios, spirals_p, spirals_s;
     ZeroTorquePoint zero;
-    double zero_pb = std::nan(""), zero_stack = std::nan(""), zero_tol = std::nan("");  // the models and the tolerance at the Tp = 0 point
-    std::size_t zero_index = std::size_t(-1);                 // that point's place in ratio_to_tol
+    ZeroTorqueModels zero_models;              // the models and the tolerance at the Tp = 0 point
+    std::size_t zero_index = std::size_t(-1);  // that point's place in ratio_to_tol
     const double mu_s = std::max(s.friction.block_pulley.mu, s.friction.block_pulley.mu_static);
     for (const OperatingPoint* p : c.plan->points_of(ValidationCase::psi)) {
       if (p->ratio != r.ratio) continue;
@@ -320,9 +319,7 @@ ReportSection validate_psi(ValidationContext& c) {
         pushbelt.push_back(psi_pb);
         if (p->tau == 0) {
           zero_index = ratio_to_tol.size();
-          zero_pb = psi_pb;
-          zero_stack = psi_stack;
-          zero_tol = tol;
+          zero_models = {psi_pb, psi_stack, tol};
         }
         ratio_to_tol.push_back(deviation_over_tolerance(a.psi - psi_pb, tol));
         if (tau >= -0.01 && tau <= 0.8) {
@@ -387,7 +384,7 @@ ReportSection validate_psi(ValidationContext& c) {
                             "themselves differ (primary over secondary " + format_value(mean_of(load_ratios)) + ", mean over the points).");
     }
     add_zero_torque_check(c, r, zero);
-    diagnose_zero_torque_offset(c, r, key, ratio_to_tol, zero_index, {zero_pb, zero_stack, zero_tol});
+    diagnose_zero_torque_offset(c, r, key, ratio_to_tol, zero_index, zero_models);
     // The physics issue's criterion over positive torque: the element level within 0.10 of the
     // thesis's fitted pushbelt model, a fixed bound (not the model family's spread).
     const std::string positive_key = key + ".pushbelt.max_abs_diff_positive_torque";
