@@ -293,12 +293,15 @@ TEST(CmdValidate, PsiOverPositiveTorqueIsNotPassedByPointsThatLostTheirTorque) {
 
 // A failed check passes the validation only as a reduced-model simplification: an ablation (a
 // validation of the same plan with an override of its own) whose value of the metric is within the
-// tolerance. The synthetic Psi 0.1 off the model fails every Psi check (exit 4); an ablation within
+// tolerance. The synthetic Psi 0.2 off the model fails every Psi check (exit 4); an ablation within
 // the tolerance at LOW and MED only leaves OD failing (still exit 4); at all three, exit 0. An
 // ablation of the other plan, or one that sets nothing of its own, is refused before any run.
 TEST(CmdValidate, AnAblationWithinTheToleranceTurnsAFailureIntoASimplification) {
   const std::string out = "/tmp/pushbelt_validate_ablation_" + std::to_string(::getpid());
-  validate_synthetic(out, 0.1);
+  // 0.2 off: every point out, the Tp = 0 ones beyond the wrap ratio's bounds too, so OD's failure
+  // has no measured cause (0.1 off leaves OD's Tp = 0 point within 3 % of the wrap ratio, where
+  // the zero-torque diagnosis holds).
+  validate_synthetic(out, 0.2);
   auto ablation = [&](const std::string& name, const std::string& header, double od) {
     const std::string dir = out + "_" + name;
     fs::create_directories(dir);
