@@ -66,13 +66,8 @@ inline double stick_creep_rate(double stiffness, double limit, double relaxation
 // the common path of spring_slider stays as small as it was.
 [[gnu::noinline]] inline Eigen::Vector3d cap_creep(const Eigen::Vector3d& held, const Eigen::Vector3d& trial, double left,
                                                    double& creep, const Eigen::Vector3d* free_direction) {
-  if (!free_direction) {
-    const double made = (held - trial).norm();
-    creep = std::min(made, left);
-    return made > left ? Eigen::Vector3d(held + (trial - held) * (left / made)) : trial;
-  }
-  const Eigen::Vector3d step = trial - held;
-  const Eigen::Vector3d across = step - step.dot(*free_direction) * *free_direction;
+  Eigen::Vector3d across = trial - held;
+  if (free_direction) across -= across.dot(*free_direction) * *free_direction;
   const double made = across.norm();
   creep = std::min(made, left);
   return made > left ? Eigen::Vector3d(trial - across * (1.0 - left / made)) : trial;

@@ -131,11 +131,13 @@ void stage_block_sheave(const Model& m, Data& d) {
       // The running direction about the shaft, which a bounded creep may leave free: in a rigid cone
       // face already, onto a deflected one projected.
       Vec3 running;
+      const Vec3* free_creep = nullptr;
       if (law.creep_free_running) {
         running = Vec3(-arm.y(), arm.x(), 0.0);
         running = (running - running.dot(sc.normal) * sc.normal).normalized();
+        free_creep = &running;
       }
-      const PointContactResult r = body_contact(law, R, sc.normal, penetration, v_rel, dt, cp, law.creep_free_running ? &running : nullptr);
+      const PointContactResult r = body_contact(law, R, sc.normal, penetration, v_rel, dt, cp, free_creep);
       capture_contact(d, &ContactCapture::flank, std::size_t(b) * np + j, x, v_rel);
       force += r.force;
       torque += (x - p).cross(r.force);

@@ -153,11 +153,16 @@ struct ZeroTorquePoint {
   double from_wraps = std::nan(""), load_ratio = std::nan(""), wedge_ratio = std::nan("");  // from wrap.csv
 };
 
+// alpha_p / alpha_s at a ratio of the scenario's variator: Psi(0) of a belt without radial friction.
+double wrap_ratio_at(const Scenario& s, double ratio) {
+  const BeltPath path = belt_path_for_ratio(s.variator_dims(), ratio);
+  return path.wrap_primary / path.wrap_secondary;
+}
+
 void add_zero_torque_check(ValidationContext& c, const NamedRatio& r, const ZeroTorquePoint& z) {
   const auto& [psi, error, tau, from_wraps, load_ratio, wedge_ratio] = z;
   const Scenario& s = *c.scenario;
-  const BeltPath path = belt_path_for_ratio(s.variator_dims(), r.ratio);
-  const double wrap_ratio = path.wrap_primary / path.wrap_secondary;
+  const double wrap_ratio = wrap_ratio_at(s, r.ratio);
   const bool rigid = s.variator.primary.sheave.model == "none" && s.variator.secondary.sheave.model == "none";
   const double bound = r.name == "med" ? 0.02 : rigid ? 0.03 : 0.05;
   const double tol = bound + 3.0 * error / wrap_ratio;
@@ -201,8 +206,7 @@ void diagnose_zero_torque_offset(ValidationContext& c, const NamedRatio& r, cons
   const Metric* anchor = c.metrics.find(key + ".zero_torque_over_wrap_ratio");
   if (!dev || dev->passed() || dev->diagnosed() || !anchor || !anchor->checked() || !anchor->passed()) return;
   if (zero_index >= ratio_to_tol.size() || !std::isfinite(zero_pb) || !(zero_tol > 0)) return;
-  const BeltPath path = belt_path_for_ratio(c.scenario->variator_dims(), r.ratio);
-  const double wrap_ratio = path.wrap_primary / path.wrap_secondary;
+  const double wrap_ratio = wrap_ratio_at(*c.scenario, r.ratio);
   const double anchor_band = anchor->upper.value_or(0.0) * wrap_ratio;
   if (!(std::fabs(zero_pb - wrap_ratio) > zero_tol + anchor_band)) return;
   double others = 0;
