@@ -240,6 +240,7 @@ simulation:
   wrap_bins: 36
   threads: 0                    # all cores
   disable: none                 # parts of the step switched off for an ablation, e.g. gyroscopic,ring_ring_friction
+  warm_start: none              # none: zero load on the rigid path; reduced: the pushbelt model's force state
 
 reduced:                        # reduced models, docs/reduced_models.md
   continuous:                   # thesis 2.2.1 fit (Coulomb): mu 0.1, gamma 0.8 rad

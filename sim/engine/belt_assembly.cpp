@@ -6,15 +6,16 @@
 #include "contact/ring_spline.hpp"
 #include "sim/engine/stages.hpp"
 #include "sim/engine/step.hpp"
+#include "sim/engine/warm_start.hpp"
 
 namespace pushbelt {
 namespace {
 
 // Angular velocity of something moving at `speed` along the path point: about +z on the arcs
 // (counter-clockwise), zero on the strands.
-Vec3 path_angular_velocity(const Model& m, const PathPoint& p, double speed, double offset) {
-  if (p.segment == PathSegment::primary_arc) return Vec3(0, 0, speed / (m.path.Rp + offset));
-  if (p.segment == PathSegment::secondary_arc) return Vec3(0, 0, speed / (m.path.Rs + offset));
+Vec3 path_angular_velocity(const BeltPath& path, const PathPoint& p, double speed, double offset) {
+  if (p.segment == PathSegment::primary_arc) return Vec3(0, 0, speed / (path.Rp + offset));
+  if (p.segment == PathSegment::secondary_arc) return Vec3(0, 0, speed / (path.Rs + offset));
   return Vec3::Zero();
 }
 
@@ -46,12 +47,6 @@ BeltCurve pitch_curve(const Model& m) {
   return BeltCurve(m.path, m.dims.center_distance, 0.0, zp, zs);
 }
 
-BeltCurve ring_layer_curve(const Model& m, int k) {
-  const double zp = m.pulley[primary].belt_plane_z(m.pulley[primary].c_target);
-  const double zs = m.pulley[secondary].belt_plane_z(m.pulley[secondary].c_target);
-  return BeltCurve(m.path, m.dims.center_distance, m.ring.offset[k], zp, zs);
-}
-
 Mat3 block_geometry_frame(const PathPoint& p) {
   Mat3 r;
   r.col(0) = p.tangent;
@@ -61,59 +56,68 @@ Mat3 block_geometry_frame(const PathPoint& p) {
 }
 
 void assemble_belt(const Model& m, Data& d) {
-  const BeltCurve pitch = pitch_curve(m);
-  const double belt_speed = m.pulley[primary].speed_target * m.path.Rp;
-  const int nb = m.block.count;
-  // The blocks are spaced evenly along the loop of their rocking edges (the pitch line itself for
-  // the parametric block), so they start with the play spread evenly where they push.
+  // A warm start assembles on its own radii with the secondary sheave where they put it.
+  const BeltPath& path = m.warm.on ? m.warm.path : m.path;
+  const double secondary_c = m.warm.on ? m.warm.secondary_c : m.pulley[secondary].c_target;
   const double zp = m.pulley[primary].belt_plane_z(m.pulley[primary].c_target);
-  const double zs = m.pulley[secondary].belt_plane_z(m.pulley[secondary].c_target);
-  const BeltCurve edges(m.path, m.dims.center_distance, m.block.edge_height, zp, zs);
-  const double spacing = edges.length() / nb;
+  const double zs = m.pulley[secondary].belt_plane_z(secondary_c);
+  const BeltCurve pitch(path, m.dims.center_distance, 0.0, zp, zs);
+  const double belt_speed = m.pulley[primary].speed_target * path.Rp;
+  const int nb = m.block.count;
+  // The blocks sit along the loop of their rocking edges (the pitch line itself for the parametric
+  // block): evenly, or touching where the warm start's model has compression.
+  const BeltCurve edges(path, m.dims.center_distance, m.block.edge_height, zp, zs);
+  const std::vector<double> stations = block_stations(m, edges);
   const Vec3 edge_to_com = m.block.com_geom - Vec3(0.0, m.block.edge_height, 0.0);
 
   for (int b = 0; b < nb; ++b) {
-    const PathPoint p = edges.at(b * spacing);
+    const PathPoint p = edges.at(stations[std::size_t(b)]);
     const Mat3 R_wg = block_geometry_frame(p);
     const Mat3 R_wb = R_wg * m.block.R_gb;
     d.blocks.q[b] = Quat(R_wb).normalized();
     d.blocks.pos[b] = p.position + R_wg * edge_to_com;
     d.blocks.vel[b] = belt_speed * p.tangent;
-    const Vec3 omega = path_angular_velocity(m, p, belt_speed, 0.0);
+    const Vec3 omega = path_angular_velocity(path, p, belt_speed, 0.0);
     d.blocks.omega_body[b] = R_wb.transpose() * omega;
     // The centre of mass is off the rocking edge, so it moves with omega x offset on the arcs.
     d.blocks.vel[b] += omega.cross(R_wg * m.block.com_geom);
     d.block_rot[b] = R_wb;
   }
 
-  // Ring layers: nodes evenly spaced on the offset curve, each layer as fast as needed to go
-  // round in the blocks' time (L + 2 pi h over L), shifted across the belt to its pack.
+  // Ring layers: nodes on the offset curve (evenly, or stretched by the warm start's tension),
+  // each layer as fast as needed to go round in the blocks' time (L + 2 pi h over L), shifted
+  // across the belt to its pack.
   const int n = m.ring.nodes;
-  for (int pack = 0; pack < m.ring.packs; ++pack) {
-    for (int k = 0; k < m.ring.layers; ++k) {
-      const BeltCurve curve = ring_layer_curve(m, k);
-      const double speed = belt_speed * curve.length() / pitch.length();
+  for (int k = 0; k < m.ring.layers; ++k) {
+    const BeltCurve curve(path, m.dims.center_distance, m.ring.offset[k], zp, zs);
+    const LayerStations at = ring_layer_stations(m, curve);
+    const double speed = belt_speed * curve.length() / pitch.length();
+    for (int pack = 0; pack < m.ring.packs; ++pack) {
       const std::size_t base = std::size_t(m.ring.layer_index(pack, k)) * n;
       for (int i = 0; i < n; ++i) {
-        const PathPoint p = curve.at(i * curve.length() / n);
+        const PathPoint p = curve.at(at.s[std::size_t(i)]);
         const Vec3 across = p.tangent.cross(p.normal) * m.ring.pack_z[pack];
         d.rings.pos[base + i] = p.position + across;
-        d.rings.vel[base + i] = speed * p.tangent;
+        d.rings.vel[base + i] = speed * at.speed_factor[std::size_t(i)] * p.tangent;
       }
     }
   }
 
   // Shafts at speed, moveable sheaves at the ratio; a force-controlled sheave starts closed by
   // the flank compression that carries its force (half the clamping force per flank side over
-  // the blocks in its wrap), so the start is not a hammer blow.
+  // the blocks in its wrap), so the start is not a hammer blow. A warm start has placed the
+  // secondary sheave on its flank forces already, and turns the secondary at the model's slip.
   for (int pi = 0; pi < 2; ++pi) {
     const PulleyModel& pm = m.pulley[pi];
     PulleyState& ps = d.pulley[pi];
     ps.angle = 0;
-    ps.omega = pi == primary ? pm.speed_target : m.pulley[primary].speed_target * m.path.Rp / m.path.Rs;
-    ps.c = pm.c_target;
+    const double slip = m.warm.on ? m.warm.slip : 0.0;
+    ps.omega = pi == primary ? pm.speed_target : (1.0 - slip) * m.pulley[primary].speed_target * path.Rp / path.Rs;
+    ps.c = pi == secondary ? secondary_c : pm.c_target;
     ps.mean_speed = ps.omega;
-    if (pm.sheave_control == SheaveControl::force) {
+    if (pm.sheave_control == SheaveControl::force && m.warm.on) {
+      ps.clamping_force_applied = pi == secondary && zero_load_at_second_force(m, d) ? m.opt.zero_load_second_force : pm.clamping_force;
+    } else if (pm.sheave_control == SheaveControl::force) {
       const double R = pi == primary ? m.path.Rp : m.path.Rs;
       const double wrap = pi == primary ? m.path.wrap_primary : m.path.wrap_secondary;
       const double blocks_in_wrap = nb * R * wrap / pitch.length();

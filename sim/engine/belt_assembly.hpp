@@ -12,12 +12,11 @@ namespace pushbelt {
 // The pitch-line curve of the assembled belt (with the misalignment of the two belt planes).
 BeltCurve pitch_curve(const Model& m);
 
-// The curve of ring layer k (mid-surface, outside the pitch line), without the pack's axial shift.
-BeltCurve ring_layer_curve(const Model& m, int k);
-
 // Fills the state of d. Blocks sit evenly spaced along the pitch line (the play shared equally
 // between them), their rocking edges on it; ring nodes evenly spaced on their offset curves; the
 // force-controlled moveable sheaves start closed by the flank compression expected at their force.
+// A warm start (m.warm) assembles on its radii instead, with the blocks and nodes placed by its
+// force state (sim/engine/warm_start.hpp).
 // The energy books start from this state (start_energy_books).
 void assemble_belt(const Model& m, Data& d);
 

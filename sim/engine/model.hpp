@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "belt/belt_force_integration.hpp"
 #include "belt/block_geometry.hpp"
 #include "contact/friction.hpp"
 #include "contact/point_contact.hpp"
@@ -210,6 +211,28 @@ struct ClampingControlModel {
   const SlipTarget& target(double t) const { return t >= step_time ? after_step : before_step; }
 };
 
+// The warm start (simulation.warm_start: reduced; sim/scenario/build_warm_start.cpp): a run
+// assembled in the reduced pushbelt model's force state at its operating point instead of at zero
+// load on the rigid path. The rings are cut for one tension (belt.rings.fit_clamping_force) and
+// the secondary's running radius must move until they carry the one its clamping force asks for;
+// on rigid sheaves only the flanks' bounded radial creep lets it, at about 1e-3 of the radius per
+// second, so a cold start spends revolutions there. So the assembly puts the radii where the
+// rings carry the model's band tension with the flanks pressed in by its normal forces, gathers
+// the play where the model has no compression, and starts the secondary at the play-slip model's
+// slip.
+struct WarmStartModel {
+  bool on = false;
+  VariatorForces forces;   // the pushbelt model at (Tp, Fs): profiles along both wraps, strands
+  double band_tension = 0; // forces' band tension averaged over the pitch loop [N]
+  BeltPath path;           // running radii of the rocking edges' pitch line at assembly
+  double secondary_c = 0;  // moveable secondary face, its flanks pressed in by the model's normal force
+  double sink[2] = {0, 0}; // per pulley: how much deeper than its groove's pitch radius the belt runs [m]
+  // What the assembled state's own contacts and rings carry (sim/engine/warm_start.hpp
+  // assembled_forces), matched to the model's Fp, Fs and band tension [N].
+  double assembled_Fp = 0, assembled_Fs = 0, assembled_band_tension = 0;
+  double slip = 0;         // the play-slip model's slip (thesis eq 3.3) the secondary shaft starts at
+};
+
 struct Model {
   std::string source;       // where the scenario came from (file or "reference"), for outputs
   VariatorDims dims;
@@ -226,6 +249,7 @@ struct Model {
   bool ring_pillar_on = false;
   bool ring_ring_normal_from_blocks = false;
   Options opt;
+  WarmStartModel warm;
 };
 
 // Index of a sheave face: two per pulley, the +z face first.

@@ -118,14 +118,12 @@ BlockModel make_block(const Scenario& s) {
 // with the operating ratio's wrap, the reference's LOW and OD belts differed by 4e-5 and 6e-5.
 double ring_fit_tension(const Scenario& s) { return 2.0 * s.belt.rings.fit_clamping_force * std::tan(s.variator.wedge_angle) / pi; }
 
-namespace {
-
 // Length of the closed polygon of `nodes` points evenly spaced along a layer's curve of `length`
 // at offset h: the axial springs measure these chords, and on an arc of radius rho each chord is
 // shorter than its arc by the factor (2 rho / l) sin(l / (2 rho)). A free length taken from the
 // curve instead left every layer slack on the arcs by about l^2 / (24 rho^2), more than the
 // pretension strain of a full pack (7e-4 against 3e-4 at MED with 90 nodes of 12 layers).
-double polygon_length(double length, int nodes, const BeltPath& path, double h) {
+double ring_polygon_length(double length, int nodes, const BeltPath& path, double h) {
   const double l = length / nodes;
   double out = length;
   for (const auto& [R, wrap] : {std::pair{path.Rp, path.wrap_primary}, std::pair{path.Rs, path.wrap_secondary}}) {
@@ -134,6 +132,8 @@ double polygon_length(double length, int nodes, const BeltPath& path, double h) 
   }
   return out;
 }
+
+namespace {
 
 RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path) {
   RingModel r;
@@ -155,7 +155,7 @@ RingModel make_ring(const Scenario& s, const BlockModel& b, const BeltPath& path
     r.offset.push_back(h);
     // Each layer on its offset curve (length L + 2 pi h, nodes joined by chords) carries the same
     // strain at assembly; the fit clearance lengthens every layer over the one beneath.
-    const double free = polygon_length(s.belt.length + 2.0 * pi * h, r.nodes, path, h) / (1.0 + strain) + k * in.fit_clearance;
+    const double free = ring_polygon_length(s.belt.length + 2.0 * pi * h, r.nodes, path, h) / (1.0 + strain) + k * in.fit_clearance;
     r.free_length.push_back(free);
     r.segment_rest.push_back(free / r.nodes);
     const double m = in.density * in.thickness * in.width * free / r.nodes;
@@ -461,6 +461,7 @@ Model build_model(const Scenario& s) {
   build_sheave_deflection(s, m);
   build_clamping_control(s, m);
   choose_time_step(s, m);
+  build_warm_start(s, m);
   return m;
 }
 

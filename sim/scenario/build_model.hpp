@@ -69,4 +69,13 @@ Model build_model(const Scenario& s);
 // operating path with its rings at this tension, the state in which it has its play [N].
 double ring_fit_tension(const Scenario& s);
 
+// Length of the closed polygon of `nodes` points evenly spaced along a ring layer's curve of
+// `length` at offset h outside the pitch line of `path`: the chords the axial springs measure.
+double ring_polygon_length(double length, int nodes, const BeltPath& path, double h);
+
+// The warm start of simulation.warm_start: reduced (WarmStartModel in sim/engine/model.hpp); the
+// rest of the Model must be built. Throws InputError, naming the key, for a point it cannot start:
+// a position-held secondary sheave, a speed-held load, a torque beyond the model's capacity.
+void build_warm_start(const Scenario& s, Model& m);
+
 }  // namespace pushbelt

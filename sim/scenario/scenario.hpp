@@ -175,6 +175,7 @@ struct Scenario {
     int wrap_bins = 0;                   // bins per pulley for the distributions along the wrap
     int threads = 0;                     // OpenMP threads, 0: all cores
     std::string disable = "none";        // parts of the step switched off: "none" or names of Part, comma-separated
+    std::string warm_start = "none";     // "none" (zero load on the rigid path) or "reduced" (the pushbelt model's state)
   } simulation;
 
   // Parameters of the reduced (lumped) models that are not friction laws (docs/reduced_models.md).

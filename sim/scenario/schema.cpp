@@ -538,6 +538,13 @@ Table build_table() {
          "block_pulley_friction, block_block_contact, block_ring_friction, ring_ring_friction, ring_damping, "
          "sheave_deflection, gyroscopic.",
          [](Scenario& s) -> std::string& { return s.simulation.disable; });
+  t.text("simulation.warm_start", "none|reduced",
+         "How a run starts: 'none' at zero load on the rigid path, the play spread evenly and the rings at their assembly tension; "
+         "'reduced' in the reduced pushbelt model's force state at the operating point (primary torque, secondary clamping force): "
+         "running radii where the rings carry its band tension with the flanks pressed in by its normal forces, the play gathered "
+         "where it has no compression, the ring nodes spaced by its tension and the secondary at its play-slip slip "
+         "(docs/element_model.md). Needs a force-held secondary sheave and a torque-loaded point.",
+         [](Scenario& s) -> std::string& { return s.simulation.warm_start; });
   reduced_model_keys(t);
   return t;
 }
