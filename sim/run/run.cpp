@@ -414,6 +414,22 @@ std::string summary_json(const Model& m, const Data& d, const RunReport& r) {
     }
     j.end_object();
   }
+  // The state a warm start assembled in (WarmStartModel), so a reader can hold the run's own
+  // start against the reduced model's.
+  if (m.warm.on) {
+    const WarmStartModel& w = m.warm;
+    j.key("warm_start").begin_object();
+    j.field("model", "pushbelt").measurement("Tp", w.forces.Tp).measurement("Fs", w.forces.Fs).measurement("psi", w.forces.psi);
+    j.field("regime", w.forces.regime).measurement("band_tension_mean", w.band_tension);
+    j.measurement("tension_lower_strand", w.forces.tension_a).measurement("tension_upper_strand", w.forces.tension_b);
+    j.measurement("compression_lower_strand", w.forces.compression_a).measurement("compression_upper_strand", w.forces.compression_b);
+    j.measurement("Rp", w.path.Rp).measurement("Rs", w.path.Rs);
+    j.measurement("sink_primary", w.sink[primary]).measurement("sink_secondary", w.sink[secondary]);
+    j.measurement("assembled_Fp", w.assembled_Fp).measurement("assembled_Fs", w.assembled_Fs);
+    j.measurement("assembled_band_tension", w.assembled_band_tension);
+    j.measurement("slip", w.slip);
+    j.end_object();
+  }
   if (r.diverged_at_step >= 0) j.field("diverged_at_step", r.diverged_at_step);
   if (r.interrupted_by != 0) j.field("interrupted_by_signal", r.interrupted_by);
   if (!r.rows_left_out.empty()) {
