@@ -85,7 +85,12 @@ OperatingPoint& add_point(ValidationPlan& plan, OperatingPoint p, ValidationCase
 void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
   const BeltPath path = belt_path_for_ratio(s.variator_dims(), p.ratio);
   p.revolution_time = s.belt.length / (p.primary_speed * path.Rp);
-  p.ramp_time = len.ramp * p.revolution_time;
+  // A warm start (simulation.warm_start: reduced) assembles a torque point already loaded, so
+  // its load needs no ramp (unless a zero-load phase comes first: its warm state is the unloaded
+  // one); a held-slip point has no load torque to start from and starts cold, said in its sets.
+  const bool warm = s.simulation.warm_start == "reduced";
+  const bool loaded_at_assembly = warm && p.mode == PointMode::torque && s.operation.slip_reference != "zero-load";
+  p.ramp_time = loaded_at_assembly ? 0.0 : len.ramp * p.revolution_time;
   p.end_time = len.cap * p.revolution_time;
   // A zero-load scenario first measures rs0, with the secondary free: the cap of that phase comes
   // on top of the point's own.
@@ -107,6 +112,7 @@ void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
     p.sets.push_back({"operation.slip", text(p.slip)});
   }
   if (p.extra_play > 0) p.sets.push_back({"belt.play", text(s.belt.play + p.extra_play)});
+  if (warm && p.mode == PointMode::speed) p.sets.push_back({"simulation.warm_start", "none"});
 }
 
 OperatingPoint torque_point(const Scenario& s, const NamedRatio& r, double tau) {

@@ -1,5 +1,7 @@
 // The validation plan's run lengths: a scenario that measures its zero-load ratio first gives
-// every point that phase's cap on top of the point's own motion cap (the motion itself unchanged).
+// every point that phase's cap on top of the point's own motion cap (the motion itself unchanged);
+// a warm start loads the torque points at assembly, without a ramp, and starts the held-slip
+// points cold.
 #include "sim/validation/plan.hpp"
 
 #include <gtest/gtest.h>
@@ -36,6 +38,30 @@ TEST(ValidationPlan, ZeroLoadPhaseComesOnTopOfEveryPointsMotionCap) {
   }
   EXPECT_GT(torque, 0);
   EXPECT_GT(speed, 0);
+}
+
+TEST(ValidationPlan, AWarmStartDropsTheTorquePointsRampAndStartsHeldSlipPointsCold) {
+  const std::vector<ValidationCase> cases = {ValidationCase::psi, ValidationCase::traction};
+  const ValidationPlan cold = make_validation_plan(load_scenario(std::nullopt), true, cases);
+  const ValidationPlan warm = make_validation_plan(load_scenario(std::nullopt, {{"simulation.warm_start", "reduced"}}), true, cases);
+  ASSERT_EQ(cold.points.size(), warm.points.size());
+  for (std::size_t i = 0; i < cold.points.size(); ++i) {
+    const OperatingPoint &a = cold.points[i], &b = warm.points[i];
+    ASSERT_EQ(a.id, b.id);
+    EXPECT_EQ(a.end_time, b.end_time) << a.id;
+    EXPECT_GT(a.ramp_time, 0.0) << a.id;
+    if (b.mode == PointMode::torque) {
+      EXPECT_EQ(b.ramp_time, 0.0) << b.id;
+      EXPECT_EQ(set_value(b, "simulation.warm_start"), "") << b.id;  // the scenario's own: reduced
+    } else {
+      EXPECT_EQ(b.ramp_time, a.ramp_time) << b.id;
+      EXPECT_EQ(set_value(b, "simulation.warm_start"), "none") << b.id;
+    }
+  }
+  // With a zero-load phase first the warm state is the unloaded one: the load ramps as before.
+  const ValidationPlan phased = make_validation_plan(
+      load_scenario(std::nullopt, {{"simulation.warm_start", "reduced"}, {"operation.slip_reference", "zero-load"}}), true, cases);
+  for (std::size_t i = 0; i < cold.points.size(); ++i) EXPECT_EQ(phased.points[i].ramp_time, cold.points[i].ramp_time) << cold.points[i].id;
 }
 
 }  // namespace
