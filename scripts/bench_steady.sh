@@ -6,7 +6,11 @@
 #   creeping_stick  the same with the flanks' stick creeping (contact.block_pulley.stick_relaxation_time
 #                   3e-5 s, docs/element_model.md), the one change that decides how fast it settles;
 #   all_features    assets/scenarios/p811_all_features.yaml, every feature of the physics work on
-#                   with deformable sheaves (about 15 min of wall time on its own).
+#                   with deformable sheaves (about 15 min of wall time on its own);
+#   radial_bound    the creeping stick bounded to 20 um across the running direction (the physics
+#                   issue's candidate default, docs/element_model.md), which settles slowly from cold;
+#   *_warm          reference_warm, radial_bound_warm: the same from the warm start
+#                   (simulation.warm_start: reduced, no ramp; docs/element_model.md "Warm start").
 # Written to build/bench-results/steady.json, one entry per run: when the check first held, in
 # seconds and in belt revolutions, the drift of the last windows when the run stopped, and the wall
 # time. STEADY_RUNS="reference creeping_stick" picks runs.
@@ -16,16 +20,22 @@ out_dir="$build/bench-results"
 mkdir -p "$out_dir"
 bin="$build/pushbelt"
 root="$(cd "$(dirname "$0")/.." && pwd)"
-runs=${STEADY_RUNS:-"reference creeping_stick all_features"}
+runs=${STEADY_RUNS:-"reference reference_warm creeping_stick radial_bound radial_bound_warm all_features"}
+radial=(--set contact.block_pulley.stick_relaxation_time=3e-5 --set contact.block_pulley.stick_creep_length=2e-5
+        --set contact.block_pulley.stick_creep_bound=radial)
+warm=(--set simulation.warm_start=reduced --set simulation.ramp_time=0)
 # One revolution of the belt at the scenario's operating point: L / (omega_p Rp).
 rev=$("$bin" geometry --json | /usr/bin/python3 -c "import json,sys; g=json.load(sys.stdin); print(0.650/(100*g['Rp']))")
 cap=$(/usr/bin/python3 -c "print(6*$rev)")
 for name in $runs; do
   case "$name" in
     reference) args=() ;;
+    reference_warm) args=("${warm[@]}") ;;
     creeping_stick) args=(--set contact.block_pulley.stick_relaxation_time=3e-5) ;;
+    radial_bound) args=("${radial[@]}") ;;
+    radial_bound_warm) args=("${radial[@]}" "${warm[@]}") ;;
     all_features) args=("$root/assets/scenarios/p811_all_features.yaml") ;;
-    *) echo "bench_steady.sh: unknown run '$name' in STEADY_RUNS (reference, creeping_stick, all_features)" >&2; exit 2 ;;
+    *) echo "bench_steady.sh: unknown run '$name' in STEADY_RUNS (reference, reference_warm, creeping_stick, radial_bound, radial_bound_warm, all_features)" >&2; exit 2 ;;
   esac
   run="$out_dir/steady_$name"
   echo "steady state: $name"
