@@ -13,6 +13,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <yaml-cpp/yaml.h>
+
 #include "sim/core/csv.hpp"
 #include "sim/core/output_file.hpp"
 #include "sim/engine/belt_assembly.hpp"
@@ -122,6 +124,31 @@ TEST(Run, StartIsAnnouncedBeforeTheFirstStep) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("pushbelt run: ", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("ETA"), std::string::npos) << r.out;
+}
+
+// A warm-started run says in summary.json what it started from: the reduced model's forces and
+// what the assembly's own contacts carried of them, and a cold run has no such entry.
+TEST(Run, AWarmStartWritesItsStateIntoTheSummary) {
+  const std::string warm = fresh("warm"), cold = fresh("cold");
+  const auto r = test::run_pushbelt("run --quiet --out " + warm + " --set simulation.end_time=0.0002 --set simulation.warm_start=reduced");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const YAML::Node w = YAML::LoadFile(warm + "/" + rf::summary)["warm_start"];
+  ASSERT_TRUE(w) << test::slurp(warm + "/" + rf::summary);
+  EXPECT_EQ(w["model"].as<std::string>(), "pushbelt");
+  EXPECT_EQ(w["regime"].as<std::string>(), "low_positive");  // MED, Tp 80 N m > T0
+  EXPECT_NEAR(w["Tp"].as<double>(), 80.0, 1e-9);
+  EXPECT_NEAR(w["Fs"].as<double>(), 20000.0, 1e-6);
+  EXPECT_NEAR(w["assembled_Fs"].as<double>(), 20000.0, 20.0);
+  EXPECT_NEAR(w["assembled_Fp"].as<double>(), w["psi"].as<double>() * 20000.0, 20.0 * w["psi"].as<double>());
+  EXPECT_NEAR(w["assembled_band_tension"].as<double>(), w["band_tension_mean"].as<double>(), 1e-3 * w["band_tension_mean"].as<double>());
+  EXPECT_GT(w["sink_primary"].as<double>(), 0.0);
+  EXPECT_GT(w["compression_lower_strand"].as<double>(), 0.0);
+  EXPECT_EQ(w["compression_upper_strand"].as<double>(), 0.0);
+  const auto c = test::run_pushbelt("run --quiet --out " + cold + " --set simulation.end_time=0.0002");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_FALSE(YAML::LoadFile(cold + "/" + rf::summary)["warm_start"]);
+  fs::remove_all(warm);
+  fs::remove_all(cold);
 }
 
 // The binary with a file-size limit of `bytes` (a full disk without root tricks): exit status and
