@@ -35,6 +35,31 @@ BeltPath measured_path(const Model& m, const Data& d) {
   }
 }
 
+StrandCompression strand_compression(const Model& m, const Data& d) {
+  const BeltCurve curve = pitch_curve(m);
+  StrandCompression c;
+  double lower = 0, upper = 0;
+  const Vec3 edge = m.block.body_point(Vec3::Zero());
+  for (int b = 0; b < m.block.count; ++b) {
+    const PathPoint w = curve.locate(d.blocks.pos[b] + d.block_rot[b] * edge, m.pulley[primary].outer_radius,
+                                     m.pulley[secondary].outer_radius);
+    double q = 0;
+    for (int j = 0; j < 4; ++j) q += d.face[std::size_t(b) * 4 + j].normal_force;
+    if (w.segment == PathSegment::lower_strand) {
+      lower += q;
+      ++c.lower_blocks;
+      if (q > 0) ++c.lower_touching;
+    } else if (w.segment == PathSegment::upper_strand) {
+      upper += q;
+      ++c.upper_blocks;
+      if (q > 0) ++c.upper_touching;
+    }
+  }
+  c.lower = c.lower_blocks ? lower / c.lower_blocks : 0.0;
+  c.upper = c.upper_blocks ? upper / c.upper_blocks : 0.0;
+  return c;
+}
+
 Sample measure(const Model& m, const Data& d) {
   Sample s;
   s.time = d.time;
@@ -58,25 +83,9 @@ Sample measure(const Model& m, const Data& d) {
   for (double t : d.segment_tension) tension += t;
   s.band_tension = tension / m.ring.nodes;
 
-  const BeltCurve curve = pitch_curve(m);
-  double lower = 0, upper = 0;
-  int n_lower = 0, n_upper = 0;
-  const Vec3 edge = m.block.body_point(Vec3::Zero());
-  for (int b = 0; b < m.block.count; ++b) {
-    const PathPoint w = curve.locate(d.blocks.pos[b] + d.block_rot[b] * edge, m.pulley[primary].outer_radius,
-                                     m.pulley[secondary].outer_radius);
-    double q = 0;
-    for (int j = 0; j < 4; ++j) q += d.face[std::size_t(b) * 4 + j].normal_force;
-    if (w.segment == PathSegment::lower_strand) {
-      lower += q;
-      ++n_lower;
-    } else if (w.segment == PathSegment::upper_strand) {
-      upper += q;
-      ++n_upper;
-    }
-  }
-  s.compression_lower = n_lower ? lower / n_lower : 0.0;
-  s.compression_upper = n_upper ? upper / n_upper : 0.0;
+  const StrandCompression strands = strand_compression(m, d);
+  s.compression_lower = strands.lower;
+  s.compression_upper = strands.upper;
 
   const Energy& e = d.energy;
   s.input_work = e.input_work;

@@ -46,6 +46,14 @@ BeltPath measured_path(const Model& m, const Data& d);
 
 // The instantaneous measurement of the state. It evaluates elastic energies from the last force
 // evaluation (the records in d).
+// The block-block force on each strand, mean over its blocks (a block's four face points against
+// the block ahead), and how many of them push at all.
+struct StrandCompression {
+  double lower = 0, upper = 0;  // [N]
+  int lower_blocks = 0, lower_touching = 0, upper_blocks = 0, upper_touching = 0;
+};
+StrandCompression strand_compression(const Model& m, const Data& d);
+
 Sample measure(const Model& m, const Data& d);
 
 // The slip the clamping controller reads (filtered) once it has engaged, the sample's before.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/engine/belt_assembly.hpp"
+#include "sim/engine/measurement.hpp"
 #include "sim/engine/step.hpp"
 
 namespace pushbelt {
@@ -157,25 +158,7 @@ AssembledForces assembled_forces(const Model& m) {
   }
   for (double t : d.segment_tension) f.band_tension += t;
   f.band_tension /= m.ring.nodes;
-  const BeltCurve curve = pitch_curve(m);
-  const Vec3 edge = m.block.body_point(Vec3::Zero());
-  for (int b = 0; b < m.block.count; ++b) {
-    const PathPoint w = curve.locate(d.blocks.pos[b] + d.block_rot[b] * edge, m.pulley[primary].outer_radius,
-                                     m.pulley[secondary].outer_radius);
-    double q = 0;
-    for (int j = 0; j < 4; ++j) q += d.face[std::size_t(b) * 4 + j].normal_force;
-    if (w.segment == PathSegment::lower_strand) {
-      f.compression_lower += q;
-      ++f.lower_blocks;
-      if (q > 0) ++f.lower_touching;
-    } else if (w.segment == PathSegment::upper_strand) {
-      f.compression_upper += q;
-      ++f.upper_blocks;
-      if (q > 0) ++f.upper_touching;
-    }
-  }
-  f.compression_lower /= std::max(1, f.lower_blocks);
-  f.compression_upper /= std::max(1, f.upper_blocks);
+  f.strands = strand_compression(m, d);
   return f;
 }
 

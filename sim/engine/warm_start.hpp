@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "belt/belt_path.hpp"
+#include "sim/engine/measurement.hpp"
 #include "sim/engine/model.hpp"
 
 namespace pushbelt {
@@ -38,8 +39,7 @@ LayerStations ring_layer_stations(const Model& m, const BeltCurve& layer);
 struct AssembledForces {
   double axial[2] = {0, 0};
   double band_tension = 0;
-  double compression_lower = 0, compression_upper = 0;
-  int lower_blocks = 0, lower_touching = 0, upper_blocks = 0, upper_touching = 0;
+  StrandCompression strands;
 };
 AssembledForces assembled_forces(const Model& m);
 

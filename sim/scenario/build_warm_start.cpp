@@ -21,18 +21,13 @@
 
 #include "pulleys/root_finding.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/number_text.hpp"
 #include "sim/engine/warm_start.hpp"
 #include "sim/scenario/build_model.hpp"
 #include "sim/scenario/reduced_scenario.hpp"
 
 namespace pushbelt {
 namespace {
-
-std::string text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // A path of two running radii at the centre distance (eq 2.1's geometry without its length).
 BeltPath path_of_radii(double center_distance, double Rp, double Rs) {
@@ -123,9 +118,9 @@ void build_warm_start(const Scenario& s, Model& m) {
   if (!forces) {
     const int direction = point.Tp >= 0 ? 1 : -1;
     throw InputError(s.source, 0, "operation.primary_torque",
-                     text(point.Tp) + " N m is beyond the pushbelt model's capacity at " + text(point.Fs) +
+                     short_number(point.Tp) + " N m is beyond the pushbelt model's capacity at " + short_number(point.Fs) +
                          " N, so simulation.warm_start: reduced has no state to start from",
-                     "|value| < " + text(model.torque_capacity(point.Fs, direction)) + " N m, or simulation.warm_start: none");
+                     "|value| < " + short_number(model.torque_capacity(point.Fs, direction)) + " N m, or simulation.warm_start: none");
   }
   WarmStartModel& w = m.warm;
   w.on = true;
@@ -154,7 +149,7 @@ void build_warm_start(const Scenario& s, Model& m) {
   if (!Rs0) {
     throw InputError(s.source, 0, "simulation.warm_start",
                      "no secondary radius within 2 mm of the rigid path's lets the rings carry the pushbelt model's band tension of " +
-                         text(w.band_tension) + " N",
+                         short_number(w.band_tension) + " N",
                      "none, or belt.rings.fit_clamping_force near the operating point's clamping force");
   }
   double Rs = *Rs0;
@@ -204,8 +199,8 @@ void build_warm_start(const Scenario& s, Model& m) {
   if (!converged) {
     throw InputError(s.source, 0, "simulation.warm_start",
                      "the assembly does not reach the pushbelt model's forces within " + std::to_string(max_iterations) +
-                         " corrections (left: Fp " + text(residual[0]) + " N, Fs " + text(residual[1]) + " N, band tension " +
-                         text(residual[2]) + " N)",
+                         " corrections (left: Fp " + short_number(residual[0]) + " N, Fs " + short_number(residual[1]) + " N, band tension " +
+                         short_number(residual[2]) + " N)",
                      "none");
   }
   w.sink[primary] = x[0];

@@ -47,11 +47,11 @@ TEST(WarmStart, TheAssembledBeltCarriesThePushbeltModelsForces) {
   // Q_A by the blocks' own contact law at their placement; strand B has the play and no force.
   EXPECT_GT(model.compression_a, 1000.0);
   EXPECT_EQ(model.compression_b, 0.0);
-  EXPECT_NEAR(f.compression_lower, model.compression_a, 0.02 * model.compression_a);
-  EXPECT_EQ(f.lower_touching, f.lower_blocks);
-  EXPECT_GT(f.lower_blocks, 20);
-  EXPECT_EQ(f.upper_touching, 0);
-  EXPECT_EQ(f.compression_upper, 0.0);
+  EXPECT_NEAR(f.strands.lower, model.compression_a, 0.02 * model.compression_a);
+  EXPECT_EQ(f.strands.lower_touching, f.strands.lower_blocks);
+  EXPECT_GT(f.strands.lower_blocks, 20);
+  EXPECT_EQ(f.strands.upper_touching, 0);
+  EXPECT_EQ(f.strands.upper, 0.0);
 }
 
 TEST(WarmStart, AColdStartAtTheSamePointCarriesTheRingsAssemblyTensionInstead) {
@@ -63,7 +63,7 @@ TEST(WarmStart, AColdStartAtTheSamePointCarriesTheRingsAssemblyTensionInstead) {
   const AssembledForces f = assembled_forces(cold);
   EXPECT_NEAR(f.band_tension, cold.ring.assembly_tension, 0.05 * cold.ring.assembly_tension);
   EXPECT_GT(warm.warm.band_tension - f.band_tension, 0.2 * f.band_tension);
-  EXPECT_EQ(f.compression_lower, 0.0);
+  EXPECT_EQ(f.strands.lower, 0.0);
 }
 
 TEST(WarmStart, ThePlayGathersWhereTheModelHasNoCompression) {
