@@ -232,4 +232,18 @@ double update_face(const SheaveDeflectionModel& m, SheaveFaceState& s, double dt
   return work;
 }
 
+void settle_modes(const SheaveDeflectionModel& m, SheaveFaceState& s, double dt) {
+  if (m.response != SheaveResponse::modal) return;
+  const int N = s.field.nodes, H = s.field.terms;
+  for (int h = 0; h < H; ++h) {
+    const int n = order_of(h);
+    const Eigen::VectorXd& phi = m.mode_value[n];
+    double Q = 0;
+    for (int i = 0; i < N; ++i) Q += phi(i) * s.held[std::size_t(h) * N + i];
+    s.modal_q[h] = m.mode_omega_sq[n] > 0 ? Q / m.mode_omega_sq[n] : 0.0;
+    s.modal_v[h] = 0.0;
+  }
+  update_face(m, s, dt);
+}
+
 }  // namespace pushbelt

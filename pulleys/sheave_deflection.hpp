@@ -49,6 +49,10 @@ struct SheaveDeflectionModel {
   SheaveResponse response = SheaveResponse::quasi_static;
   double damping_ratio = 0;
   double relaxation = 1;       // fraction of the way to the static answer per step
+  // The fraction a quasi-static relaxation of the whole compliance is stable with: the same as
+  // `relaxation` for a quasi-static face; for a modal one, whose relaxation covers the residual
+  // only, what a static answer (the warm start's) is reached with.
+  double static_relaxation = 1;
   // Modal response: per order n the fundamental mode (mass-normalised values and slopes at the
   // nodes, omega^2) and the residual flexibility of the others.
   std::vector<Eigen::VectorXd> mode_value, mode_slope;
@@ -114,5 +118,12 @@ inline void add_point_load(SheaveFaceState& s, double r, double cos_t, double si
 // Moves the field on by one step of dt under the loads in s.load (then cleared by the caller).
 // Returns the work those loads did on the face in the step [J].
 double update_face(const SheaveDeflectionModel& m, SheaveFaceState& s, double dt);
+
+// A modal face at rest in the static answer to its held loads: each fundamental mode at its
+// static amplitude phi . P / omega^2 with no rate, the field (then the full compliance's answer,
+// residual plus modes) and the stored energy brought up to date by one step under s.load. For a
+// state relaxed on the whole compliance (the warm start's), from which the modal response starts
+// without a transient. A quasi-static face is left as it is.
+void settle_modes(const SheaveDeflectionModel& m, SheaveFaceState& s, double dt);
 
 }  // namespace pushbelt

@@ -98,6 +98,14 @@ void build_sheave_deflection(const Scenario& s, Model& m) {
                                                   set.min_running_radius, set.max_running_radius);
       // One step moves the stiffest pattern the whole way (twice that would diverge).
       dm.relaxation = 1.0 / (1.0 + cc.compliance_ratio);
+      dm.static_relaxation = dm.relaxation;
+      if (response == SheaveResponse::modal) {
+        SheaveDeflectionModel whole = dm;
+        whole.response = SheaveResponse::quasi_static;
+        const ContactCoupling all = contact_coupling(whole, k_axial, m.block.geom.thickness, flank_offsets(m.block),
+                                                     set.min_running_radius, set.max_running_radius);
+        dm.static_relaxation = 1.0 / (1.0 + all.compliance_ratio);
+      }
       if (response == SheaveResponse::modal && cc.modal_omega_sq > 0) {
         pm.sheave_critical_dt = std::min(pm.sheave_critical_dt, 2.0 / std::sqrt(cc.modal_omega_sq));
       }

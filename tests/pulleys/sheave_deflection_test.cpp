@@ -145,6 +145,48 @@ TEST(SheaveDeflection, ModalFaceSettlesToTheStaticAnswer) {
   EXPECT_NEAR(field_sample(s.field, c.radius[j], 1.0, 0.0).w, expected, 1e-6 * expected);
 }
 
+// A modal face whose held loads were relaxed on the whole compliance (the warm start's way) is put
+// at rest in the static answer at once: the plate's answer, no modal rate, and the energy the
+// static answer stores (what the quasi-static face holding the same loads stores); a step under the
+// same loads then keeps it there.
+TEST(SheaveDeflection, SettledModesStartAModalFaceAtRestInTheStaticAnswer) {
+  const SheaveCompliance c = reference_compliance();
+  SheaveDeflectionModel modal = make_sheave_deflection(c, 3, 0.0, 0.0, SheaveResponse::modal, 0.3);
+  SheaveDeflectionModel whole = make_sheave_deflection(c, 3, 0.0, 0.0, SheaveResponse::quasi_static, 0.0);
+  modal.relaxation = whole.relaxation = 1.0;
+  const int j = 8;
+  auto loads = [&](SheaveFaceState& st) {
+    std::fill(st.load.begin(), st.load.end(), 0.0);
+    add_point_load(st, c.radius[j], 1.0, 0.0, 2000);
+    add_point_load(st, c.radius[4], std::cos(2.0), std::sin(2.0), 1500);
+  };
+  SheaveFaceState reference = make_face_state(whole);
+  loads(reference);
+  update_face(whole, reference, 1e-6);
+  SheaveFaceState s = reference;  // relaxed on the whole compliance, as the warm start leaves it
+  loads(s);
+  settle_modes(modal, s, 1e-6);
+  double expected = 0;
+  for (int n = 0; n <= 3; ++n) expected += 2000 * c.value[n](j, j) + 1500 * c.value[n](j, 4) * std::cos(n * 2.0);
+  for (const double r : {c.radius[j], c.radius[4], 0.05}) {
+    for (const double t : {0.0, 1.0, 2.0}) {
+      const double w0 = field_sample(reference.field, r, std::cos(t), std::sin(t)).w;
+      EXPECT_NEAR(field_sample(s.field, r, std::cos(t), std::sin(t)).w, w0, 1e-9 * std::fabs(expected)) << r << " " << t;
+    }
+  }
+  EXPECT_NEAR(field_sample(s.field, c.radius[j], 1.0, 0.0).w, expected, 1e-6 * std::fabs(expected));
+  EXPECT_NEAR(s.stored, reference.stored, 1e-9 * reference.stored);
+  for (double v : s.modal_v) EXPECT_NEAR(v, 0.0, 1e-12);
+  const std::vector<double> q = s.modal_q;
+  loads(s);
+  update_face(modal, s, 1e-6);
+  for (std::size_t h = 0; h < q.size(); ++h) EXPECT_NEAR(s.modal_q[h], q[h], 1e-12 * (std::fabs(q[h]) + 1e-30)) << h;
+  // A quasi-static face has no modes to settle: left as it is.
+  SheaveFaceState untouched = reference;
+  settle_modes(whole, untouched, 1e-6);
+  EXPECT_EQ(untouched.field.table, reference.field.table);
+}
+
 // A field with some deflection in every term, for the geometry tests.
 SheaveField sample_field() {
   const SheaveCompliance c = reference_compliance();
