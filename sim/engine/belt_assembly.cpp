@@ -132,6 +132,13 @@ void assemble_belt(const Model& m, Data& d) {
     }
   }
 
+  // Deformable sheaves of a warm start begin deflected by its loads.
+  if (m.warm.on && m.warm.sheaves_deflected) {
+    for (int face = 0; face < 4; ++face) {
+      if (m.pulley[face / 2].deformable) d.sheave_face[face] = m.warm.sheave_face[face];
+    }
+  }
+
   // Seed the walking searches: every saddle and head finds its layer once here.
   for (int b = 0; b < nb; ++b) {
     for (int pack = 0; pack < 2; ++pack) {

@@ -231,6 +231,10 @@ struct WarmStartModel {
   // assembled_forces), matched to the model's Fp, Fs and band tension [N].
   double assembled_Fp = 0, assembled_Fs = 0, assembled_band_tension = 0;
   double slip = 0;         // the play-slip model's slip (thesis eq 3.3) the secondary shaft starts at
+  // Deformable sheaves: each face's state deflected by the assembled belt's loads (the static
+  // answer, relaxed on the whole compliance), which the assembly starts the faces at.
+  bool sheaves_deflected = false;
+  std::array<SheaveFaceState, 4> sheave_face;
 };
 
 struct Model {

@@ -15,6 +15,8 @@
 // model's band tension averaged along the loop, and the secondary sheave closes onto that radius
 // until its flanks carry Fs. The three are solved on the assembled state's own forces
 // (assembled_forces), from first guesses of the wedge and the rings' polygon.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -22,6 +24,8 @@
 #include "pulleys/root_finding.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/number_text.hpp"
+#include "sim/engine/belt_assembly.hpp"
+#include "sim/engine/stages.hpp"
 #include "sim/engine/warm_start.hpp"
 #include "sim/scenario/build_model.hpp"
 #include "sim/scenario/reduced_scenario.hpp"
@@ -54,10 +58,19 @@ double ring_tension_on(const Model& m, const BeltPath& path) {
   return total;
 }
 
-// d(tension)/d(Rs) of the rings on a path, the primary radius held [N/m].
+// d(tension)/d(Rs) of the rings on a path, the primary radius held, as if no layer were slack
+// (a slack start still has to find its way to the stretched rings) [N/m].
 double ring_stretch_slope(const Model& m, const BeltPath& path) {
   const double h = 1e-7, a = m.dims.center_distance;
-  return (ring_tension_on(m, path_of_radii(a, path.Rp, path.Rs + h)) - ring_tension_on(m, path_of_radii(a, path.Rp, path.Rs - h))) / (2.0 * h);
+  const BeltPath lo = path_of_radii(a, path.Rp, path.Rs - h), hi = path_of_radii(a, path.Rp, path.Rs + h);
+  const double pitch_lo = belt_length_of(a, lo.Rp, lo.Rs, lo.phi), pitch_hi = belt_length_of(a, hi.Rp, hi.Rs, hi.phi);
+  double slope = 0;
+  for (int k = 0; k < m.ring.layers; ++k) {
+    const double off = m.ring.offset[k], loop = 2.0 * std::numbers::pi * off;
+    const double d_chords = ring_polygon_length(pitch_hi + loop, m.ring.nodes, hi, off) - ring_polygon_length(pitch_lo + loop, m.ring.nodes, lo, off);
+    slope += m.ring.packs * m.ring.EA * d_chords / (2.0 * h) / m.ring.free_length[k];
+  }
+  return slope;
 }
 
 // The model's band tension averaged along the pitch loop [N]: both arcs by their profiles, the
@@ -78,6 +91,57 @@ double mean_flank_penetration(const Model& m, const ArcProfile& arc, double pitc
   const double blocks_in_wrap = m.block.count * arc.radius * arc.wrap / pitch_length;
   const double per_point = 2.0 * per_flank / blocks_in_wrap / double(m.block.flank_points.size());
   return per_point / m.block_pulley.stiffness;
+}
+
+// Deformable sheaves: the faces' static answer to the loads of the belt as assembled now, the
+// blocks held where they are, by the run's own relaxation (pulleys/sheave_deflection.hpp) taken on
+// the whole compliance (a modal face's fundamental modes then set at their static amplitudes),
+// from the faces of the last correction, until no deflection moves by more than 1e-5 of the
+// largest in a step (on the reference's plates at MED about 2,100 steps from flat, a few dozen
+// once near). The belt then sits deeper in a deflected groove (140 um at MED, 20 kN), which the
+// next correction of the sinks sees.
+void deflect_sheaves(Model& m) {
+  std::array<SheaveDeflectionModel, 4> modal_models;
+  for (int face = 0; face < 4; ++face) {
+    PulleyModel& pm = m.pulley[face / 2];
+    if (!pm.deformable) continue;
+    SheaveDeflectionModel& dm = pm.face_deflection[face % 2];
+    modal_models[face] = dm;
+    dm.response = SheaveResponse::quasi_static;
+    dm.relaxation = dm.static_relaxation;
+  }
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  constexpr int max_steps = 4000;
+  constexpr double settled = 1e-5;  // largest change of a deflection per step, of the largest deflection
+  for (int step = 0; step < max_steps; ++step) {
+    std::array<std::vector<double>, 4> before;
+    for (int face = 0; face < 4; ++face) before[face] = d.sheave_face[face].field.table;
+    stage_clear(m, d);
+    stage_block_sheave(m, d);
+    stage_sheave_loads(m, d);
+    // The deflections w only: each node's first `terms` numbers (its slopes and rates follow).
+    double change = 0, largest = 0;
+    for (int face = 0; face < 4; ++face) {
+      const SheaveField& f = d.sheave_face[face].field;
+      for (int i = 0; i < f.nodes; ++i) {
+        for (int h = 0; h < f.terms; ++h) {
+          const std::size_t at = std::size_t(i) * 3 * f.terms + h;
+          change = std::max(change, std::fabs(f.table[at] - before[face][at]));
+          largest = std::max(largest, std::fabs(f.table[at]));
+        }
+      }
+    }
+    if (change <= settled * largest) break;
+  }
+  for (int face = 0; face < 4; ++face) {
+    PulleyModel& pm = m.pulley[face / 2];
+    if (!pm.deformable) continue;
+    pm.face_deflection[face % 2] = std::move(modal_models[face]);
+    settle_modes(pm.face_deflection[face % 2], d.sheave_face[face], m.opt.dt);
+    m.warm.sheave_face[face] = d.sheave_face[face];
+  }
+  m.warm.sheaves_deflected = true;
 }
 
 // The primary torque the point is loaded with, and the secondary force the assembly starts at.
@@ -173,8 +237,10 @@ void build_warm_start(const Scenario& s, Model& m) {
   constexpr int max_iterations = 12;
   constexpr double tolerance = 1e-3;
   bool converged = false;
+  const bool deformable = (m.pulley[primary].deformable || m.pulley[secondary].deformable) && m.opt.on(Part::sheave_deflection);
   for (int it = 0; it < max_iterations && !converged; ++it) {
     apply(x);
+    if (deformable) deflect_sheaves(m);
     const AssembledForces f = assembled_forces(m);
     const double measured[3] = {f.axial[primary], f.axial[secondary], f.band_tension};
     converged = true;
@@ -185,9 +251,13 @@ void build_warm_start(const Scenario& s, Model& m) {
     if (converged) break;
     for (int i = 0; i < 3; ++i) {
       double slope;
-      if (it == 0 || x[i] == x_prev[i] || residual[i] == r_prev[i]) {
-        // First step: the forces' proportion to the sink, the tension's to the loop's stretch.
-        slope = i < 2 ? measured[i] / x[i] : ring_stretch_slope(m, w.path);
+      if (i == 2) {
+        // The rings' tension moves with the primary's sink as much as with Rs: a secant would
+        // take that for its own slope. Their stretch per Rs is geometry, and nearly linear.
+        slope = ring_stretch_slope(m, w.path);
+      } else if (it == 0 || x[i] == x_prev[i] || residual[i] == r_prev[i]) {
+        // First step: the forces' proportion to the sink.
+        slope = measured[i] / x[i];
       } else {
         slope = (residual[i] - r_prev[i]) / (x[i] - x_prev[i]);
       }

@@ -148,6 +148,32 @@ TEST(WarmStart, AtMedAndZeroTorqueTheRadiiMoveByTheSinkOnly) {
   EXPECT_NEAR(sink, wedge, 0.25 * wedge);
 }
 
+TEST(WarmStart, DeformableSheavesStartDeflectedByTheAssembledLoads) {
+  // MED, 80 N m, plate sheaves: the faces start in their static answer to the belt's loads, and
+  // the belt sits deeper by what they give way; the clamping forces are still the model's.
+  const Model m = scenes::deformable_model({{"simulation.warm_start", "reduced"}});
+  ASSERT_TRUE(m.warm.sheaves_deflected);
+  const Model rigid = scenes::reference_model({{"simulation.warm_start", "reduced"}});
+  EXPECT_NEAR(m.warm.assembled_Fs, m.warm.forces.Fs, 1e-3 * m.warm.forces.Fs);
+  EXPECT_NEAR(m.warm.assembled_Fp, m.warm.forces.Fp, 1e-3 * m.warm.forces.Fp);
+  // The plates give way by far more than the flank contacts: the sinks are many times the rigid ones.
+  for (int pi = 0; pi < 2; ++pi) EXPECT_GT(m.warm.sink[pi], 5.0 * rigid.warm.sink[pi]) << pi;
+  // The assembly starts every face at the warm start's state.
+  Data d = make_data(m);
+  assemble_belt(m, d);
+  double largest = 0;
+  for (int face = 0; face < 4; ++face) {
+    EXPECT_EQ(d.sheave_face[face].field.table, m.warm.sheave_face[face].field.table) << face;
+    for (double v : d.sheave_face[face].field.table) largest = std::max(largest, std::fabs(v));
+  }
+  EXPECT_GT(largest, 1e-5);
+  // With the deflection switched off (the ablation) the faces stay flat and the sinks are the
+  // rigid sheaves' own.
+  const Model held = scenes::deformable_model({{"simulation.warm_start", "reduced"}, {"simulation.disable", "sheave_deflection"}});
+  EXPECT_FALSE(held.warm.sheaves_deflected);
+  for (int pi = 0; pi < 2; ++pi) EXPECT_NEAR(held.warm.sink[pi], rigid.warm.sink[pi], 1e-3 * rigid.warm.sink[pi]) << pi;
+}
+
 TEST(WarmStart, PointsItCannotStartFromAreRefusedNamingTheKey) {
   auto refused = [](const std::vector<Override>& sets, const std::string& key) {
     try {
