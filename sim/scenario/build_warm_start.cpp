@@ -223,9 +223,9 @@ void build_warm_start(const Scenario& s, Model& m) {
   // rear rows stand 0.1-0.4 um off when the front one touches), blocks at the arc's ends carry a
   // part, and the strands' misalignment and the chords across the arc-strand junctions stretch
   // the rings a little more than the planar polygon does. Each unknown has its own force: the
-  // primary's sink its axial force, the secondary's its own, the secondary radius the rings'
-  // tension (the rings do not press the blocks before the first step), so three secants converge
-  // together.
+  // primary's sink its axial force, the secondary's its own (each corrected by a secant), the
+  // secondary radius the rings' tension (by Newton on the rings' geometric stretch); the rings do
+  // not press the blocks before the first step, so the three converge together.
   const double target[3] = {w.forces.Fp, w.forces.Fs, w.band_tension};
   double x[3] = {sink[primary], sink[secondary], Rs};
   double x_prev[3] = {0, 0, 0}, r_prev[3] = {0, 0, 0};
