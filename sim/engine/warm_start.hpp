@@ -18,9 +18,9 @@ double warm_tension_at(const WarmStartModel& w, const PathPoint& p);
 double warm_compression_at(const WarmStartModel& w, const PathPoint& p);
 
 // Arc length of every block's rocking edge along `edges`, the loop of rocking edges. Cold: evenly
-// spaced, the play shared between all blocks. Warm: blocks touch wherever the
-// model has compression, pressed together by it (linear contact points), and the play is shared
-// between the blocks where it has none (the thesis's gap of fig 2.14).
+// spaced, the play shared between all blocks. Warm: blocks touch wherever the model has
+// compression, pressed together by it (linear contact points), and the play is shared between the
+// blocks where it has none (the thesis's gap of fig 2.14).
 std::vector<double> block_stations(const Model& m, const BeltCurve& edges);
 
 // Arc length of every node of a ring layer along its curve, and the factor on the layer's mean
