@@ -58,7 +58,7 @@ Mat3 block_geometry_frame(const PathPoint& p) {
 void assemble_belt(const Model& m, Data& d) {
   // A warm start assembles on its own radii with the secondary sheave where they put it.
   const BeltPath& path = m.warm.on ? m.warm.path : m.path;
-  const double secondary_c = m.warm.on ? m.warm.secondary_c : m.pulley[secondary].c_target;
+  const double secondary_c = m.warm.on ? warm_secondary_face(m) : m.pulley[secondary].c_target;
   const double zp = m.pulley[primary].belt_plane_z(m.pulley[primary].c_target);
   const double zs = m.pulley[secondary].belt_plane_z(secondary_c);
   const BeltCurve pitch(path, m.dims.center_distance, 0.0, zp, zs);

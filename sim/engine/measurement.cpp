@@ -35,6 +35,12 @@ BeltPath measured_path(const Model& m, const Data& d) {
   }
 }
 
+double band_tension(const Model& m, const Data& d) {
+  double tension = 0;
+  for (double t : d.segment_tension) tension += t;
+  return tension / m.ring.nodes;
+}
+
 StrandCompression strand_compression(const Model& m, const Data& d) {
   const BeltCurve curve = pitch_curve(m);
   StrandCompression c;
@@ -79,9 +85,7 @@ Sample measure(const Model& m, const Data& d) {
   s.power_s = s.Ts * s.omega_s;
   derive(s, m.pulley[secondary].cos_beta);
 
-  double tension = 0;
-  for (double t : d.segment_tension) tension += t;
-  s.band_tension = tension / m.ring.nodes;
+  s.band_tension = band_tension(m, d);
 
   const StrandCompression strands = strand_compression(m, d);
   s.compression_lower = strands.lower;

@@ -54,6 +54,10 @@ struct StrandCompression {
 };
 StrandCompression strand_compression(const Model& m, const Data& d);
 
+// The rings' tension, both packs together, as the mean over the nodes of every layer's segment
+// tensions [N].
+double band_tension(const Model& m, const Data& d);
+
 Sample measure(const Model& m, const Data& d);
 
 // The slip the clamping controller reads (filtered) once it has engaged, the sample's before.

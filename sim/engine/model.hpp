@@ -225,8 +225,10 @@ struct WarmStartModel {
   VariatorForces forces;   // the pushbelt model at (Tp, Fs): profiles along both wraps, strands
   double band_tension = 0; // forces' band tension averaged over the pitch loop [N]
   BeltPath path;           // running radii of the rocking edges' pitch line at assembly
-  double secondary_c = 0;  // moveable secondary face, its flanks pressed in by the model's normal force
-  double sink[2] = {0, 0}; // per pulley: how much deeper than its groove's pitch radius the belt runs [m]
+  // Per pulley: how much deeper than its groove's pitch radius the belt runs [m]. The primary's
+  // sheave stays at the held ratio, so Rp is the rigid path's less its sink; the secondary's
+  // sheave sits where its groove's pitch radius is Rs plus its sink (warm_secondary_face).
+  double sink[2] = {0, 0};
   // What the assembled state's own contacts and rings carry (sim/engine/warm_start.hpp
   // assembled_forces), matched to the model's Fp, Fs and band tension [N].
   double assembled_Fp = 0, assembled_Fs = 0, assembled_band_tension = 0;

@@ -46,6 +46,8 @@ double compression_start(const Model& m, const BeltCurve& edges) {
 
 }  // namespace
 
+double warm_secondary_face(const Model& m) { return m.pulley[secondary].c_for_radius(m.warm.path.Rs + m.warm.sink[secondary]); }
+
 double warm_tension_at(const WarmStartModel& w, const PathPoint& p) {
   switch (p.segment) {
     case PathSegment::primary_arc: return profile_at(w.forces.primary, w.forces.primary.tension, p.wrap_angle);
@@ -156,8 +158,7 @@ AssembledForces assembled_forces(const Model& m) {
   for (const SheaveReaction& r : d.acc.sheave) {
     if (r.pulley >= 0) f.axial[r.pulley] += m.pulley[r.pulley].moveable_side() * r.axial_moveable;
   }
-  for (double t : d.segment_tension) f.band_tension += t;
-  f.band_tension /= m.ring.nodes;
+  f.band_tension = band_tension(m, d);
   f.strands = strand_compression(m, d);
   return f;
 }

@@ -11,6 +11,10 @@
 
 namespace pushbelt {
 
+// The moveable secondary face of the warm start: where the groove's pitch radius is the belt's
+// running radius plus the secondary's sink.
+double warm_secondary_face(const Model& m);
+
 // The warm start's band tension S and block compression Q at a point of the loop [N]: the arcs'
 // profiles at the point's wrap angle (clamped to the profile's wrap), the strands' constant values
 // (strand A is the lower one, out of the primary).

@@ -46,31 +46,24 @@ BeltPath path_of_radii(double center_distance, double Rp, double Rs) {
 }
 
 // Tension of every ring layer of both packs together on a path [N]: each layer's chords against
-// its free length (a slack layer carries nothing).
-double ring_tension_on(const Model& m, const BeltPath& path) {
+// its free length; a slack layer carries nothing, or, with `slack_pushes`, its negative strain
+// counts too (for a slope that a slack start can follow to the stretched rings).
+double ring_tension_on(const Model& m, const BeltPath& path, bool slack_pushes = false) {
   const double pitch = belt_length_of(m.dims.center_distance, path.Rp, path.Rs, path.phi);
   double total = 0;
   for (int k = 0; k < m.ring.layers; ++k) {
     const double h = m.ring.offset[k];
-    const double chords = ring_polygon_length(pitch + 2.0 * std::numbers::pi * h, m.ring.nodes, path, h);
-    total += m.ring.packs * m.ring.EA * std::max(0.0, chords / m.ring.free_length[k] - 1.0);
+    const double strain = ring_polygon_length(pitch + 2.0 * std::numbers::pi * h, m.ring.nodes, path, h) / m.ring.free_length[k] - 1.0;
+    total += m.ring.packs * m.ring.EA * (slack_pushes ? strain : std::max(0.0, strain));
   }
   return total;
 }
 
-// d(tension)/d(Rs) of the rings on a path, the primary radius held, as if no layer were slack
-// (a slack start still has to find its way to the stretched rings) [N/m].
+// d(tension)/d(Rs) of the rings on a path, the primary radius held, as if no layer were slack [N/m].
 double ring_stretch_slope(const Model& m, const BeltPath& path) {
   const double h = 1e-7, a = m.dims.center_distance;
-  const BeltPath lo = path_of_radii(a, path.Rp, path.Rs - h), hi = path_of_radii(a, path.Rp, path.Rs + h);
-  const double pitch_lo = belt_length_of(a, lo.Rp, lo.Rs, lo.phi), pitch_hi = belt_length_of(a, hi.Rp, hi.Rs, hi.phi);
-  double slope = 0;
-  for (int k = 0; k < m.ring.layers; ++k) {
-    const double off = m.ring.offset[k], loop = 2.0 * std::numbers::pi * off;
-    const double d_chords = ring_polygon_length(pitch_hi + loop, m.ring.nodes, hi, off) - ring_polygon_length(pitch_lo + loop, m.ring.nodes, lo, off);
-    slope += m.ring.packs * m.ring.EA * d_chords / (2.0 * h) / m.ring.free_length[k];
-  }
-  return slope;
+  return (ring_tension_on(m, path_of_radii(a, path.Rp, path.Rs + h), true) -
+          ring_tension_on(m, path_of_radii(a, path.Rp, path.Rs - h), true)) / (2.0 * h);
 }
 
 // The model's band tension averaged along the pitch loop [N]: both arcs by their profiles, the
@@ -231,8 +224,9 @@ void build_warm_start(const Scenario& s, Model& m) {
   double x_prev[3] = {0, 0, 0}, r_prev[3] = {0, 0, 0};
   double residual[3] = {0, 0, 0};
   auto apply = [&](const double* v) {
+    w.sink[primary] = v[0];
+    w.sink[secondary] = v[1];
     w.path = path_of_radii(a, m.path.Rp - v[0], v[2]);
-    w.secondary_c = m.pulley[secondary].c_for_radius(v[2] + v[1]);
   };
   constexpr int max_iterations = 12;
   constexpr double tolerance = 1e-3;
@@ -273,8 +267,6 @@ void build_warm_start(const Scenario& s, Model& m) {
                          short_number(residual[2]) + " N)",
                      "none");
   }
-  w.sink[primary] = x[0];
-  w.sink[secondary] = x[1];
   w.assembled_Fp = target[0] + residual[0];
   w.assembled_Fs = target[1] + residual[1];
   w.assembled_band_tension = target[2] + residual[2];

@@ -70,7 +70,7 @@ TEST(WarmStart, ThePlayGathersWhereTheModelHasNoCompression) {
   const Model m = scenes::reference_model(with(low_loaded, {{"simulation.warm_start", "reduced"}}));
   const double L = m.dims.belt_length + 2.0 * M_PI * m.block.edge_height;
   const double zp = m.pulley[primary].belt_plane_z(m.pulley[primary].c_target);
-  const double zs = m.pulley[secondary].belt_plane_z(m.warm.secondary_c);
+  const double zs = m.pulley[secondary].belt_plane_z(warm_secondary_face(m));
   const BeltCurve edges(m.warm.path, m.dims.center_distance, m.block.edge_height, zp, zs);
   const std::vector<double> s = block_stations(m, edges);
   ASSERT_EQ(int(s.size()), m.block.count);
