@@ -117,6 +117,11 @@ double radial_load_per_radian(const WrapProfile& w, double wedge_angle);
 double wrap_angle(const WrapProfile& w);
 // The running radius at the wrap's exit minus at its entry [m]: the spiral of deflecting sheaves.
 double spiral(const WrapProfile& w);
+// A wrap's radial balance: its sheaves' axial force F holds the blocks' radial load, the integral of
+// S - Q - m' v^2 over the wrap, as 2 tan(b) F / k, with k 1 without radial friction (the wedge
+// factor the element level's own forces imply). centrifugal: m' v^2 [N]; NaN for fewer than two
+// bins or no radial load.
+double radial_balance_factor(const WrapProfile& w, double centrifugal, double wedge_angle, double axial_force);
 // How much the radial friction of a wrap multiplies its sheave's axial force at a given radial load:
 // (cos b + x sin b) / (sin b - x cos b) over cot b, x the in-plane radial friction over the normal
 // force (use * mu_static / cos b), b the wedge angle. 1 without radial friction.

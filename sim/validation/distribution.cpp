@@ -61,6 +61,13 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
+// Mean of a - b over the entries from `first` on (the secondary's bins of a Profiles list).
+double mean_excess(const std::vector<double>& a, const std::vector<double>& b, std::size_t first) {
+  double sum = 0;
+  for (std::size_t i = first; i < a.size(); ++i) sum += a[i] - b[i];
+  return a.size() > first ? sum / double(a.size() - first) : std::nan("");
+}
+
 }  // namespace
 
 ReportSection validate_distribution(ValidationContext& c) {
@@ -126,7 +133,22 @@ ReportSection validate_distribution(ValidationContext& c) {
     const std::optional<VariatorForces> wedged_slip =
         pushbelt_without_radial_friction(s, p->ratio, measured_slip, s.friction.block_pulley.mu).solve(a.Tp.mean, a.Fs.mean / k_s);
     double S_dev_ws = std::nan("");
-    if (wedged_slip) S_dev_ws = rms_relative(pr.S_dem, profiles(*wedged_slip, prim, sec, centrifugal).S_model, S_scale);
+    // The secondary's residual compression: where its arc carries compression the model has not
+    // (the blocks leave the groove still pressed together, docs/validation.md), its radial balance
+    // S - Q - m' v^2 = 2 tan(beta) Fs / (k_s wrap) holds S above the model's by as much at the same
+    // radial load, and S is one level around the loop. So the model above, S raised by the
+    // secondary's mean compression over the model's, is what the three measured differences
+    // together leave. The element level's own radial balance gives its k, to set beside k_s.
+    double S_dev_wsq = std::nan(""), Q_excess_s = std::nan("");
+    const double k_balance = radial_balance_factor(sec, centrifugal, s.variator.wedge_angle, a.Fs.mean);
+    if (wedged_slip) {
+      const Profiles pws = profiles(*wedged_slip, prim, sec, centrifugal);
+      S_dev_ws = rms_relative(pr.S_dem, pws.S_model, S_scale);
+      Q_excess_s = mean_excess(pws.Q_dem, pws.Q_model, prim.theta.size());
+      std::vector<double> raised = pws.S_model;
+      for (double& x : raised) x += Q_excess_s;
+      S_dev_wsq = rms_relative(pr.S_dem, raised, S_scale);
+    }
 
     const std::string regime = fit->regime;
     const bool dem_positive = a.compression_lower.mean > a.compression_upper.mean;
@@ -145,6 +167,12 @@ ReportSection validate_distribution(ValidationContext& c) {
     c.metrics.add({key + ".S_rms_rel_wedged_measured_band_slip", S_dev_ws, "-", {}, {},
                    "reported: as S_rms_rel_wedged, with the bands " + measured_slip +
                        " on the slipping pulley, the direction whose S_A - S_B is nearer the run's"});
+    c.metrics.add({key + ".S_rms_rel_wedged_measured_band_slip_secondary_compression", S_dev_wsq, "-", {}, {},
+                   "reported: as S_rms_rel_wedged_measured_band_slip, S raised by the secondary's mean compression over that model's (" +
+                       format_value(Q_excess_s) + " N)"});
+    c.metrics.add({key + ".secondary_balance_factor", k_balance, "-", {}, {},
+                   "reported: 2 tan(beta) Fs over the integral of S - Q - m' v^2 along the secondary's wrap, the element level's own radial "
+                   "balance (the wedge factor it implies)"});
     // The torque share of bands and blocks: Tp ~ Rp ((Q_A - Q_B) - (S_A - S_B)) (the blocks push out of
     // the primary, the bands pull into it), so at the same torque a band tension difference other
     // than the model's moves the compression difference by as much.
@@ -189,6 +217,22 @@ ReportSection validate_distribution(ValidationContext& c) {
                             "sticks on the larger one). The model without radial friction, bands " + measured_slip + ", at Fs / " + format_value(k_s) +
                             " leaves RMS " + format_value(S_dev_ws) + " of the mean S against " + format_value(S_dev) + " (wedging alone: " +
                             format_value(S_dev_w) + ")");
+    }
+    // The same with the secondary's residual compression as the third measured difference, where the
+    // first two leave more than half.
+    if (measured_slip != s.reduced.pushbelt.band_slip && !(S_dev_ws <= 0.5 * S_dev) && S_dev_wsq <= 0.5 * S_dev) {
+      c.metrics.diagnose(key + ".S_dev_over_tol",
+                        "three measured differences together: the band slip direction (the run's strands have S_A - S_B = " +
+                            format_value(A.band_tension - B.band_tension) + " N, nearer the pushbelt model with the bands " + measured_slip +
+                            " on the slipping pulley, " + format_value(dS_of(measured_slip)) + " N, than the scenario's " +
+                            s.reduced.pushbelt.band_slip + ", " + format_value(dS_of(s.reduced.pushbelt.band_slip)) +
+                            " N), the blocks' wedging in the secondary groove (radial friction use " + format_value(use_s) + ", wedge factor " +
+                            format_value(k_s) + "; the run's own radial balance gives " + format_value(k_balance) +
+                            ") and the compression the secondary's arc carries beyond the model's, " + format_value(Q_excess_s) +
+                            " N on the mean, which its radial balance adds to S at the same radial load. The model without radial friction, "
+                            "bands " + measured_slip + ", at Fs / " + format_value(k_s) + ", S raised by that compression, leaves RMS " +
+                            format_value(S_dev_wsq) + " of the mean S against " + format_value(S_dev) + " (without the compression: " +
+                            format_value(S_dev_ws) + ")");
     }
     for (const auto& [name, dev, dev_w] : {std::tuple{"S", S_dev, S_dev_w}, std::tuple{"Q", Q_dev, Q_dev_w}}) {
       if (!(dev_w <= 0.5 * dev)) continue;

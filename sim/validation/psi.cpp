@@ -130,6 +130,15 @@ double radial_load_per_radian(const WrapProfile& w, double wedge_angle) {
   return radial / wrap;
 }
 
+double radial_balance_factor(const WrapProfile& w, double centrifugal, double wedge_angle, double axial_force) {
+  if (w.theta.size() < 2) return std::nan("");
+  // Bins of equal width: the midpoint rule.
+  const double width = w.theta[1] - w.theta[0];
+  double integral = 0;
+  for (std::size_t i = 0; i < w.theta.size(); ++i) integral += (w.band_tension[i] - w.compression[i] - centrifugal) * width;
+  return integral > 0 ? 2.0 * std::tan(wedge_angle) * axial_force / integral : std::nan("");
+}
+
 double spiral(const WrapProfile& w) { return w.radial_position.empty() ? std::nan("") : w.radial_position.back() - w.radial_position.front(); }
 
 namespace {

@@ -5,6 +5,7 @@
 // Psi 0.1 above it a difference of 0.1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -532,6 +533,33 @@ TEST(ValidationPsi, PsiFromTheWrapsIsTheRatioOfTheAxialForces) {
   EXPECT_NEAR(from_wraps, p.axial / s.axial, 1e-12 * p.axial / s.axial);
   // Outward friction on the larger wrap lowers Psi below the wrap ratio.
   EXPECT_LT(from_wraps, 3.66 / 2.62);
+}
+
+// Each block of a wrap carries (S - Q - m' v^2) dtheta radially, held by its two flanks' normal
+// forces, whose axial parts sum to the clamping force: without radial friction the integral of
+// S - Q - m' v^2 over the wrap is 2 tan(beta) Fs. Sampled into the element level's equal bins,
+// the reduced model's own secondary at negative torque (its compressed arc and its free one, the
+// bands slower) gives k = 1, and read against k times its force, k.
+TEST(ValidationDistribution, TheRadialBalanceOfAWrapGivesItsWedgeFactor) {
+  const Scenario s = load_scenario(std::nullopt);
+  const double b = s.variator.wedge_angle, Fs = 20000.0, centrifugal = 150.0;
+  const PsiSolver m = pushbelt_without_radial_friction(s, 0.45, "slower", s.friction.block_pulley.mu);
+  const std::optional<VariatorForces> f = m.solve(-0.4 * m.reference_torque(Fs, 1), Fs);
+  ASSERT_TRUE(f);
+  const ArcProfile& arc = f->secondary;
+  WrapProfile w;
+  const int bins = 36;
+  const double width = arc.wrap / bins;
+  for (int i = 0; i < bins; ++i) {
+    const double t = (i + 0.5) * width;
+    w.theta.push_back(t);
+    w.band_tension.push_back(interpolate(arc.theta, arc.tension, t) + centrifugal);
+    w.compression.push_back(interpolate(arc.theta, arc.compression, t));
+  }
+  ASSERT_GT(*std::max_element(w.compression.begin(), w.compression.end()), 100.0);  // a compressed arc is in it
+  EXPECT_NEAR(radial_balance_factor(w, centrifugal, b, Fs), 1.0, 5e-3);
+  EXPECT_NEAR(radial_balance_factor(w, centrifugal, b, 1.05 * Fs), 1.05, 5e-3);
+  EXPECT_TRUE(std::isnan(radial_balance_factor(WrapProfile{}, centrifugal, b, Fs)));
 }
 
 TEST(ValidationFamily, TheWedgedModelCarriesTheRadialLoadOfFsOverTheWedgeFactor) {
