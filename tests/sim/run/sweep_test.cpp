@@ -11,7 +11,9 @@
 #include <set>
 
 #include "sim/core/csv.hpp"
+#include "pulleys/variator_geometry.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/scenario/reduced_scenario.hpp"
 #include "tests/support/process.hpp"
 
 namespace pushbelt {
@@ -113,6 +115,36 @@ TEST(SweepPlan, TheScenarioIsFoundBesideThePlan) {
   ASSERT_TRUE(p.scenario_file.has_value());
   EXPECT_TRUE(fs::equivalent(*p.scenario_file, dir / "mine.yaml"));
   fs::remove_all(dir);
+}
+
+// The plans of thesis fig 2.19 (assets/sweeps): every case resolves; the torques are the 19 torque
+// ratios -0.9..0.9 of the reduced pushbelt model's capacity at the plan's ratio and 20 kN (eq 2.36:
+// a model change that moves Tmax leaves a stale plan, and this fails); the cap is 3 revolutions and
+// the window a quarter of one at the plan's speed, from the variator's geometry.
+TEST(SweepPlan, TheFig219PlansAreTheThesisTorqueRatiosAtEachRatio) {
+  for (const std::string name : {"low", "med", "od"}) {
+    SCOPED_TRACE(name);
+    const SweepPlan p = read_sweep_plan(std::string(PUSHBELT_SOURCE_DIR) + "/assets/sweeps/fig2_19_" + name + ".yaml");
+    EXPECT_NO_THROW(check_sweep_cases(p, {}));
+    ASSERT_TRUE(p.scenario_file.has_value());
+    const Scenario s = load_scenario(*p.scenario_file, p.sets);
+    EXPECT_EQ(s.operation.secondary_clamping_force, 20000.0);
+    const std::vector<SweepCase> cases = p.cases();
+    ASSERT_EQ(cases.size(), 19u);
+    const PsiSolver model = belt_solver(s, BeltModelKind::pushbelt, s.operation.ratio);
+    for (int i = 0; i < 19; ++i) {
+      const double tau = -0.9 + 0.1 * i, Tp = std::stod(cases[i].values[0]);
+      const double capacity = model.reference_torque(s.operation.secondary_clamping_force, tau >= 0 ? 1 : -1);
+      EXPECT_NEAR(Tp / capacity, tau, 1e-4) << cases[i].id;
+    }
+    const BeltPath path = belt_path_for_ratio(s.variator_dims(), s.operation.ratio);
+    const double revolution = s.belt.length / (s.operation.primary_speed * path.Rp);
+    EXPECT_NEAR(s.simulation.end_time / revolution, 3.0, 0.01);
+    EXPECT_NEAR(s.simulation.average_window / revolution, 0.25, 0.0025);
+    const double belt_speed = s.operation.primary_speed * path.Rp;
+    EXPECT_GT(belt_speed, 9.0);
+    EXPECT_LT(belt_speed, 11.5);
+  }
 }
 
 TEST(SweepTable, OneRowPerCaseWithItsSummaryScalars) {
