@@ -61,13 +61,6 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
-// Mean of a - b over the entries from `first` on (the secondary's bins of a Profiles list).
-double mean_excess(const std::vector<double>& a, const std::vector<double>& b, std::size_t first) {
-  double sum = 0;
-  for (std::size_t i = first; i < a.size(); ++i) sum += a[i] - b[i];
-  return a.size() > first ? sum / double(a.size() - first) : std::nan("");
-}
-
 }  // namespace
 
 ReportSection validate_distribution(ValidationContext& c) {
@@ -144,7 +137,7 @@ ReportSection validate_distribution(ValidationContext& c) {
     if (wedged_slip) {
       const Profiles pws = profiles(*wedged_slip, prim, sec, centrifugal);
       S_dev_ws = rms_relative(pr.S_dem, pws.S_model, S_scale);
-      Q_excess_s = mean_excess(pws.Q_dem, pws.Q_model, prim.theta.size());
+      Q_excess_s = difference_stats(sec.compression, at_bins(wedged_slip->secondary, sec.theta, centrifugal).Q).mean;
       std::vector<double> raised = pws.S_model;
       for (double& x : raised) x += Q_excess_s;
       S_dev_wsq = rms_relative(pr.S_dem, raised, S_scale);
