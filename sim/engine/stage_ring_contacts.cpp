@@ -104,6 +104,41 @@ int walk_to_nearest_block(const Data& d, int nb, int b, const Vec3& x) {
   return b;
 }
 
+// Node `node`'s partner on the layer beneath, walked from its hint.
+SplinePoint layer_walk(const Model& m, Data& d, const RingNode& node) {
+  const int n = m.ring.nodes;
+  const std::size_t below = std::size_t(node.l - 1) * n;
+  SplineHint& h = d.ring_hint[node.idx];
+  const SplinePoint sp = closest_on_spline({&d.rings.pos[below], &d.ring_scale[below], n}, d.rings.pos[node.idx], h.segment, h.u);
+  h = {sp.segment, sp.u};
+  return sp;
+}
+
+// The normal of node `node`'s contact with the layer beneath, at its partner sp.
+Vec3 layer_normal(const Model& m, Data& d, const RingNode& node, const SplinePoint& sp) {
+  // Outward normal of the layer beneath: in the belt plane, tangent x z for a counter-clockwise
+  // loop; or the lower layer's own surface, its tangent crossed with its axial direction. A thin
+  // band's binormal is undefined in the strands (no curvature), so the axial direction comes from
+  // the nearest block: its z axis, turned with the saddle's crown at the band's lateral offset
+  // (the layers lie on the crown as the inner one does).
+  const Vec3 in_plane = Vec3(sp.tangent.y(), -sp.tangent.x(), 0.0);
+  if (!m.ring_ring_normal_from_blocks) return in_plane.normalized();
+  const int idx = node.idx;
+  const int pack = node.l < m.ring.layers ? 0 : 1;
+  // The nearest block changes when the layer has slid half a block over the blocks (ms);
+  // every 16th step is plenty.
+  if (d.step % 16 == 0) d.node_block[idx] = walk_to_nearest_block(d, m.block.count, d.node_block[idx], d.rings.pos[idx]);
+  const int b = d.node_block[idx];
+  const Mat3& R = d.block_rot[b];
+  const Vec3 up = R * m.block.radial_axis, axial = R * m.block.axial_axis;
+  const Vec3 rel = sp.position - (d.blocks.pos[b] + R * m.block.middle_saddle_point(pack));
+  const SaddleGap g = crowned_saddle_gap(rel.dot(up), rel.dot(axial), m.block.geom.saddle_crown_radius);
+  const Vec3 across = g.normal_height * axial - g.normal_lateral * up;
+  const Vec3 c = sp.tangent.cross(across);
+  // Only the side of the belt plane's normal counts here, so it needs no length.
+  return (c.dot(in_plane) < 0 ? -c : c).normalized();
+}
+
 // One saddle point under the inner layer of its pack (the layer's nodes from `base`): the contact
 // that pushes the ring outward, its record, walking hint and ring coupling. Crowned across the
 // belt (contact/ring_slot.hpp): the normal tilts with the pack's lateral offset from the crown's
@@ -238,55 +273,51 @@ void stage_block_ring(const Model& m, Data& d) {
   }
 }
 
+// Every node but the inner layer's on the layer beneath it, in chunks of 32 nodes and three passes
+// over each: the walks, the normals, then the gap and the contact law. Each pass is a short loop
+// whose iterations do not depend on each other, so the core overlaps the division and square-root
+// chains of several nodes; one loop doing all three kept about one node's chain in flight
+// (docs/performance.md, "Passes over the ring contacts"). The results are the same bits.
 void stage_ring_ring(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
-  const double t = m.ring.thickness;
   const double dt = m.opt.dt;
   PointContactLaw law = m.ring_ring;
   law.friction = m.opt.on(Part::ring_ring_friction);
-  for_each_node(my_nodes(m, d), n, layers, [&](const RingNode& node) {
-    const int idx = node.idx, l = node.l;
-    RingCoupling& coupling = d.acc.layer[idx];
-    if (node.k == 0) {
-      coupling.force.setZero();
-      d.power.ring_ring[idx] = 0;
-      return;
-    }
-    const std::size_t below = std::size_t(l - 1) * n;
-    const Vec3& x = d.rings.pos[idx];
-    SplineHint& h = d.ring_hint[idx];
-    const SplinePoint sp = closest_on_spline({&d.rings.pos[below], &d.ring_scale[below], n}, x, h.segment, h.u);
-    h = {sp.segment, sp.u};
-    // Outward normal of the layer beneath: in the belt plane, tangent x z for a counter-clockwise
-    // loop; or the lower layer's own surface, its tangent crossed with its axial direction. A thin
-    // band's binormal is undefined in the strands (no curvature), so the axial direction comes from
-    // the nearest block: its z axis, turned with the saddle's crown at the band's lateral offset
-    // (the layers lie on the crown as the inner one does).
-    const Vec3 in_plane = Vec3(sp.tangent.y(), -sp.tangent.x(), 0.0).normalized();
-    Vec3 normal = in_plane;
-    if (m.ring_ring_normal_from_blocks) {
-      const int pack = l < layers ? 0 : 1;
-      // The nearest block changes when the layer has slid half a block over the blocks (ms);
-      // every 16th step is plenty.
-      if (d.step % 16 == 0) d.node_block[idx] = walk_to_nearest_block(d, m.block.count, d.node_block[idx], x);
-      const int b = d.node_block[idx];
-      const Mat3& R = d.block_rot[b];
-      const Vec3 up = R * m.block.radial_axis, axial = R * m.block.axial_axis;
-      const Vec3 rel = sp.position - (d.blocks.pos[b] + R * m.block.middle_saddle_point(pack));
-      const SaddleGap g = crowned_saddle_gap(rel.dot(up), rel.dot(axial), m.block.geom.saddle_crown_radius);
-      const Vec3 across = g.normal_height * axial - g.normal_lateral * up;
-      const Vec3 c = sp.tangent.cross(across);
-      normal = (c.dot(in_plane) < 0 ? -c : c).normalized();
-    }
-    const double penetration = t - (x - sp.position).dot(normal);
-    const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[below], sp);
-    ContactPoint& cp = d.ring_ring[idx];
-    const PointContactResult r = contact_step(law, normal, penetration, v_rel, dt, cp, cp.xi);
-    capture_contact(d, &ContactCapture::ring_ring, idx, x, v_rel);
-    set_coupling(coupling, sp, -r.force);
-    d.power.ring_ring[idx] = r.power;
-  });
+  constexpr int chunk = 32;
+  const IndexRange mine = my_nodes(m, d);
+  SplinePoint walked[chunk];
+  Vec3 normal[chunk];
+  for (int first = mine.begin; first < mine.end; first += chunk) {
+    const IndexRange part{first, std::min(first + chunk, mine.end)};
+    for_each_node(part, n, layers, [&](const RingNode& node) {
+      if (node.k != 0) walked[node.idx - first] = layer_walk(m, d, node);
+    });
+    for_each_node(part, n, layers, [&](const RingNode& node) {
+      if (node.k != 0) normal[node.idx - first] = layer_normal(m, d, node, walked[node.idx - first]);
+    });
+    for_each_node(part, n, layers, [&](const RingNode& node) {
+      const int idx = node.idx;
+      RingCoupling& coupling = d.acc.layer[idx];
+      if (node.k == 0) {
+        coupling.force.setZero();
+        d.power.ring_ring[idx] = 0;
+        return;
+      }
+      const SplinePoint& sp = walked[idx - first];
+      const Vec3& nrm = normal[idx - first];
+      const Vec3& x = d.rings.pos[idx];
+      const double penetration = m.ring.thickness - (x - sp.position).dot(nrm);
+      const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[std::size_t(node.l - 1) * n], sp);
+      ContactPoint& cp = d.ring_ring[idx];
+      const PointContactResult r = contact_step(law, nrm, penetration, v_rel, dt, cp, cp.xi);
+      capture_contact(d, &ContactCapture::ring_ring, idx, x, v_rel);
+      coupling.segment = sp.segment;
+      coupling.weight = sp.weights;
+      coupling.force = -r.force;
+      d.power.ring_ring[idx] = r.power;
+    });
+  }
 }
 
 namespace {
