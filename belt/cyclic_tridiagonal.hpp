@@ -14,4 +14,12 @@ namespace pushbelt {
 void solve_cyclic_tridiagonal(int n, const double* lower, const double* diag, const double* upper, const double* rhs, double* x,
                               double* scratch);
 
+// `count` systems of the same size n at once, interleaved: entry i of system q sits at
+// [i * count + q] of every array (scratch: 3 n count doubles). Each system's elimination is a
+// chain of dependent divisions row after row, so one system at a time leaves the core waiting on
+// each; side by side the systems' chains overlap (and vectorise). Each system gets the same bits
+// as solve_cyclic_tridiagonal gives it alone, whatever `count` and its place among the others.
+void solve_cyclic_tridiagonal_interleaved(int n, int count, const double* lower, const double* diag, const double* upper,
+                                          const double* rhs, double* x, double* scratch);
+
 }  // namespace pushbelt

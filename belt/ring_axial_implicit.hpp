@@ -26,13 +26,20 @@ struct ImplicitAxial {
   double kick = 0;       // h / m [s/kg]
 };
 
-// Scratch doubles solve_implicit_axial needs for a layer of n nodes.
-inline int implicit_axial_scratch(int n) { return 7 * n; }
+// Scratch doubles solve_implicit_axial needs for a layer of n nodes (solve_implicit_axial_layers:
+// this times the layers).
+inline int implicit_axial_scratch(int n) { return 8 * n; }
 
 // The tension increments tau[0..n) of a layer of n >= 3 nodes: dir[i] the unit direction of
 // segment i, vel[j] the velocity of node j at the step's start, force[j] every force on it but
 // the increments. The same input gives the same bits on any thread.
 void solve_implicit_axial(int n, const ImplicitAxial& a, const Eigen::Vector3d* dir, const Eigen::Vector3d* vel,
                           const Eigen::Vector3d* force, double* tau, double* scratch);
+
+// The same for `count` layers of n nodes each, stored one after the other (layer q's segment i at
+// [q * n + i] of dir, vel, force and tau), each with its own a[q]: their systems are solved side
+// by side (solve_cyclic_tridiagonal_interleaved), each to the same bits as alone.
+void solve_implicit_axial_layers(int n, int count, const ImplicitAxial* a, const Eigen::Vector3d* dir, const Eigen::Vector3d* vel,
+                                 const Eigen::Vector3d* force, double* tau, double* scratch);
 
 }  // namespace pushbelt

@@ -9,7 +9,7 @@ namespace pushbelt {
 // was written (gcc's libstdc++ on x86-64, where the project builds). A changed size means a member
 // was added or removed: put it in the list below, then update the size here.
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(Data) == 2968, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
+static_assert(sizeof(Data) == 2992, "Data changed: add the new member to io(StateArchive&, Data&) in sim/engine/checkpoint.cpp");
 static_assert(sizeof(PulleyState) == 11 * 8, "PulleyState changed: update io(StateArchive&, PulleyState&)");
 static_assert(sizeof(ClampingControlState) == 9 * 8, "ClampingControlState changed: update io(StateArchive&, ClampingControlState&)");
 static_assert(sizeof(ZeroLoadState) == 17 * 8, "ZeroLoadState changed: update io(StateArchive&, ZeroLoadState&)");
@@ -69,7 +69,8 @@ void io(StateArchive& a, Energy& e) {
 void io(StateArchive& a, StageTimers& t) { io(a, t.seconds); }
 
 // Every member of Data in the order of sim/engine/data.hpp, one line each, but `partition`,
-// `ring_solve_scratch` (the implicit ring solve's work space, overwritten before it is read) and
+// `ring_solve_scratch` and `ring_axial_coefficients` (the implicit ring solve's work space and
+// coefficients, both written each step before they are read) and
 // `capture` (the recorded steps' contact details, refilled by the step before a record reads them).
 void io(StateArchive& a, Data& d) {
   io(a, d.time);

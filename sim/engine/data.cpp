@@ -62,6 +62,7 @@ Data make_data(const Model& m) {
   if (m.ring.implicit_axial) {
     d.ring_tau.assign(nn, 0.0);
     d.ring_solve_scratch.assign(std::size_t(m.ring.layer_count()) * implicit_axial_scratch(m.ring.nodes), 0.0);
+    d.ring_axial_coefficients.assign(std::size_t(m.ring.layer_count()), ImplicitAxial{});
   }
   d.acc.block_force.assign(nb, Vec3::Zero());
   d.acc.block_torque.assign(nb, Vec3::Zero());

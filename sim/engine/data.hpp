@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "belt/ring_axial_implicit.hpp"
 #include "sim/engine/model.hpp"
 #include "sim/engine/work_partition.hpp"
 
@@ -249,6 +250,7 @@ struct Data {
   std::vector<double> segment_elastic;   // elastic energy of the segment [J]
   std::vector<double> ring_tau;          // implicit axial update: tension increment of each segment [N]
   std::vector<double> ring_solve_scratch;  // implicit axial update: the solve's scratch, per layer
+  std::vector<ImplicitAxial> ring_axial_coefficients;  // implicit axial update: each layer's, set by its thread
   Accumulators acc;
   ContactPowers power;
   ContactCapture capture;  // scratch of the recording steps (not checkpointed: the next one refills it)

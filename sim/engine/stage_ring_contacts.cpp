@@ -322,30 +322,40 @@ void stage_ring_ring(const Model& m, Data& d) {
 
 namespace {
 
-// The implicit axial update of layer l (belt/ring_axial_implicit.hpp), once every other force on
-// its nodes is gathered: the tension increments of its segments, added to the tensions and to the
-// nodes' forces. What the increments dissipate is the segments' power for the energy books.
-void implicit_axial_update(const Model& m, Data& d, int l) {
+// The implicit axial update of layers [first, last) (belt/ring_axial_implicit.hpp), once every
+// other force on their nodes is gathered: their systems solved side by side, then each layer's
+// tension increments added to its tensions and to its nodes' forces. What the increments dissipate
+// is the segments' power for the energy books. Each layer gets the same bits as solved alone, so
+// the result does not depend on which thread took which layers.
+void implicit_axial_update(const Model& m, Data& d, int first, int last) {
+  if (first >= last) return;
   const int n = m.ring.nodes;
-  const int k = l % m.ring.layers;
-  const std::size_t base = std::size_t(l) * n;
   const double dt = m.opt.dt;
-  const double damping = m.opt.on(Part::ring_damping) ? m.ring.axial_damping[k] : 0.0;
-  const ImplicitAxial a{m.ring.implicit_theta * m.ring.EA * dt / m.ring.segment_rest[k] + damping, dt / m.ring.node_mass[k]};
-  double* tau = &d.ring_tau[base];
-  solve_implicit_axial(n, a, &d.segment_dir[base], &d.rings.vel[base], &d.acc.node_force[base], tau,
-                       &d.ring_solve_scratch[std::size_t(l) * implicit_axial_scratch(n)]);
-  for (int i = 0; i < n; ++i) {
-    const std::size_t idx = base + i;
-    const int before = prev_in_loop(i, n);
-    d.acc.node_force[idx] += tau[i] * d.segment_dir[idx] - tau[before] * d.segment_dir[base + before];
+  ImplicitAxial* a = &d.ring_axial_coefficients[first];
+  for (int l = first; l < last; ++l) {
+    const int k = l % m.ring.layers;
+    const double damping = m.opt.on(Part::ring_damping) ? m.ring.axial_damping[k] : 0.0;
+    a[l - first] = {m.ring.implicit_theta * m.ring.EA * dt / m.ring.segment_rest[k] + damping, dt / m.ring.node_mass[k]};
   }
-  for (int i = 0; i < n; ++i) {
-    const std::size_t idx = base + i;
-    const double rate = tau[i] / a.impedance;  // the segment's elongation rate at the step's end
-    d.segment_tension[idx] += tau[i];
-    d.segment_rate[idx] = rate;
-    d.segment_power[idx] = tau[i] * rate;
+  const std::size_t from = std::size_t(first) * n;
+  solve_implicit_axial_layers(n, last - first, a, &d.segment_dir[from], &d.rings.vel[from], &d.acc.node_force[from],
+                              &d.ring_tau[from], &d.ring_solve_scratch[std::size_t(first) * implicit_axial_scratch(n)]);
+  for (int l = first; l < last; ++l) {
+    const std::size_t base = std::size_t(l) * n;
+    const double* tau = &d.ring_tau[base];
+    for (int i = 0; i < n; ++i) {
+      const std::size_t idx = base + i;
+      const int before = prev_in_loop(i, n);
+      d.acc.node_force[idx] += tau[i] * d.segment_dir[idx] - tau[before] * d.segment_dir[base + before];
+    }
+    const double impedance = a[l - first].impedance;
+    for (int i = 0; i < n; ++i) {
+      const std::size_t idx = base + i;
+      const double rate = tau[i] / impedance;  // the segment's elongation rate at the step's end
+      d.segment_tension[idx] += tau[i];
+      d.segment_rate[idx] = rate;
+      d.segment_power[idx] = tau[i] * rate;
+    }
   }
 }
 
@@ -353,7 +363,8 @@ void implicit_axial_update(const Model& m, Data& d, int l) {
 
 // One layer per iteration: its nodes' contact forces in a fixed order (saddles, heads, neck walls,
 // then the layer above, as the couplings are laid out), then each node's own contact with the layer
-// beneath and the tensions of its two segments; with the implicit axial update then its solve.
+// beneath and the tensions of its two segments; with the implicit axial update then the solve of
+// all the thread's layers.
 void stage_ring_gather(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
@@ -387,8 +398,8 @@ void stage_ring_gather(const Model& m, Data& d) {
       if (k != 0) f += d.ring_ring[idx].normal * d.ring_ring[idx].normal_force + d.ring_ring[idx].friction;
       d.acc.node_force[idx] += f;
     }
-    if (m.ring.implicit_axial) implicit_axial_update(m, d, l);
   }
+  if (m.ring.implicit_axial) implicit_axial_update(m, d, mine.begin, mine.end);
 }
 
 }  // namespace pushbelt

@@ -78,5 +78,43 @@ TEST(CyclicTridiagonal, SolvesInPlace) {
   for (int i = 0; i < n; ++i) EXPECT_NEAR(s.rhs[i], ref(i), 1e-10);
 }
 
+// Systems side by side: each gets the dense answer, and the same bits as solving it alone,
+// whatever the number of systems beside it (1 to 13, so that vector lanes and the remainder
+// loop both carry systems) and its place among them.
+TEST(CyclicTridiagonal, InterleavedSystemsGiveEachItsOwnSolveBitForBit) {
+  std::mt19937 rng(19);
+  const int n = 41;
+  std::vector<System> systems;
+  for (int q = 0; q < 13; ++q) systems.push_back(random_system(n, rng, 0.05 + 0.5 * q));
+  std::vector<std::vector<double>> alone(13, std::vector<double>(n));
+  std::vector<double> scratch(3 * n * 13);
+  for (int q = 0; q < 13; ++q) {
+    const System& s = systems[q];
+    solve_cyclic_tridiagonal(n, s.lower.data(), s.diag.data(), s.upper.data(), s.rhs.data(), alone[q].data(), scratch.data());
+    const Eigen::VectorXd ref = dense_solve(s);
+    for (int i = 0; i < n; ++i) ASSERT_NEAR(alone[q][i], ref(i), 1e-9 * (1.0 + ref.cwiseAbs().maxCoeff()));
+  }
+  for (int count = 1; count <= 13; ++count) {
+    for (int offset : {0, 13 - count}) {
+      std::vector<double> lower(n * count), diag(n * count), upper(n * count), rhs(n * count), x(n * count);
+      for (int i = 0; i < n; ++i) {
+        for (int q = 0; q < count; ++q) {
+          const System& s = systems[offset + q];
+          lower[i * count + q] = s.lower[i];
+          diag[i * count + q] = s.diag[i];
+          upper[i * count + q] = s.upper[i];
+          rhs[i * count + q] = s.rhs[i];
+        }
+      }
+      solve_cyclic_tridiagonal_interleaved(n, count, lower.data(), diag.data(), upper.data(), rhs.data(), x.data(), scratch.data());
+      for (int q = 0; q < count; ++q) {
+        for (int i = 0; i < n; ++i) {
+          ASSERT_EQ(x[i * count + q], alone[offset + q][i]) << count << " systems, system " << offset + q << " row " << i;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pushbelt
