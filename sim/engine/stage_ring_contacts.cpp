@@ -6,6 +6,7 @@
 
 #include "belt/ring_axial_implicit.hpp"
 #include "belt/ring_layer.hpp"
+#include "contact/point_contact_batch.hpp"
 #include "contact/ring_slot.hpp"
 #include "contact/ring_spline.hpp"
 #include "sim/engine/stages.hpp"
@@ -273,45 +274,80 @@ void stage_block_ring(const Model& m, Data& d) {
   }
 }
 
-// Every node but the inner layer's on the layer beneath it, in chunks of 32 nodes and three passes
-// over each: the walks, the normals, then the gap and the contact law. Each pass is a short loop
-// whose iterations do not depend on each other, so the core overlaps the division and square-root
-// chains of several nodes; one loop doing all three kept about one node's chain in flight
-// (docs/performance.md, "Passes over the ring contacts"). The results are the same bits.
+// Every node but the inner layer's on the layer beneath it, in chunks of nodes and passes over
+// each: the walks, the normals, the gaps, the contact law, then the records and couplings. Each
+// pass is a short loop whose iterations do not depend on each other, so the core overlaps the
+// division and square-root chains of several nodes (one loop doing it all kept about one node's
+// chain in flight); and the law, where batchable() takes it, runs in SIMD lanes over the chunk
+// (contact/point_contact_batch.hpp; docs/performance.md, "Passes over the ring contacts"). Every
+// contact of a run goes through the same path, so the bits do not depend on the thread count.
 void stage_ring_ring(const Model& m, Data& d) {
   const int n = m.ring.nodes;
   const int layers = m.ring.layers;
   const double dt = m.opt.dt;
   PointContactLaw law = m.ring_ring;
   law.friction = m.opt.on(Part::ring_ring_friction);
-  constexpr int chunk = 32;
+  const bool lanes = batchable(law);
+  constexpr int chunk = ContactBatch::N;
   const IndexRange mine = my_nodes(m, d);
   SplinePoint walked[chunk];
-  Vec3 normal[chunk];
+  ContactBatch batch;
   for (int first = mine.begin; first < mine.end; first += chunk) {
     const IndexRange part{first, std::min(first + chunk, mine.end)};
+    // Lanes past the range, and the inner layer's nodes, are open contacts whose results are unused.
+    for (int i = 0; i < chunk; ++i) {
+      batch.penetration[i] = -1.0;
+      batch.nx[i] = batch.ny[i] = batch.nz[i] = batch.vx[i] = batch.vy[i] = batch.vz[i] = 0.0;
+    }
     for_each_node(part, n, layers, [&](const RingNode& node) {
       if (node.k != 0) walked[node.idx - first] = layer_walk(m, d, node);
     });
     for_each_node(part, n, layers, [&](const RingNode& node) {
-      if (node.k != 0) normal[node.idx - first] = layer_normal(m, d, node, walked[node.idx - first]);
+      if (node.k == 0) return;
+      const Vec3 nrm = layer_normal(m, d, node, walked[node.idx - first]);
+      const int i = node.idx - first;
+      batch.nx[i] = nrm.x(), batch.ny[i] = nrm.y(), batch.nz[i] = nrm.z();
     });
     for_each_node(part, n, layers, [&](const RingNode& node) {
-      const int idx = node.idx;
+      if (node.k == 0) return;
+      const int i = node.idx - first;
+      const SplinePoint& sp = walked[i];
+      const Vec3 v_rel = d.rings.vel[node.idx] - spline_velocity(&d.rings.vel[std::size_t(node.l - 1) * n], sp);
+      batch.penetration[i] = m.ring.thickness - (d.rings.pos[node.idx] - sp.position).dot(Vec3(batch.nx[i], batch.ny[i], batch.nz[i]));
+      batch.vx[i] = v_rel.x(), batch.vy[i] = v_rel.y(), batch.vz[i] = v_rel.z();
+    });
+    if (lanes) {
+      const int count = part.end - first;
+      for (int i = 0; i < chunk; ++i) {
+        const ContactPoint& cp = d.ring_ring[first + std::min(i, count - 1)];  // past the range: any record, unused
+        const Vec3 damper = contact_before(law, cp).damper;
+        batch.xi_x[i] = cp.xi.x(), batch.xi_y[i] = cp.xi.y(), batch.xi_z[i] = cp.xi.z();
+        batch.damper_x[i] = damper.x(), batch.damper_y[i] = damper.y(), batch.damper_z[i] = damper.z();
+        batch.friction_before_x[i] = cp.friction.x(), batch.friction_before_y[i] = cp.friction.y();
+        batch.friction_before_z[i] = cp.friction.z();
+      }
+      point_contact_batch(law, dt, batch);
+    }
+    for_each_node(part, n, layers, [&](const RingNode& node) {
+      const int idx = node.idx, i = idx - first;
       RingCoupling& coupling = d.acc.layer[idx];
       if (node.k == 0) {
         coupling.force.setZero();
         d.power.ring_ring[idx] = 0;
         return;
       }
-      const SplinePoint& sp = walked[idx - first];
-      const Vec3& nrm = normal[idx - first];
-      const Vec3& x = d.rings.pos[idx];
-      const double penetration = m.ring.thickness - (x - sp.position).dot(nrm);
-      const Vec3 v_rel = d.rings.vel[idx] - spline_velocity(&d.rings.vel[std::size_t(node.l - 1) * n], sp);
+      const Vec3 nrm(batch.nx[i], batch.ny[i], batch.nz[i]), v_rel(batch.vx[i], batch.vy[i], batch.vz[i]);
       ContactPoint& cp = d.ring_ring[idx];
-      const PointContactResult r = contact_step(law, nrm, penetration, v_rel, dt, cp, cp.xi);
-      capture_contact(d, &ContactCapture::ring_ring, idx, x, v_rel);
+      PointContactResult r;
+      if (lanes) {
+        r = batch_result(batch, i);
+        cp.xi = Vec3(batch.xi_x[i], batch.xi_y[i], batch.xi_z[i]);
+        record_contact(cp, nrm, batch.penetration[i], r, dt);
+      } else {
+        r = contact_step(law, nrm, batch.penetration[i], v_rel, dt, cp, cp.xi);
+      }
+      capture_contact(d, &ContactCapture::ring_ring, idx, d.rings.pos[idx], v_rel);
+      const SplinePoint& sp = walked[i];
       coupling.segment = sp.segment;
       coupling.weight = sp.weights;
       coupling.force = -r.force;
