@@ -57,6 +57,11 @@ SplinePoint spline_at(const SplineLayer& layer, int segment, double u);
 // The point of the layer closest to p, starting the walk at (segment, u). At most `max_steps`
 // Newton steps; the result always lies on the spline.
 inline SplinePoint closest_on_spline(const SplineLayer& layer, const Eigen::Vector3d& p, int segment, double u, int max_steps = 8);
+// The same, written into `out`: a caller that keeps the points in an array takes them this way,
+// field by field, instead of copying a returned one whole (the copy's wide loads stall on the
+// narrower stores that wrote it).
+inline void closest_on_spline(const SplineLayer& layer, const Eigen::Vector3d& p, int segment, double u, SplinePoint& out,
+                              int max_steps = 8);
 
 // Velocity of the spline point: the same weights applied to the node velocities.
 inline Eigen::Vector3d spline_velocity(const Eigen::Vector3d* v, const SplinePoint& sp) {
@@ -101,7 +106,7 @@ inline Factors factors(const SplineLayer& L, const std::array<int, 4>& s) {
 // is already close, so the step is tiny and the iteration converges all the same); when u leaves
 // [0, 1] the walk continues in the neighbouring segment. The returned point and weights are the
 // Taylor update of the last evaluation, exact to the square of the last (tiny) step.
-inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, int segment, double u, int max_steps) {
+inline void closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, int segment, double u, SplinePoint& sp, int max_steps) {
   const Eigen::Vector3d* x = L.nodes;
   const int n = L.n;
   // A hint is a segment of the layer already; only one that is not (a new layer) needs the division.
@@ -120,14 +125,14 @@ inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d
     // |step| < 1e-4 leaves a position error of order step^2 times the segment: below 1e-10 m.
     const bool done = std::fabs(step) < 1e-4;
     if ((done || it + 1 == max_steps) && u - step >= 0.0 && u - step <= 1.0) {
-      SplinePoint sp;
       sp.segment = j;
       sp.u = u - step;
-      sp.support = s;
+      for (int m = 0; m < 4; ++m) sp.support[m] = s[m];  // element by element: copied whole, GCC spilled the
+      // array as two 8-byte halves and read it back as one 16-byte load, which stalls on the stores
       for (int m = 0; m < 4; ++m) sp.weights[m] = w[m] - step * d1[m];
       sp.position = c - step * c1;
       sp.tangent = c1;  // its change over the tiny step does not matter for a direction
-      return sp;
+      return;
     }
     u -= step;
     while (u > 1.0) {
@@ -140,7 +145,13 @@ inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d
     }
     if (done) break;
   }
-  return spline_at(L, j, u);
+  sp = spline_at(L, j, u);
+}
+
+inline SplinePoint closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, int segment, double u, int max_steps) {
+  SplinePoint sp;
+  closest_on_spline(L, p, segment, u, sp, max_steps);
+  return sp;
 }
 
 }  // namespace pushbelt

@@ -105,14 +105,13 @@ int walk_to_nearest_block(const Data& d, int nb, int b, const Vec3& x) {
   return b;
 }
 
-// Node `node`'s partner on the layer beneath, walked from its hint.
-SplinePoint layer_walk(const Model& m, Data& d, const RingNode& node) {
+// Node `node`'s partner on the layer beneath, walked from its hint, into sp.
+void layer_walk(const Model& m, Data& d, const RingNode& node, SplinePoint& sp) {
   const int n = m.ring.nodes;
   const std::size_t below = std::size_t(node.l - 1) * n;
   SplineHint& h = d.ring_hint[node.idx];
-  const SplinePoint sp = closest_on_spline({&d.rings.pos[below], &d.ring_scale[below], n}, d.rings.pos[node.idx], h.segment, h.u);
+  closest_on_spline({&d.rings.pos[below], &d.ring_scale[below], n}, d.rings.pos[node.idx], h.segment, h.u, sp);
   h = {sp.segment, sp.u};
-  return sp;
 }
 
 // The normal of node `node`'s contact with the layer beneath, at its partner sp.
@@ -300,7 +299,7 @@ void stage_ring_ring(const Model& m, Data& d) {
       batch.nx[i] = batch.ny[i] = batch.nz[i] = batch.vx[i] = batch.vy[i] = batch.vz[i] = 0.0;
     }
     for_each_node(part, n, layers, [&](const RingNode& node) {
-      if (node.k != 0) walked[node.idx - first] = layer_walk(m, d, node);
+      if (node.k != 0) layer_walk(m, d, node, walked[node.idx - first]);
     });
     for_each_node(part, n, layers, [&](const RingNode& node) {
       if (node.k == 0) return;
