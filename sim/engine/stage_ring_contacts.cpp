@@ -430,7 +430,9 @@ void stage_ring_gather(const Model& m, Data& d) {
       const std::size_t idx = base + i;
       const std::size_t prev = base + prev_in_loop(i, n);
       Vec3 f = d.segment_tension[idx] * d.segment_dir[idx] - d.segment_tension[prev] * d.segment_dir[prev];
-      if (k != 0) f += d.ring_ring[idx].normal * d.ring_ring[idx].normal_force + d.ring_ring[idx].friction;
+      // The node's own contact with the layer beneath: the opposite of what its coupling puts on
+      // that layer (the coupling is read here anyway; the contact's record is not needed).
+      if (k != 0) f -= d.acc.layer[idx].force;
       d.acc.node_force[idx] += f;
     }
   }
