@@ -131,13 +131,15 @@ def main():
         lines.append("\nNo revolution.json: the whole-run timing left out.")
     else:
         lines.append("\nOne revolution (%.4f s simulated), whole run:\n" % revolution["revolution_sim_seconds"])
-        lines += head("threads", "wall s", "us/step", "baseline us/step (same minute)", "ratio")
-        for t in (1, 2):
-            e = revolution.get("threads_%d" % t)
-            if e:
-                lines.append("| %d | %.1f | %.0f | %s | %s |" % (t, e["wall_seconds"], e["us_per_step"],
-                                                           "%.0f" % e["baseline_kernel_us_per_step"] if "baseline_kernel_us_per_step" in e else "",
-                                                           "%.2f" % e["ratio_to_baseline"] if "ratio_to_baseline" in e else ""))
+        lines += head("run", "threads", "wall s", "us/step", "baseline us/step (same minute)", "ratio")
+        for run, prefix in (("reference", ""), ("all features", "all_features_")):
+            for t in (1, 2):
+                e = revolution.get("%sthreads_%d" % (prefix, t))
+                if e:
+                    lines.append("| %s | %d | %.1f | %.0f | %s | %s |" % (
+                        run, t, e["wall_seconds"], e["us_per_step"],
+                        "%.0f" % e["baseline_kernel_us_per_step"] if "baseline_kernel_us_per_step" in e else "",
+                        "%.2f" % e["ratio_to_baseline"] if "ratio_to_baseline" in e else ""))
     if steady is None:
         lines.append("\nNo steady.json: the revolutions to a steady state left out.")
     else:
