@@ -46,4 +46,18 @@ bool batchable(const PointContactLaw& c);
 // point_contact for every index of the batch, with time step dt. c must be batchable.
 void point_contact_batch(const PointContactLaw& c, double dt, ContactBatch& b);
 
+// Index i of a batch's results as point_contact returns them.
+inline PointContactResult batch_result(const ContactBatch& b, int i) {
+  PointContactResult r;
+  r.force = Eigen::Vector3d(b.force_x[i], b.force_y[i], b.force_z[i]);
+  r.friction = Eigen::Vector3d(b.friction_x[i], b.friction_y[i], b.friction_z[i]);
+  r.normal_force = b.normal_force[i];
+  r.slip_speed = b.slip_speed[i];
+  r.power = b.power[i];
+  r.friction_power = b.friction_power[i];
+  r.elastic = b.elastic[i];
+  r.sliding = b.sliding[i];
+  return r;
+}
+
 }  // namespace pushbelt

@@ -127,8 +127,9 @@ inline void closest_on_spline(const SplineLayer& L, const Eigen::Vector3d& p, in
     if ((done || it + 1 == max_steps) && u - step >= 0.0 && u - step <= 1.0) {
       sp.segment = j;
       sp.u = u - step;
-      for (int m = 0; m < 4; ++m) sp.support[m] = s[m];  // element by element: copied whole, GCC spilled the
-      // array as two 8-byte halves and read it back as one 16-byte load, which stalls on the stores
+      // Element by element: copied as a whole, the array went out as two 8-byte stores and back in
+      // as one 16-byte load, which cannot take its data from them and waits for them to retire.
+      for (int m = 0; m < 4; ++m) sp.support[m] = s[m];
       for (int m = 0; m < 4; ++m) sp.weights[m] = w[m] - step * d1[m];
       sp.position = c - step * c1;
       sp.tangent = c1;  // its change over the tiny step does not matter for a direction

@@ -278,7 +278,7 @@ void stage_block_ring(const Model& m, Data& d) {
 // pass is a short loop whose iterations do not depend on each other, so the core overlaps the
 // division and square-root chains of several nodes (one loop doing it all kept about one node's
 // chain in flight); and the law, where batchable() takes it, runs in SIMD lanes over the chunk
-// (contact/point_contact_batch.hpp; docs/performance.md, "Passes over the ring contacts"). Every
+// (contact/point_contact_batch.hpp; docs/performance.md, "The ring stages in passes"). Every
 // contact of a run goes through the same path, so the bits do not depend on the thread count.
 void stage_ring_ring(const Model& m, Data& d) {
   const int n = m.ring.nodes;
@@ -430,8 +430,8 @@ void stage_ring_gather(const Model& m, Data& d) {
       const std::size_t idx = base + i;
       const std::size_t prev = base + prev_in_loop(i, n);
       Vec3 f = d.segment_tension[idx] * d.segment_dir[idx] - d.segment_tension[prev] * d.segment_dir[prev];
-      // The node's own contact with the layer beneath: the opposite of what its coupling puts on
-      // that layer (the coupling is read here anyway; the contact's record is not needed).
+      // The node's own contact with the layer beneath: the opposite of the force its coupling puts
+      // on that layer, so the contact's 152-byte record need not be read again.
       if (k != 0) f -= d.acc.layer[idx].force;
       d.acc.node_force[idx] += f;
     }

@@ -8,7 +8,6 @@
 // own forces; nothing is summed with atomics, so the result is the same for any number of threads.
 #pragma once
 
-#include "contact/point_contact_batch.hpp"
 #include "sim/engine/data.hpp"
 #include "sim/engine/model.hpp"
 
@@ -147,20 +146,6 @@ inline void release_contact(ContactPoint& cp) {
 inline void capture_contact(Data& d, std::vector<ContactDetail> ContactCapture::*which, std::size_t i, const Vec3& at,
                             const Vec3& v_rel) {
   if (d.capture.on) (d.capture.*which)[i] = {at, v_rel};
-}
-
-// Lane i of a batch's results (contact/point_contact_batch.hpp) as the scalar law returns them.
-inline PointContactResult batch_result(const ContactBatch& b, int i) {
-  PointContactResult r;
-  r.force = Vec3(b.force_x[i], b.force_y[i], b.force_z[i]);
-  r.friction = Vec3(b.friction_x[i], b.friction_y[i], b.friction_z[i]);
-  r.normal_force = b.normal_force[i];
-  r.slip_speed = b.slip_speed[i];
-  r.power = b.power[i];
-  r.friction_power = b.friction_power[i];
-  r.elastic = b.elastic[i];
-  r.sliding = b.sliding[i];
-  return r;
 }
 
 // What the record of the step before gives a contact point's books (contact/point_contact.hpp).
