@@ -29,6 +29,7 @@ struct ValidateOptions {
   ScenarioArgs scenario;
   std::string out;
   bool quick = false;
+  std::string start = "warm";
   std::optional<int> jobs;
   std::string cases;
   bool list = false;
@@ -52,6 +53,8 @@ std::vector<AblationInput> read_ablations(const std::vector<std::string>& dirs, 
     if (theirs.quick != own.quick)
       throw InputError(path, 0, "--ablation", std::string("is a ") + (*theirs.quick ? "quick" : "full") + " plan's validation",
                        std::string("a validation of the ") + (*own.quick ? "quick" : "full") + " plan, as this one");
+    if (theirs.start != own.start)
+      throw InputError(path, 0, "--ablation", "started its torque points " + *theirs.start, "a validation started " + *own.start + ", as this one");
     auto name = [](const std::optional<std::string>& f) { return f->empty() ? std::string("the embedded reference") : "'" + *f + "'"; };
     if (theirs.scenario != own.scenario)
       throw InputError(path, 0, "--ablation", "validated the scenario " + name(theirs.scenario),
@@ -105,14 +108,17 @@ int validate_command(const ValidateOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::string started = local_time();
   if (o.jobs && (*o.jobs < 1 || *o.jobs > 256)) bad_option("--jobs", std::to_string(*o.jobs) + " is out of range", "1 <= value <= 256");
+  if (o.start != "warm" && o.start != "cold") bad_option("--start", "'" + o.start + "' is not a start", "warm or cold");
+  const ValidationStart torque_start = o.start == "warm" ? ValidationStart::warm : ValidationStart::cold;
   const std::vector<ValidationCase> cases = o.cases.empty() ? all_validation_cases() : parse_validation_cases(o.cases);
   const std::optional<std::string> file = o.scenario.file_or_reference();
   const std::vector<Override> user_sets = o.scenario.overrides();
   const Scenario base = load_scenario(file, user_sets);
-  const ValidationPlan plan = make_validation_plan(base, o.quick, cases);
+  const ValidationPlan plan = make_validation_plan(base, o.quick, cases, torque_start);
   if (o.list) return list_plan(plan);
   // The scenario by its full path, so that two spellings of one file name the same scenario.
-  const ValidationIdentity identity{file ? std::filesystem::weakly_canonical(*file).string() : std::string(), o.quick, o.scenario.sets};
+  const ValidationIdentity identity{file ? std::filesystem::weakly_canonical(*file).string() : std::string(), o.quick, o.start,
+                                    o.scenario.sets};
   const std::vector<AblationInput> ablations = read_ablations(o.ablations, identity);
   prepare_output_directory(o.out, "the validation");
   // After every input check: under mpirun an exception past this point aborts all ranks, before
@@ -229,6 +235,9 @@ Command add_validate_command(CLI::App& parent) {
   o->scenario.add_to(app);
   app->add_option("--out", o->out, "Output directory: report.md, metrics.json, one folder per case, runs/ (resumed when present)");
   app->add_flag("--quick", o->quick, "The reduced plan for CI: fewer points, shorter runs, 3 ring layers of 60 nodes per pack");
+  app->add_option("--start", o->start,
+                  "How the torque points start: warm, from the reduced pushbelt model's force state (simulation.warm_start=reduced, "
+                  "the default), or cold, from the zero-load assembly with a load ramp; held-slip points always start cold");
   app->add_option("--jobs", o->jobs, "Element-level runs at a time, one thread each (default: one per core)");
   app->add_flag("--list", o->list, "Print the plan's runs and exit");
   app->add_flag("--report-only", o->report_only,

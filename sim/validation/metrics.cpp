@@ -182,6 +182,7 @@ std::string MetricSet::json(const ValidationIdentity& identity) const {
   j.field("failed", failed_count()).field("diagnosed", diagnosed_count());
   if (identity.scenario) j.field("scenario", *identity.scenario);
   if (identity.quick) j.field("quick", *identity.quick);
+  if (identity.start) j.field("start", *identity.start);
   j.key("overrides").begin_array();
   for (const std::string& o : identity.overrides) j.value(o);
   j.end_array();
@@ -222,7 +223,7 @@ AblationMetrics read_ablation_metrics(const std::string& dir) {
                      "the --out directory of a finished `pushbelt validate`");
   }
   if (!root.IsMap() || !root["metrics"] || !root["metrics"].IsMap() || !root["overrides"] || !root["overrides"].IsSequence() ||
-      !root["scenario"] || !root["quick"])
+      !root["scenario"] || !root["quick"] || !root["start"])
     throw InputError(path, 0, "--ablation", "has no metrics, overrides, scenario or plan",
                      "the metrics.json of a `pushbelt validate` of this version");
   AblationMetrics a;
@@ -230,6 +231,7 @@ AblationMetrics read_ablation_metrics(const std::string& dir) {
     for (const YAML::Node& o : root["overrides"]) a.identity.overrides.push_back(o.as<std::string>());
     a.identity.scenario = root["scenario"].as<std::string>();
     a.identity.quick = root["quick"].as<bool>();
+    a.identity.start = root["start"].as<std::string>();
     for (const auto& kv : root["metrics"]) {
       const YAML::Node v = kv.second["value"];
       a.values[kv.first.as<std::string>()] = v ? v.as<double>() : std::nan("");

@@ -81,6 +81,7 @@ struct Metric {
 struct ValidationIdentity {
   std::optional<std::string> scenario;
   std::optional<bool> quick;
+  std::optional<std::string> start;  // how the torque points started: "warm" or "cold" (--start)
   std::vector<std::string> overrides;
 };
 
@@ -113,7 +114,7 @@ class MetricSet {
 
 // What an ablation's metrics.json holds: what it ran and the value of every metric that has one. InputError naming --ablation when the file is missing or not a validation's.
 struct AblationMetrics {
-  ValidationIdentity identity;  // scenario and quick always set
+  ValidationIdentity identity;  // scenario, quick and start always set
   std::map<std::string, double> values;
 };
 AblationMetrics read_ablation_metrics(const std::string& dir);

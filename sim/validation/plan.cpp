@@ -26,11 +26,20 @@ constexpr double shape_torque = 80.0;
 
 // How long the runs are, in belt revolutions (see the header): the load ramps up over the first
 // part, the steady-state check compares windows after it, and the averages of the validation
-// cover the last stretch of the run.
+// cover the last stretch of the run. The torque points run three revolutions in both plans: from
+// the warm start LOW at tau 0.5 dips for two before it settles. The zero-torque points run six,
+// the last two averaged: their tolerance is a tenth of the loaded points' (the model family
+// agrees there), and at MED Psi(0) wanders by 0.5 % for three revolutions while the secondary's
+// running radius creeps out by 30 um through the bounded radial creep (docs/validation.md, "From
+// the warm start"). The held-slip points of the quick plan are steady within 1.75.
 struct RunLength {
   double ramp = 0, window = 0, cap = 0, average = 0;
 };
-RunLength run_length(bool quick) { return quick ? RunLength{0.75, 0.25, 1.75, 0.5} : RunLength{1.0, 0.25, 3.0, 1.0}; }
+RunLength run_length(bool quick, const OperatingPoint& p) {
+  if (p.mode == PointMode::torque && p.tau == 0.0) return RunLength{1.0, 0.25, 6.0, 2.0};
+  if (!quick || p.mode == PointMode::torque) return RunLength{1.0, 0.25, 3.0, 1.0};
+  return RunLength{0.75, 0.25, 1.75, 0.5};
+}
 // The full plan's parametric and reference-pieces runs of the block-shape case: 20 revolutions
 // with the last 15 averaged, not stopped at a steady state. Their slips differ by a few percent
 // over one revolution (a nanometre of the file's rounding moves a run that is still settling);
@@ -82,14 +91,14 @@ OperatingPoint& add_point(ValidationPlan& plan, OperatingPoint p, ValidationCase
 }
 
 // Run control and operating keys of one point.
-void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
+void finish_point(const Scenario& s, const RunLength& len, ValidationStart start, OperatingPoint& p) {
   const BeltPath path = belt_path_for_ratio(s.variator_dims(), p.ratio);
   p.revolution_time = s.belt.length / (p.primary_speed * path.Rp);
   // A warm start (simulation.warm_start: reduced) assembles a torque point already loaded, so
   // its load needs no ramp (unless a zero-load phase comes first: its warm state is the unloaded
-  // one); a held-slip point has no load torque to start from and starts cold, said in its sets.
-  const bool warm = s.simulation.warm_start == "reduced";
-  const bool loaded_at_assembly = warm && p.mode == PointMode::torque && s.operation.slip_reference != "zero-load";
+  // one); a held-slip point has no load torque to start from and starts cold.
+  const bool warm = start == ValidationStart::warm && p.mode == PointMode::torque;
+  const bool loaded_at_assembly = warm && s.operation.slip_reference != "zero-load";
   p.ramp_time = loaded_at_assembly ? 0.0 : len.ramp * p.revolution_time;
   p.end_time = len.cap * p.revolution_time;
   // A zero-load scenario first measures rs0, with the secondary free: the cap of that phase comes
@@ -103,7 +112,8 @@ void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
             {"operation.secondary_sheave", "force"},
             {"simulation.ramp_time", text(p.ramp_time)},
             {"simulation.average_window", text(len.window * p.revolution_time)},
-            {"simulation.end_time", text(p.end_time)}};
+            {"simulation.end_time", text(p.end_time)},
+            {"simulation.warm_start", warm ? "reduced" : "none"}};
   if (p.mode == PointMode::torque) {
     p.sets.push_back({"operation.secondary_load", "torque"});
     p.sets.push_back({"operation.primary_torque", text(p.primary_torque)});
@@ -112,7 +122,6 @@ void finish_point(const Scenario& s, const RunLength& len, OperatingPoint& p) {
     p.sets.push_back({"operation.slip", text(p.slip)});
   }
   if (p.extra_play > 0) p.sets.push_back({"belt.play", text(s.belt.play + p.extra_play)});
-  if (warm && p.mode == PointMode::speed) p.sets.push_back({"simulation.warm_start", "none"});
 }
 
 OperatingPoint torque_point(const Scenario& s, const NamedRatio& r, double tau) {
@@ -205,7 +214,7 @@ std::vector<const OperatingPoint*> ValidationPlan::points_of(ValidationCase c) c
   return out;
 }
 
-ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::vector<ValidationCase>& cases) {
+ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::vector<ValidationCase>& cases, ValidationStart start) {
   const RatioRange range = ratio_limits(s.variator_dims());
   for (const NamedRatio& r : validation_ratios()) {
     if (!(r.ratio >= range.min && r.ratio <= range.max)) {
@@ -215,6 +224,7 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
   }
   ValidationPlan plan;
   plan.quick = quick;
+  plan.start = start;
   plan.cases = cases;
   plan.common = {{"simulation.stop_at_steady_state", "true"}, {"simulation.threads", "1"}};
   // Three layers of the reference layer's 0.185 mm: on three_layer_rings (the pack's stiffness) the MED
@@ -270,7 +280,7 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
     }
   }
   for (OperatingPoint& p : plan.points) {
-    finish_point(s, resolves_shape_slip(p, quick) ? shape_slip_length : run_length(quick), p);
+    finish_point(s, resolves_shape_slip(p, quick) ? shape_slip_length : run_length(quick, p), start, p);
     if (p.used_by == std::vector<ValidationCase>{ValidationCase::block_shape}) {
       p.sets.push_back({"belt.block.contact", p.block_pieces.empty() ? "parametric" : "mesh"});
       p.sets.push_back({"contact.flank_points", "8"});

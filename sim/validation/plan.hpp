@@ -60,8 +60,16 @@ struct OperatingPoint {
   std::vector<ValidationCase> used_by;
 };
 
+// How the torque points start. warm: from the reduced pushbelt model's force state
+// (simulation.warm_start: reduced), loaded at assembly, so they settle within the plan's three
+// revolutions (docs/validation.md); cold: from the zero-load assembly with a load ramp. Held-slip
+// points have no load torque to start from and always start cold. The plan sets the key on every
+// point, whatever the scenario says.
+enum class ValidationStart { warm, cold };
+
 struct ValidationPlan {
   bool quick = false;
+  ValidationStart start = ValidationStart::warm;
   std::vector<ValidationCase> cases;
   std::vector<Override> common;  // discretisation and run control, part of every point's sets
   std::vector<OperatingPoint> points;
@@ -74,6 +82,6 @@ struct ValidationPlan {
 
 // The plan for a scenario: its clamping force, friction and belt, the thesis's ratios and the
 // chosen cases. InputError when the scenario cannot reach a ratio of the plan.
-ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::vector<ValidationCase>& cases);
+ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::vector<ValidationCase>& cases, ValidationStart start);
 
 }  // namespace pushbelt

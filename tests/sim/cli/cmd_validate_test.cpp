@@ -56,7 +56,7 @@ TEST(CmdValidate, ListShowsThePlanWithoutRunning) {
 // The plan as `validate --quick --cases psi` makes it, with the runner configuration it uses.
 struct QuickPsi {
   Scenario scenario = load_scenario(std::nullopt);
-  ValidationPlan plan = make_validation_plan(scenario, true, {ValidationCase::psi});
+  ValidationPlan plan = make_validation_plan(scenario, true, {ValidationCase::psi}, ValidationStart::warm);
   RunnerConfig runner(const std::string& out) const {
     RunnerConfig c;
     c.runs_dir = out + "/runs";
@@ -317,7 +317,7 @@ TEST(CmdValidate, AnAblationWithinTheToleranceTurnsAFailureIntoASimplification) 
                                          << "\"psi.od.pushbelt.max_dev_over_tol\": {\"value\": " << od << "}}}";
     return dir;
   };
-  const std::string own = "\"scenario\": \"\", \"quick\": true, \"overrides\": [\"simulation.disable=block_inertia\"],";
+  const std::string own = "\"scenario\": \"\", \"quick\": true, \"start\": \"warm\", \"overrides\": [\"simulation.disable=block_inertia\"],";
   const std::string partly = ablation("partly", own, 3.0), fully = ablation("fully", own, 0.9);
   setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
   const auto plain = run_pushbelt("validate --quick --cases psi --jobs 1 --out " + out);
@@ -340,18 +340,22 @@ TEST(CmdValidate, AnAblationWithinTheToleranceTurnsAFailureIntoASimplification) 
   EXPECT_NE(report.find("a reduced-model simplification"), std::string::npos) << report;
 
   const std::string full_plan =
-      ablation("fullplan", "\"scenario\": \"\", \"quick\": false, \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
-  const std::string same = ablation("same", "\"scenario\": \"\", \"quick\": true, \"overrides\": [],", 0.9);
+      ablation("fullplan", "\"scenario\": \"\", \"quick\": false, \"start\": \"warm\", \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
+  const std::string same = ablation("same", "\"scenario\": \"\", \"quick\": true, \"start\": \"warm\", \"overrides\": [],", 0.9);
   const std::string other = ablation(
-      "other", "\"scenario\": \"assets/scenarios/p811_deformable.yaml\", \"quick\": true, \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
+      "other", "\"scenario\": \"assets/scenarios/p811_deformable.yaml\", \"quick\": true, \"start\": \"warm\", \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
   expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + full_plan, "is a full plan's validation");
   expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + same, "switches no effect off");
+  // Torque points started from the ramp settle elsewhere within the plan: no ablation of a warm one.
+  const std::string cold = ablation("cold", "\"scenario\": \"\", \"quick\": true, \"start\": \"cold\", \"overrides\": [\"simulation.disable=block_inertia\"],", 0.9);
+  expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + cold, "started its torque points cold");
+  expect_refused("validate --quick --cases psi --start lukewarm --out " + out + "_never", "--start");
   expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + other,
                  "validated the scenario 'assets/scenarios/p811_deformable.yaml'");
   expect_refused("validate --quick --cases psi --out " + out + "_never --ablation " + out + "_missing", "--ablation");
   EXPECT_FALSE(fs::exists(out + "_never"));
   if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
-    for (const char* d : {"", "_partly", "_fully", "_fullplan", "_same", "_other"}) fs::remove_all(out + d);
+    for (const char* d : {"", "_partly", "_fully", "_fullplan", "_same", "_cold", "_other"}) fs::remove_all(out + d);
   }
 }
 
@@ -581,7 +585,7 @@ TEST(ValidationFamily, TheWedgedModelCarriesTheRadialLoadOfFsOverTheWedgeFactor)
 
 TEST(ValidationPlan, PointsAreSharedBetweenCasesAndTorquesFollowTau) {
   const Scenario s = load_scenario(std::nullopt);
-  const ValidationPlan plan = make_validation_plan(s, true, all_validation_cases());
+  const ValidationPlan plan = make_validation_plan(s, true, all_validation_cases(), ValidationStart::warm);
   std::set<std::string> ids;
   for (const OperatingPoint& p : plan.points) {
     EXPECT_TRUE(ids.insert(p.id).second) << "duplicate run " << p.id;

@@ -32,7 +32,7 @@ TEST(BlockShapeCase, FlankPressureProfileByHand) {
 TEST(BlockShapeCase, PlanRunsParametricPiecesAndCrownAtTheSameOperatingPoint) {
   const Scenario s = load_scenario(std::nullopt);
   for (bool quick : {true, false}) {
-    const ValidationPlan plan = make_validation_plan(s, quick, {ValidationCase::block_shape});
+    const ValidationPlan plan = make_validation_plan(s, quick, {ValidationCase::block_shape}, ValidationStart::warm);
     const std::vector<const OperatingPoint*> pts = plan.points_of(ValidationCase::block_shape);
     ASSERT_EQ(pts.size(), 3u);
     for (const OperatingPoint* p : pts) {
@@ -48,14 +48,14 @@ TEST(BlockShapeCase, PlanRunsParametricPiecesAndCrownAtTheSameOperatingPoint) {
     EXPECT_EQ(pts[2]->block_pieces, "crowned_flank");
     // The full plan resolves the 2 % on slip: the parametric and reference runs go 20 belt
     // revolutions, the last 15 averaged, without stopping when steady; the crown's pressure needs no
-    // more than the other cases' 3. The quick plan keeps its 1.75 for all three.
+    // more than the other torque points' 3, which the quick plan's three runs have too.
     for (int k = 0; k < 3; ++k) {
       const OperatingPoint& p = *pts[k];
       std::vector<Override> sets = plan.common;  // as pushbelt validate runs it: the plan's common keys, then the point's
       sets.insert(sets.end(), p.sets.begin(), p.sets.end());
       const Scenario ps = load_scenario(std::nullopt, sets);
       const bool long_run = !quick && k < 2;
-      EXPECT_NEAR(p.end_time, (long_run ? 20.0 : quick ? 1.75 : 3.0) * p.revolution_time, 1e-12) << p.id;
+      EXPECT_NEAR(p.end_time, (long_run ? 20.0 : 3.0) * p.revolution_time, 1e-12) << p.id;
       EXPECT_NEAR(ps.simulation.end_time, p.end_time, 1e-9 * p.end_time) << p.id;
       if (long_run) {
         EXPECT_NEAR(p.average_length, 15.0 * p.revolution_time, 1e-12) << p.id;
@@ -67,7 +67,7 @@ TEST(BlockShapeCase, PlanRunsParametricPiecesAndCrownAtTheSameOperatingPoint) {
 
 TEST(BlockShapeCase, WrittenReferencePiecesGiveTheParametricContactPoints) {
   const Scenario s = load_scenario(std::nullopt);
-  const ValidationPlan plan = make_validation_plan(s, true, {ValidationCase::block_shape});
+  const ValidationPlan plan = make_validation_plan(s, true, {ValidationCase::block_shape}, ValidationStart::warm);
   const std::string out = testing::TempDir() + "/pushbelt_block_shape_case";
   std::filesystem::remove_all(out);
   const Model parametric = build_model(load_scenario(std::nullopt, plan.points[0].sets));

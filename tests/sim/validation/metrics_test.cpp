@@ -136,11 +136,12 @@ TEST(ValidationMetrics, AnAblationWithinTheToleranceMakesASimplification) {
   lower.add({"b", 2.0, "-", 0.5, 1.5, "why"});
   lower.add_ablation("abl", "k=v", {{"b", 0.4}});
   EXPECT_FALSE(lower.find("b")->simplification());
-  const std::string json = set.json({"", true, {"belt.play=0.0003"}});
+  const std::string json = set.json({"", true, "warm", {"belt.play=0.0003"}});
   EXPECT_NE(json.find("\"simplifications\": 2"), std::string::npos) << json;
   EXPECT_NE(json.find("\"status\": \"simplification\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"switches\": \"simulation.disable=x\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"quick\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"start\": \"warm\""), std::string::npos) << json;
   EXPECT_NE(json.find("belt.play=0.0003"), std::string::npos) << json;
   EXPECT_EQ(json.find("nan"), std::string::npos) << json;
 }
@@ -155,13 +156,14 @@ TEST(ValidationMetrics, AblationMetricsReadBackFromMetricsJson) {
   set.add({"a.none", std::nan(""), "-", {}, 1.0, "why"});
   {
     std::ofstream f(dir + "/metrics.json");
-    f << set.json({"assets/scenarios/p811_deformable.yaml", true, {"simulation.disable=block_inertia"}});
+    f << set.json({"assets/scenarios/p811_deformable.yaml", true, "cold", {"simulation.disable=block_inertia"}});
   }
   const AblationMetrics a = read_ablation_metrics(dir);
   ASSERT_EQ(a.identity.overrides.size(), 1u);
   EXPECT_EQ(a.identity.overrides[0], "simulation.disable=block_inertia");
   EXPECT_EQ(a.identity.scenario, "assets/scenarios/p811_deformable.yaml");
   EXPECT_TRUE(*a.identity.quick);
+  EXPECT_EQ(a.identity.start, "cold");
   EXPECT_DOUBLE_EQ(a.values.at("a.x"), 2.5);
   EXPECT_TRUE(std::isnan(a.values.at("a.none")));
   {

@@ -22,10 +22,10 @@ std::string set_value(const OperatingPoint& p, const std::string& key) {
 
 TEST(ValidationPlan, ZeroLoadPhaseComesOnTopOfEveryPointsMotionCap) {
   const std::vector<ValidationCase> cases = {ValidationCase::psi, ValidationCase::traction};
-  const ValidationPlan plain = make_validation_plan(load_scenario(std::nullopt), true, cases);
+  const ValidationPlan plain = make_validation_plan(load_scenario(std::nullopt), true, cases, ValidationStart::cold);
   const ValidationPlan phased =
       make_validation_plan(load_scenario(std::nullopt, {{"operation.slip_reference", "zero-load"}, {"operation.zero_load.max_time", "0.15"}}),
-                           true, cases);
+                           true, cases, ValidationStart::cold);
   ASSERT_EQ(plain.points.size(), phased.points.size());
   int torque = 0, speed = 0;
   for (std::size_t i = 0; i < plain.points.size(); ++i) {
@@ -42,26 +42,49 @@ TEST(ValidationPlan, ZeroLoadPhaseComesOnTopOfEveryPointsMotionCap) {
 
 TEST(ValidationPlan, AWarmStartDropsTheTorquePointsRampAndStartsHeldSlipPointsCold) {
   const std::vector<ValidationCase> cases = {ValidationCase::psi, ValidationCase::traction};
-  const ValidationPlan cold = make_validation_plan(load_scenario(std::nullopt), true, cases);
-  const ValidationPlan warm = make_validation_plan(load_scenario(std::nullopt, {{"simulation.warm_start", "reduced"}}), true, cases);
+  // The plan sets the start on every point, whatever the scenario says.
+  const Scenario warm_scenario = load_scenario(std::nullopt, {{"simulation.warm_start", "reduced"}});
+  const ValidationPlan cold = make_validation_plan(warm_scenario, true, cases, ValidationStart::cold);
+  const ValidationPlan warm = make_validation_plan(load_scenario(std::nullopt), true, cases, ValidationStart::warm);
   ASSERT_EQ(cold.points.size(), warm.points.size());
   for (std::size_t i = 0; i < cold.points.size(); ++i) {
     const OperatingPoint &a = cold.points[i], &b = warm.points[i];
     ASSERT_EQ(a.id, b.id);
     EXPECT_EQ(a.end_time, b.end_time) << a.id;
     EXPECT_GT(a.ramp_time, 0.0) << a.id;
+    EXPECT_EQ(set_value(a, "simulation.warm_start"), "none") << a.id;
     if (b.mode == PointMode::torque) {
       EXPECT_EQ(b.ramp_time, 0.0) << b.id;
-      EXPECT_EQ(set_value(b, "simulation.warm_start"), "") << b.id;  // the scenario's own: reduced
+      EXPECT_EQ(set_value(b, "simulation.warm_start"), "reduced") << b.id;
     } else {
       EXPECT_EQ(b.ramp_time, a.ramp_time) << b.id;
       EXPECT_EQ(set_value(b, "simulation.warm_start"), "none") << b.id;
     }
   }
   // With a zero-load phase first the warm state is the unloaded one: the load ramps as before.
-  const ValidationPlan phased = make_validation_plan(
-      load_scenario(std::nullopt, {{"simulation.warm_start", "reduced"}, {"operation.slip_reference", "zero-load"}}), true, cases);
+  const ValidationPlan phased =
+      make_validation_plan(load_scenario(std::nullopt, {{"operation.slip_reference", "zero-load"}}), true, cases, ValidationStart::warm);
   for (std::size_t i = 0; i < cold.points.size(); ++i) EXPECT_EQ(phased.points[i].ramp_time, cold.points[i].ramp_time) << cold.points[i].id;
+}
+
+// Three revolutions for the loaded torque points and six for the zero-torque ones, in both plans:
+// from the warm start LOW at tau 0.5 dips for two before it settles, and MED's Psi(0) within its
+// tolerance of 0.4 % takes about four. The quick plan's held-slip points keep 1.75.
+TEST(ValidationPlan, TorquePointsRunThreeRevolutionsZeroTorqueSixHeldSlipPointsOfTheQuickPlanLess) {
+  const std::vector<ValidationCase> cases = {ValidationCase::psi, ValidationCase::traction};
+  for (bool quick : {true, false}) {
+    const ValidationPlan plan = make_validation_plan(load_scenario(std::nullopt), quick, cases, ValidationStart::warm);
+    int zero = 0;
+    for (const OperatingPoint& p : plan.points) {
+      const bool unloaded = p.mode == PointMode::torque && p.tau == 0.0;
+      zero += unloaded;
+      const double revolutions = unloaded ? 6.0 : p.mode == PointMode::torque || !quick ? 3.0 : 1.75;
+      const double averaged = unloaded ? 2.0 : revolutions == 3.0 ? 1.0 : 0.5;
+      EXPECT_NEAR(p.end_time, revolutions * p.revolution_time, 1e-12 * p.end_time) << p.id;
+      EXPECT_NEAR(p.average_length, averaged * p.revolution_time, 1e-12 * p.end_time) << p.id;
+    }
+    EXPECT_EQ(zero, 3);
+  }
 }
 
 }  // namespace
