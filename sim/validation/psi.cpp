@@ -201,10 +201,11 @@ void add_zero_torque_check(ValidationContext& c, const NamedRatio& r, const Zero
 }
 
 // Where the largest deviation from the pushbelt model is its zero-torque point, and there the
-// model's own Psi(0) lies so far off alpha_p / alpha_s that the two checks' bands do not overlap
-// (model +- this tolerance against the wrap ratio +- the zero-torque check's), while the element
-// level passes its check against alpha_p / alpha_s: no element level passes both checks at that
-// point, and the cause is measured when every other point is within its tolerance.
+// model's own Psi(0) fails the fit-free check that the element level passes: the model lies
+// further off alpha_p / alpha_s than the zero-torque check's bound, and the element level within
+// it (so on the wrap ratio's side of the model). The deviation at that point is then the model's
+// distance from the wrap ratio, and the cause is measured when every other point is within its
+// tolerance.
 struct ZeroTorqueModels {
   double pushbelt = std::nan(""), stack = std::nan(""), tolerance = std::nan("");
 };
@@ -217,7 +218,7 @@ void diagnose_zero_torque_offset(ValidationContext& c, const NamedRatio& r, cons
   if (zero_index >= ratio_to_tol.size() || !std::isfinite(zero_pb) || !(zero_tol > 0)) return;
   const double wrap_ratio = wrap_ratio_at(*c.scenario, r.ratio);
   const double anchor_band = anchor->upper.value_or(0.0) * wrap_ratio;
-  if (!(std::fabs(zero_pb - wrap_ratio) > zero_tol + anchor_band)) return;
+  if (!(std::fabs(zero_pb - wrap_ratio) > anchor_band)) return;
   double others = 0;
   for (std::size_t i = 0; i < ratio_to_tol.size(); ++i) {
     if (i != zero_index) others = std::max(others, ratio_to_tol[i]);
@@ -226,9 +227,9 @@ void diagnose_zero_torque_offset(ValidationContext& c, const NamedRatio& r, cons
   c.metrics.diagnose(key + ".pushbelt.max_dev_over_tol",
                      "the zero-torque point, where the two references part: the pushbelt model's Psi(0) is " + format_value(zero_pb) +
                          ", off alpha_p / alpha_s = " + format_value(wrap_ratio) + " by " + format_value(std::fabs(zero_pb - wrap_ratio)) +
-                         ", more than this check's tolerance there (" + format_value(zero_tol) + ") and the zero-torque check's (" +
-                         format_value(anchor_band) + ") together, while the element level passes its check against alpha_p / alpha_s (" +
-                         format_value(anchor->value) + "): no Psi(0) passes both. The model's inactive arcs keep the band friction on the sheaves' static "
+                         ", beyond the zero-torque check's bound (" + format_value(anchor_band) + "; this check's tolerance there is " +
+                         format_value(zero_tol) + "), which the element level passes (" + format_value(anchor->value) +
+                         "): the model fails the fit-free anchor that the element level meets. The model's inactive arcs keep the band friction on the sheaves' static "
                          "friction; with it relaxed (the `stack` line) its Psi(0) is " + format_value(zero.stack) +
                          ". Every other point is within " + format_value(others) + " of its tolerance");
 }
