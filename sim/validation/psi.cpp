@@ -234,6 +234,27 @@ void diagnose_zero_torque_offset(ValidationContext& c, const NamedRatio& r, cons
                          ". Every other point is within " + format_value(others) + " of its tolerance");
 }
 
+// A lossless model does not say whether its torque is the input's or the output's; the element
+// level loses some of Tp on the way (the belt's own friction), so Ts rg falls short of Tp. Near
+// tau 0 the loss is all there is (at MED 0.48 N m in, -0.08 N m out), the model's Psi rises
+// steeply from the origin (1.25 per unit tau at MED), and its tolerance there is nearly nil: the
+// model's own value is then uncertain by more than the tolerance. The deviation is that ambiguity
+// when every point lies within its tolerance of the model's values between the two torques.
+void diagnose_loss_torque(ValidationContext& c, const std::string& key, const std::vector<double>& loss_band_to_tol, std::size_t points) {
+  const Metric* dev = c.metrics.find(key + ".pushbelt.max_dev_over_tol");
+  double worst = 0;
+  for (double x : loss_band_to_tol) worst = std::max(worst, x);
+  c.metrics.add({key + ".pushbelt_loss_band.max_dev_over_tol", loss_band_to_tol.size() == points ? worst : std::nan(""), "-", {}, {},
+                 "reported: as pushbelt.max_dev_over_tol, against the pushbelt model's values between the run's input torque Tp and "
+                 "its output torque Ts rg (0 inside that band)"});
+  if (!dev || dev->passed() || dev->diagnosed() || loss_band_to_tol.size() != points || !(worst <= 1.0)) return;
+  c.metrics.diagnose(key + ".pushbelt.max_dev_over_tol",
+                     "the loss torque: the lossless model evaluated at the run's input torque Tp or at its output torque Ts rg (the "
+                     "element level's own friction takes the difference) gives values that differ by more than the tolerance where "
+                     "the model rises steeply from tau 0; every point lies within " + format_value(worst) +
+                         " of its tolerance of the model's values between the two torques");
+}
+
 }  // namespace
 
 ReportSection validate_psi(ValidationContext& c) {
@@ -266,6 +287,7 @@ ReportSection validate_psi(ValidationContext& c) {
     };
     std::vector<double> dem, pushbelt, cont, slow, stack_to_tol, ratio_to_tol, use_p, use_s, wedged_to_tol, wedged, dem_w, pb_w;
     std::vector<double> load_ratios, spirals_p, spirals_s;
+    std::vector<double> loss_band_to_tol;  // per point: off the model's values between the input's and the output's torque, over the tolerance
     ZeroTorquePoint zero;
     ZeroTorqueModels zero_models;              // the models and the tolerance at the Tp = 0 point
     std::size_t zero_index = std::size_t(-1);  // that point's place in ratio_to_tol
@@ -338,6 +360,10 @@ ReportSection validate_psi(ValidationContext& c) {
           zero_models = {psi_pb, psi_stack, tol};
         }
         ratio_to_tol.push_back(deviation_over_tolerance(a.psi - psi_pb, tol));
+        const double psi_out = psi_at(family.fit, a.Ts.mean * r.ratio, Fs);
+        const double band_lo = std::fmin(psi_pb, psi_out), band_hi = std::fmax(psi_pb, psi_out);
+        const double off_band = a.psi < band_lo ? a.psi - band_lo : a.psi > band_hi ? a.psi - band_hi : 0.0;
+        if (std::isfinite(psi_out)) loss_band_to_tol.push_back(deviation_over_tolerance(off_band, tol));
         if (tau >= -0.01 && tau <= 0.8) {
           const double diff = std::fabs(a.psi - psi_pb);
           positive_diff = std::isnan(positive_diff) ? diff : std::max(positive_diff, diff);
@@ -401,6 +427,7 @@ ReportSection validate_psi(ValidationContext& c) {
     }
     add_zero_torque_check(c, r, zero);
     diagnose_zero_torque_offset(c, r, key, ratio_to_tol, zero_index, zero_models);
+    diagnose_loss_torque(c, key, loss_band_to_tol, ratio_to_tol.size());
     // The physics issue's criterion over positive torque: the element level within 0.10 of the
     // thesis's fitted pushbelt model, a fixed bound (not the model family's spread).
     const std::string positive_key = key + ".pushbelt.max_abs_diff_positive_torque";

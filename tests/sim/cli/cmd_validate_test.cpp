@@ -72,8 +72,9 @@ struct QuickPsi {
 // A finished run as `pushbelt run` leaves it: constant forces whose ratio is `psi`.
 // Tp: the torque the run carries (the point's own unless given).
 void write_synthetic_run(const std::string& dir, const std::string& scenario_yaml, const OperatingPoint& p, double Fs, double psi,
-                         std::optional<double> torque = std::nullopt) {
+                         std::optional<double> torque = std::nullopt, std::optional<double> output_torque = std::nullopt) {
   const double Tp = torque.value_or(p.primary_torque);
+  const double Ts = output_torque.value_or(Tp / p.ratio);  // lossless unless given
   fs::create_directories(dir);
   std::ofstream(dir + "/scenario.yaml") << scenario_yaml;
   std::ofstream ts(dir + "/timeseries.csv");
@@ -82,7 +83,7 @@ void write_synthetic_run(const std::string& dir, const std::string& scenario_yam
   const int n = 200;
   for (int i = 0; i <= n; ++i) {
     const double t = p.end_time * i / n;
-    ts << t << "," << Tp << "," << Tp / p.ratio << "," << psi * Fs << "," << Fs << "," << p.primary_speed << ","
+    ts << t << "," << Tp << "," << Ts << "," << psi * Fs << "," << Fs << "," << p.primary_speed << ","
        << 0.99 * p.ratio * p.primary_speed << "," << p.ratio << ",2500,0,0," << t << "," << t << ",1\n";
   }
   std::ofstream(dir + "/summary.json") << "{\n  \"status\": \"steady\",\n  \"Fs\": " << Fs
@@ -115,14 +116,16 @@ std::string metric_status(const std::string& json, const std::string& key) { ret
 
 // Writes synthetic runs with Psi = psi_of(point, the pushbelt model's Psi there), runs validate on them.
 std::string validate_synthetic_psi(const std::string& out, const std::function<double(const OperatingPoint&, double)>& psi_of,
-                                   const std::function<double(const OperatingPoint&)>& torque_of = nullptr) {
+                                   const std::function<double(const OperatingPoint&)>& torque_of = nullptr,
+                                   const std::function<double(const OperatingPoint&)>& output_torque_of = nullptr) {
   const QuickPsi q;
   const RunnerConfig rc = q.runner(out);
   for (const OperatingPoint& p : q.plan.points) {
     const PsiSolver model = belt_solver(q.scenario, BeltModelKind::pushbelt, p.ratio);
     const double Fs = q.scenario.operation.secondary_clamping_force;
     const double Tp = torque_of ? torque_of(p) : p.primary_torque;
-    write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, psi_of(p, model.solve(Tp, Fs)->psi), Tp);
+    const double Ts = output_torque_of ? output_torque_of(p) : Tp / p.ratio;
+    write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, psi_of(p, model.solve(Tp, Fs)->psi), Tp, Ts);
   }
   // No plots: matplotlib takes seconds and is not what this test checks.
   setenv("PUSHBELT_VALIDATION_PLOT_SCRIPT", "/nonexistent/validation_plots.py", 1);
@@ -251,6 +254,38 @@ TEST(CmdValidate, ZeroTorquePointOffTheModelAndOnTheWrapRatioIsAMeasuredCause) {
   }
   if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
     for (const char* d : {"_on", "_other", "_zero"}) fs::remove_all(out + d);
+  }
+}
+
+// Near tau 0 the element level's own loss is the whole of Tp: 1 N m in, none out at MED. The
+// lossless model at 1 N m and at 0 N m differs by more than the tolerance there (the family's
+// spread, nearly nil), so a Psi between the two fails the model comparison with the loss torque
+// as its measured cause. The same Psi with no loss (Ts rg = Tp), or a Psi beyond the model at the
+// input torque by the band's width, has no such cause.
+TEST(CmdValidate, APsiBetweenTheModelAtTheInputAndAtTheOutputTorqueHasTheLossTorqueAsItsCause) {
+  const std::string out = "/tmp/pushbelt_validate_loss_torque_" + std::to_string(::getpid());
+  const Scenario ref = load_scenario(std::nullopt);
+  const PsiSolver med = belt_solver(ref, BeltModelKind::pushbelt, 1.0);
+  const double Fs = ref.operation.secondary_clamping_force, Tp = 1.0;
+  const double psi_in = med.solve(Tp, Fs)->psi, psi_out = med.solve(0.0, Fs)->psi;
+  ASSERT_GT(psi_in - psi_out, 1e-3);  // the model rises from the origin
+  auto zero_med = [](const OperatingPoint& p) { return p.ratio == 1.0 && p.tau == 0; };
+  auto torque = [&](const OperatingPoint& p) { return zero_med(p) ? Tp : p.primary_torque; };
+  auto lossy = [&](const OperatingPoint& p) { return zero_med(p) ? 0.0 : p.primary_torque / p.ratio; };
+  auto between = [&](const OperatingPoint& p, double model) { return zero_med(p) ? 0.5 * (psi_in + psi_out) : model; };
+  auto beyond = [&](const OperatingPoint& p, double model) { return zero_med(p) ? psi_in + (psi_in - psi_out) : model; };
+  const std::string with_loss = validate_synthetic_psi(out + "_loss", between, torque, lossy);
+  const std::string lossless = validate_synthetic_psi(out + "_lossless", between, torque);
+  const std::string outside = validate_synthetic_psi(out + "_outside", beyond, torque, lossy);
+  const std::string key = "psi.med.pushbelt.max_dev_over_tol";
+  for (const std::string* json : {&with_loss, &lossless, &outside}) EXPECT_EQ(metric_status(*json, key), "fail") << *json;
+  EXPECT_NE(metric_text(with_loss, key, "diagnosis").find("the loss torque"), std::string::npos) << with_loss;
+  EXPECT_NEAR(metric_value(with_loss, "psi.med.pushbelt_loss_band.max_dev_over_tol"), 0.0, 1e-12) << with_loss;
+  EXPECT_EQ(metric_text(lossless, key, "diagnosis").find("the loss torque"), std::string::npos) << lossless;
+  EXPECT_EQ(metric_text(outside, key, "diagnosis").find("the loss torque"), std::string::npos) << outside;
+  EXPECT_GT(metric_value(outside, "psi.med.pushbelt_loss_band.max_dev_over_tol"), 1.0) << outside;
+  if (!std::getenv("PUSHBELT_KEEP_TEST_OUTPUT")) {
+    for (const char* d : {"_loss", "_lossless", "_outside"}) fs::remove_all(out + d);
   }
 }
 
