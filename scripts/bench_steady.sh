@@ -2,14 +2,14 @@
 # Revolutions to a steady state: runs on 2 threads from their ramp until the steady-state check of
 # sim/engine/measurement.cpp holds (three successive average windows agree within
 # simulation.steady_tolerance), each capped at 6 revolutions:
-#   reference       the embedded scenario, as make demo runs it (elastic stick on the flanks);
-#   creeping_stick  the same with the flanks' stick creeping (contact.block_pulley.stick_relaxation_time
-#                   3e-5 s, docs/element_model.md), the one change that decides how fast it settles;
+#   reference       the embedded scenario, as make demo runs it (the flanks' stick creeps, bounded to
+#                   20 um across the running direction: docs/element_model.md, "Bounded creep");
+#   elastic_stick   the same with the elastic stick the reference had until 2026-12-25
+#                   (contact.block_pulley.stick_relaxation_time 0), which keeps each block's entry;
+#   creeping_stick  the creep without its bound (contact.block_pulley.stick_creep_length 0);
 #   all_features    assets/scenarios/p811_all_features.yaml, every feature of the physics work on
 #                   with deformable sheaves (about 15 min of wall time on its own);
-#   radial_bound    the creeping stick bounded to 20 um across the running direction (the physics
-#                   issue's candidate default, docs/element_model.md), which settles slowly from cold;
-#   *_warm          reference_warm, radial_bound_warm: the same from the warm start
+#   *_warm          reference_warm, elastic_stick_warm: the same from the warm start
 #                   (simulation.warm_start: reduced, no ramp; docs/element_model.md "Warm start").
 # Written to build/bench-results/steady.json, one entry per run: when the check first held, in
 # seconds and in belt revolutions, the drift of the last windows when the run stopped, and the wall
@@ -20,9 +20,8 @@ out_dir="$build/bench-results"
 mkdir -p "$out_dir"
 bin="$build/pushbelt"
 root="$(cd "$(dirname "$0")/.." && pwd)"
-runs=${STEADY_RUNS:-"reference reference_warm creeping_stick radial_bound radial_bound_warm all_features"}
-radial=(--set contact.block_pulley.stick_relaxation_time=3e-5 --set contact.block_pulley.stick_creep_length=2e-5
-        --set contact.block_pulley.stick_creep_bound=radial)
+runs=${STEADY_RUNS:-"reference reference_warm elastic_stick creeping_stick all_features"}
+elastic=(--set contact.block_pulley.stick_relaxation_time=0 --set contact.block_pulley.stick_creep_length=0)
 warm=(--set simulation.warm_start=reduced --set simulation.ramp_time=0)
 # One revolution of the belt at the scenario's operating point: L / (omega_p Rp).
 rev=$("$bin" geometry --json | /usr/bin/python3 -c "import json,sys; g=json.load(sys.stdin); print(0.650/(100*g['Rp']))")
@@ -31,11 +30,11 @@ for name in $runs; do
   case "$name" in
     reference) args=() ;;
     reference_warm) args=("${warm[@]}") ;;
-    creeping_stick) args=(--set contact.block_pulley.stick_relaxation_time=3e-5) ;;
-    radial_bound) args=("${radial[@]}") ;;
-    radial_bound_warm) args=("${radial[@]}" "${warm[@]}") ;;
+    elastic_stick) args=("${elastic[@]}") ;;
+    elastic_stick_warm) args=("${elastic[@]}" "${warm[@]}") ;;
+    creeping_stick) args=(--set contact.block_pulley.stick_creep_length=0) ;;
     all_features) args=("$root/assets/scenarios/p811_all_features.yaml") ;;
-    *) echo "bench_steady.sh: unknown run '$name' in STEADY_RUNS (reference, reference_warm, creeping_stick, radial_bound, radial_bound_warm, all_features)" >&2; exit 2 ;;
+    *) echo "bench_steady.sh: unknown run '$name' in STEADY_RUNS (reference, reference_warm, elastic_stick, elastic_stick_warm, creeping_stick, all_features)" >&2; exit 2 ;;
   esac
   run="$out_dir/steady_$name"
   echo "steady state: $name"

@@ -140,10 +140,12 @@ contact:                        # element-level simulator penalty contacts (esti
     stiffness: 5.0e7            # of the flank's length (E* L / 4); stiffer flanks share the load
     damping_ratio: 0.2          # unevenly between blocks (rigid sheaves amplify um of play)
     tangential_stiffness: 3.0e7
-    stick_relaxation_time: 0    # s: 0 keeps the elastic stick without creep (docs/element_model.md)
+    stick_relaxation_time: 3.0e-5  # s: a stuck flank creeps (an oil film's boundary contact), so the groove
+                                # forgets a block's entry; 0 keeps the elastic stick (docs/element_model.md)
     stick_creep_velocity: 0     # m/s: creep whose Maxwell time follows the load (docs/element_model.md); 0: none
-    stick_creep_length: 0       # m: most creep between a contact's closing and opening; 0: no bound (docs/element_model.md)
-    stick_creep_bound: all      # all: the bound counts all creep; radial: only across the running direction
+    stick_creep_length: 2.0e-5  # m: most creep between a contact's closing and opening, so rigid sheaves do
+                                # not shift on creep alone; 0: no bound (docs/element_model.md)
+    stick_creep_bound: radial   # radial: the bound counts only the creep across the running direction; all: all
   block_block:                  # per face point: 4 points give about 1e9 N/m
     stiffness: 2.5e8
     restitution: 0.57174        # damping ratio 0.2 (contact/restitution.hpp); docs/element_model.md

@@ -1,8 +1,8 @@
 # The P811 reference with every feature of the element-level physics work switched on, as the
 # defaults would be if all of them became the defaults (docs/element_model.md, docs/performance.md):
 # the configuration `make bench` times as BM_AllFeaturesStep and scripts/bench_steady.sh runs to a
-# steady state. The embedded reference keeps the earlier defaults until the validation is rerun
-# with these.
+# steady state. The embedded reference has the creeping flank stick of these; it keeps the
+# earlier defaults of the others until the validation is rerun with them.
 variator:
   primary:
     sheave:
@@ -21,10 +21,6 @@ belt:
 contact:
   flank_rows: 2                 # two rows of flank points across the thickness: pitch stiffness
   saddle_points: 2              # two saddle points per pack, across the thickness
-  block_pulley:
-    stick_relaxation_time: 3.0e-5  # s: a stuck flank creeps, so the groove forgets a block's entry
-    stick_creep_length: 2.0e-5  # m: by at most 20 um per contact, so rigid sheaves do not shift
-    stick_creep_bound: radial   # the bound counts the creep across the running direction only
   ring_ring:                    # per node at a node per block: the same stiffness per length of
     stiffness: 7.5e6            # belt as 3e7 N/m per node at 90 nodes (docs/element_model.md)
     tangential_stiffness: 5.0e6

@@ -209,20 +209,28 @@ class Selection(unittest.TestCase):
 
 class Creep(unittest.TestCase):
     def test_the_creep_made_is_recorded_and_never_beyond_its_bound(self):
-        # The reference's flanks stick elastically: no creep anywhere. A bounded creep of 2 um is
-        # used up by many flank contacts within 1.5 ms (a block wedging in makes several um) and
-        # exceeded by none, counted whole or across the running direction only.
+        # The reference's flanks creep, by at most 20 um across the running direction; no other
+        # contact creeps. An elastic stick creeps nowhere. A bounded creep of 2 um is used up by
+        # many flank contacts within 1.5 ms (a block wedging in makes several um) and exceeded by
+        # none, counted whole or across the running direction only.
         with h5py.File(os.path.join(RUN, "results.h5"), "r") as f:
             self.assertEqual(f["/contacts/creep"].attrs["unit"], "m")
+            kind, creep = f["/contacts/kind"][:], f["/contacts/creep"][:]
+            self.assertGreater(creep[kind == 0].max(), 0)
+            self.assertTrue(np.all((creep[kind == 0] >= 0) & (creep[kind == 0] <= 2e-5 * (1 + 1e-12))))
+            self.assertTrue(np.all(creep[kind != 0] == 0))
+        run = lambda out, sets: subprocess.run(
+            [BINARY, "run", "--quiet", "--out", out, "--set", "simulation.end_time=0.0015", "--history-interval", "5e-4"] +
+            [a for k in sets for a in ("--set", k)], check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+        elastic = os.path.join(WORK, "creep_elastic")
+        run(elastic, ["contact.block_pulley.stick_relaxation_time=0", "contact.block_pulley.stick_creep_length=0"])
+        with h5py.File(os.path.join(elastic, "results.h5"), "r") as f:
             self.assertTrue(np.all(f["/contacts/creep"][:] == 0))
         bound = 2e-6
         for counted in ("all", "radial"):
             out = os.path.join(WORK, "creep_" + counted)
-            subprocess.run([BINARY, "run", "--quiet", "--out", out, "--set", "simulation.end_time=0.0015", "--history-interval", "5e-4",
-                            "--set", "contact.block_pulley.stick_relaxation_time=3e-5",
-                            "--set", f"contact.block_pulley.stick_creep_length={bound}",
-                            "--set", f"contact.block_pulley.stick_creep_bound={counted}"], check=True,
-                           env=dict(os.environ, OMP_NUM_THREADS="1"))
+            run(out, ["contact.block_pulley.stick_relaxation_time=3e-5", f"contact.block_pulley.stick_creep_length={bound}",
+                      f"contact.block_pulley.stick_creep_bound={counted}"])
             with h5py.File(os.path.join(out, "results.h5"), "r") as f:
                 kind, creep = f["/contacts/kind"][:], f["/contacts/creep"][:]
                 closed = (kind == 0) & (f["/contacts/normal_force"][:] > 0)
