@@ -224,7 +224,7 @@ AblationMetrics read_ablation_metrics(const std::string& dir) {
   }
   if (!root.IsMap() || !root["metrics"] || !root["metrics"].IsMap() || !root["overrides"] || !root["overrides"].IsSequence() ||
       !root["scenario"] || !root["quick"] || !root["start"])
-    throw InputError(path, 0, "--ablation", "has no metrics, overrides, scenario or plan",
+    throw InputError(path, 0, "--ablation", "has no metrics, overrides, scenario, plan or start",
                      "the metrics.json of a `pushbelt validate` of this version");
   AblationMetrics a;
   try {

@@ -224,7 +224,6 @@ ValidationPlan make_validation_plan(const Scenario& s, bool quick, const std::ve
   }
   ValidationPlan plan;
   plan.quick = quick;
-  plan.start = start;
   plan.cases = cases;
   plan.common = {{"simulation.stop_at_steady_state", "true"}, {"simulation.threads", "1"}};
   // Three layers of the reference layer's 0.185 mm: on three_layer_rings (the pack's stiffness) the MED

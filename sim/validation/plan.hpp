@@ -69,7 +69,6 @@ enum class ValidationStart { warm, cold };
 
 struct ValidationPlan {
   bool quick = false;
-  ValidationStart start = ValidationStart::warm;
   std::vector<ValidationCase> cases;
   std::vector<Override> common;  // discretisation and run control, part of every point's sets
   std::vector<OperatingPoint> points;

@@ -124,7 +124,8 @@ std::string validate_synthetic_psi(const std::string& out, const std::function<d
     const PsiSolver model = belt_solver(q.scenario, BeltModelKind::pushbelt, p.ratio);
     const double Fs = q.scenario.operation.secondary_clamping_force;
     const double Tp = torque_of ? torque_of(p) : p.primary_torque;
-    const double Ts = output_torque_of ? output_torque_of(p) : Tp / p.ratio;
+    std::optional<double> Ts;  // lossless unless given
+    if (output_torque_of) Ts = output_torque_of(p);
     write_synthetic_run(rc.runs_dir + "/" + p.id, point_scenario_yaml(rc, q.request(p)), p, Fs, psi_of(p, model.solve(Tp, Fs)->psi), Tp, Ts);
   }
   // No plots: matplotlib takes seconds and is not what this test checks.
