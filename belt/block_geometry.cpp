@@ -165,7 +165,15 @@ RockingEdge rocking_edge(const BlockGeometry& g, double radius, double reference
   return {radius, taper_angle(g), reference_pitch};
 }
 
-Eigen::Vector2d RockingEdge::center() const { return {-radius * std::cos(reference_pitch), radius * std::sin(reference_pitch)}; }
+double rocking_edge_reference_pitch(double na, double theta_a, double nb, double theta_b) {
+  // 1 - cos as 2 sin^2 of the half angle: no cancellation at the arcs' few hundredths of a radian.
+  const auto versine = [](double x) { return 2.0 * std::sin(0.5 * x) * std::sin(0.5 * x); };
+  const double lengthening = na * versine(theta_a) + nb * versine(theta_b);
+  const double lever = na * std::sin(theta_a) + nb * std::sin(theta_b);
+  return lever > 0 ? 2.0 * std::atan(lengthening / lever) : 0.0;
+}
+
+Eigen::Vector2d RockingEdge::center() const { return {-radius, radius * std::tan(0.5 * reference_pitch)}; }
 
 // The nearest point of a convex cylinder to a plane is where its normal is opposite the plane's,
 // here along the neighbour's running axis; clamping the direction, not the angle, needs no trig.

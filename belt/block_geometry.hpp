@@ -100,10 +100,15 @@ double taper_angle(const BlockGeometry& g);
 // A convex rocking edge: the front face near the rocking edge is a cylinder of radius `radius`
 // whose axis runs along the block's axial direction (geometry z), spanning the surface normals
 // from the flat face's (+x) down to the taper's ((cos phi, -sin phi)), angles [-phi, 0] from +x.
-// Its centre is at radius (-cos theta_0, sin theta_0), theta_0 = reference_pitch: a neighbour
-// pitched by -theta_0 relative to this block touches it at the origin, the sharp edge's point, so
-// at that relative pitch the belt keeps the sharp edge's pitch length; at a relative pitch theta
-// the neighbour's back plane sits radius (1 - cos(theta_0 + theta)) further forward.
+// The cylinder is tangent to the flat face (x = 0) at the height radius tan(theta_0 / 2),
+// theta_0 = reference_pitch, so its centre is at radius (-1, tan(theta_0 / 2)). A neighbour at no
+// relative pitch (a strand) then touches the flat face's plane, as on the sharp edge, and one
+// pitched by -theta_0 has its back plane through the origin, as on the sharp edge: at both the
+// belt keeps the sharp edge's pitch length. At a relative pitch theta the neighbour's back plane
+// sits radius (1 - cos theta + tan(theta_0 / 2) sin theta) further forward: behind the sharp
+// edge's between 0 and -theta_0, ahead of it beyond. (A cylinder through the origin at -theta_0
+// stood radius (1 - cos theta_0) proud of the flat face: 3.4 um per strand block at MED for a
+// 5 mm edge, 0.64 mm over the strands, three times the reference's play.)
 struct RockingEdge {
   double radius = 0;           // [m]; 0: the sharp edge at the origin
   double phi = 0;              // taper angle [rad]
@@ -119,6 +124,11 @@ struct RockingEdge {
 // The pitch of sample k of n of a mesh edge's profile over the taper angle phi.
 inline double edge_profile_pitch(double phi, int k, int n) { return -phi * (k + 0.5) / n; }
 RockingEdge rocking_edge(const BlockGeometry& g, double radius, double reference_pitch);
+// The reference pitch whose cylinder leaves the belt's pitch length on two arcs of na and nb
+// blocks at relative pitches theta_a and theta_b as the sharp edge has it: the sum of the
+// neighbours' offsets over the arcs' blocks is zero, tan(theta_0 / 2) = sum (1 - cos theta) /
+// sum sin theta (theta_0 = theta_a when the two are equal).
+double rocking_edge_reference_pitch(double na, double theta_a, double nb, double theta_b);
 
 // Where the rocking edge touches the neighbour's back plane. A mesh's profile: interpolated
 // linearly in the pitch between its samples, held at the end samples beyond them. Else the

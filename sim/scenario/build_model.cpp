@@ -375,14 +375,13 @@ Model build_model(const Scenario& s) {
   m.path = belt_path_for_ratio(m.dims, s.operation.ratio);
   const BeltPath aligned = belt_path_for_ratio(m.dims, s.variator.aligned_ratio);
   m.block = make_block(s);
-  // The rocking edge touches where the sharp one did at the blocks' mean relative pitch on the
-  // arcs, theta_0 = (alpha_p + alpha_s) / (blocks on the arcs) with theta = t / R on each: the
-  // pitch length then grows by radius / 2 sum (theta - theta_0)^2 over those blocks, the least
-  // any fixed centre gives (0 at MED; 0.09 mm at OD for a 5 mm edge).
+  // The rocking edge keeps the sharp edge's pitch length in the strands (no relative pitch) and,
+  // summed over the arcs' blocks at theta = t / R on each, on the arcs at the run's ratio
+  // (belt/block_geometry.hpp): so belt.play stays the play of the belt as it runs.
   {
     const double t = m.block.geom.thickness;
-    const double reference = t * (m.path.wrap_primary + m.path.wrap_secondary) /
-                             (m.path.wrap_primary * m.path.Rp + m.path.wrap_secondary * m.path.Rs);
+    const double reference = rocking_edge_reference_pitch(m.path.wrap_primary * m.path.Rp / t, t / m.path.Rp,
+                                                          m.path.wrap_secondary * m.path.Rs / t, t / m.path.Rs);
     // A mesh's own rolling edge (make_block) stays; else the keys' edge, sharp or a cylinder.
     if (m.block.rocking_edge.profile.empty()) m.block.rocking_edge = rocking_edge(m.block.geom, s.belt.rocking_edge_radius, reference);
   }

@@ -140,26 +140,27 @@ TEST(BlockGeometry, SaddlePointsSplitTheThicknessEvenlyOnTheSaddle) {
   }
 }
 
-// Rolling on a cylinder of radius rho centred at rho (-cos t0, sin t0): a neighbour pitched by
-// theta touches at centre + rho (cos theta, sin theta), so the contact height (the lever arm of
-// the compression about the nominal edge) changes by rho d(theta), and the neighbour's back plane
-// there is at distance rho from the centre whatever theta (the point lies on the plane's normal
-// through the centre). theta is limited to [-phi, 0]; at theta = -t0 the contact is the origin.
+// Rolling on a cylinder of radius rho tangent to the flat face at rho tan(t0 / 2), its centre at
+// rho (-1, tan(t0 / 2)): a neighbour pitched by theta touches at centre + rho (cos theta, sin theta),
+// so the contact height (the lever arm of the compression about the nominal edge) changes by
+// rho d(theta), and the neighbour's back plane there is at distance rho from the centre whatever
+// theta (the point lies on the plane's normal through the centre). theta is limited to [-phi, 0].
+// The back plane's offset ahead of the sharp edge's, rho (1 - cos theta + tan(t0 / 2) sin theta),
+// is zero at theta = 0 (the strands) and at theta = -t0.
 TEST(BlockGeometry, RockingEdgeContactRollsOnTheCylinderWithinTheTaperAngle) {
   const BlockGeometry g = reference_block();
   const double rho = 0.005, ref = 0.04;
   const RockingEdge e = rocking_edge(g, rho, ref);
-  const double phi = taper_angle(g);
-  EXPECT_NEAR(e.center().x(), -rho * std::cos(ref), 1e-15);
-  EXPECT_NEAR(e.center().y(), rho * std::sin(ref), 1e-15);
+  const double phi = taper_angle(g), lift = rho * std::tan(0.5 * ref);
+  EXPECT_NEAR(e.center().x(), -rho, 1e-15);
+  EXPECT_NEAR(e.center().y(), lift, 1e-15);
   for (double theta : {-0.11, -0.08, -0.04, -0.02, -0.001}) {
     ASSERT_GT(theta, -phi);
     const Eigen::Vector2d u(std::cos(theta), std::sin(theta));
     const Eigen::Vector2d c = rocking_edge_contact(e, 3.0 * u);  // the direction's length does not matter
-    EXPECT_NEAR(c.x(), -rho * std::cos(ref) + rho * std::cos(theta), 1e-15) << theta;
-    // The back plane's offset ahead of the origin along its normal: rho (1 - cos(ref + theta)).
-    EXPECT_NEAR(c.dot(u), rho * (1 - std::cos(ref + theta)), 1e-15) << theta;
-    EXPECT_NEAR(c.y(), rho * std::sin(ref) + rho * std::sin(theta), 1e-15) << theta;
+    EXPECT_NEAR(c.x(), -rho + rho * std::cos(theta), 1e-15) << theta;
+    EXPECT_NEAR(c.dot(u), rho * (1 - std::cos(theta) + std::tan(0.5 * ref) * std::sin(theta)), 1e-15) << theta;
+    EXPECT_NEAR(c.y(), lift + rho * std::sin(theta), 1e-15) << theta;
     // The plane through c with normal u is tangent: the centre lies rho behind it.
     EXPECT_NEAR((c - e.center()).dot(u), rho, 1e-15);
     // Lever arm against pitch: dy/dtheta = rho cos(theta) (central difference).
@@ -167,19 +168,49 @@ TEST(BlockGeometry, RockingEdgeContactRollsOnTheCylinderWithinTheTaperAngle) {
     const Eigen::Vector2d up = rocking_edge_contact(e, {std::cos(theta + h), std::sin(theta + h)});
     const Eigen::Vector2d dn = rocking_edge_contact(e, {std::cos(theta - h), std::sin(theta - h)});
     EXPECT_NEAR((up.y() - dn.y()) / (2 * h), rho * std::cos(theta), 1e-6 * rho);
+    // Between no pitch and the reference pitch the neighbour sits behind the sharp edge's plane.
+    if (theta > -ref) EXPECT_LT(c.dot(u), 0.0) << theta;
+    if (theta < -ref) EXPECT_GT(c.dot(u), 0.0) << theta;
   }
-  // At the reference pitch the neighbour touches the sharp edge's point.
-  EXPECT_NEAR(rocking_edge_contact(e, {std::cos(-ref), std::sin(-ref)}).norm(), 0.0, 1e-15);
-  // Pitched up: the top of the cylinder, where the flat face begins.
-  const Eigen::Vector2d top = rocking_edge_contact(e, {std::cos(0.03), std::sin(0.03)});
-  EXPECT_NEAR(top.x(), rho * (1 - std::cos(ref)), 1e-15);
-  EXPECT_NEAR(top.y(), rho * std::sin(ref), 1e-15);
+  // At the reference pitch the neighbour's back plane passes through the sharp edge's point.
+  const Eigen::Vector2d at_ref(std::cos(-ref), std::sin(-ref));
+  EXPECT_NEAR(rocking_edge_contact(e, at_ref).dot(at_ref), 0.0, 1e-18);
+  // Unpitched (a strand) or pitched up: the top of the cylinder, on the flat face's plane, so a
+  // strand's blocks lie a thickness apart as with the sharp edge.
+  for (double theta : {0.0, 0.03}) {
+    const Eigen::Vector2d top = rocking_edge_contact(e, {std::cos(theta), std::sin(theta)});
+    EXPECT_NEAR(top.x(), 0.0, 1e-18) << theta;
+    EXPECT_NEAR(top.y(), lift, 1e-15) << theta;
+  }
   // Beyond the taper angle: the cylinder's lower end, where the taper begins (normal at -phi).
   const Eigen::Vector2d low = rocking_edge_contact(e, {std::cos(phi + 0.05), -std::sin(phi + 0.05)});
-  EXPECT_NEAR(low.x(), -rho * std::cos(ref) + rho * std::cos(phi), 1e-15);
-  EXPECT_NEAR(low.y(), rho * std::sin(ref) - rho * std::sin(phi), 1e-15);
+  EXPECT_NEAR(low.x(), -rho + rho * std::cos(phi), 1e-15);
+  EXPECT_NEAR(low.y(), lift - rho * std::sin(phi), 1e-15);
   // A sharp edge is the origin, whatever the neighbour.
   EXPECT_EQ(rocking_edge_contact(rocking_edge(g, 0.0, ref), {0.99, -0.1}), Eigen::Vector2d::Zero());
+}
+
+// The reference pitch for two arcs: the neighbours' offsets ahead of the sharp edge's planes sum to
+// zero over the arcs' blocks (so the belt's pitch length is the sharp edge's), and with one pitch
+// on both it is that pitch.
+TEST(BlockGeometry, RockingEdgeReferencePitchKeepsTheArcsPitchLength) {
+  const BlockGeometry g = reference_block();
+  const double rho = 0.005;
+  EXPECT_NEAR(rocking_edge_reference_pitch(170, 0.037, 180, 0.037), 0.037, 1e-16);
+  // OD-like: a small secondary (few blocks at a large pitch) and a large primary.
+  const double na = 230, ta = 0.024, nb = 90, tb = 0.06;
+  const double ref = rocking_edge_reference_pitch(na, ta, nb, tb);
+  EXPECT_GT(ref, ta);
+  EXPECT_LT(ref, tb);
+  const RockingEdge e = rocking_edge(g, rho, ref);
+  auto offset = [&](double theta) {
+    const Eigen::Vector2d u(std::cos(theta), -std::sin(theta));
+    return rocking_edge_contact(e, u).dot(u);
+  };
+  EXPECT_NEAR(na * offset(ta) + nb * offset(tb), 0.0, 1e-15);
+  EXPECT_LT(offset(ta), -1e-7);  // the primary's blocks behind, the secondary's ahead
+  EXPECT_GT(offset(tb), 1e-7);
+  EXPECT_EQ(rocking_edge_reference_pitch(0, 0.0, 0, 0.0), 0.0);
 }
 
 }  // namespace

@@ -54,6 +54,20 @@ TEST(WarmStart, TheAssembledBeltCarriesThePushbeltModelsForces) {
   EXPECT_EQ(f.strands.upper, 0.0);
 }
 
+// A 5 mm rolling rocking edge keeps the strands' blocks a thickness apart and the arcs' pitch length
+// the sharp edge's (belt/block_geometry.hpp), so the warm start's stations still give the model's
+// strand forces: a cylinder standing proud of the flat face by rho (1 - cos theta_0) pressed
+// every strand block about 4 um into the next and put 1.3 kN more into strand A here.
+TEST(WarmStart, ARollingEdgeLeavesTheStrandsAsTheModelHasThem) {
+  const Model m = scenes::reference_model(with(low_loaded, {{"simulation.warm_start", "reduced"}, {"belt.block.rocking_edge_radius", "0.005"}}));
+  ASSERT_TRUE(m.block.rocking_edge.rolls());
+  const VariatorForces& model = m.warm.forces;
+  const AssembledForces f = assembled_forces(m);
+  EXPECT_NEAR(f.strands.lower, model.compression_a, 0.02 * model.compression_a);
+  EXPECT_EQ(f.strands.upper_touching, 0);
+  EXPECT_EQ(f.strands.upper, 0.0);
+}
+
 TEST(WarmStart, AColdStartAtTheSamePointCarriesTheRingsAssemblyTensionInstead) {
   // Why a cold start takes revolutions: its rings carry the tension they were cut for, well off
   // the one this point's clamping force asks for, and no block pushes.
