@@ -83,7 +83,7 @@ BENCHMARK(BM_DeformableSheavesStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecon
 void BM_MeshContactStep(benchmark::State& state) {
   omp_set_num_threads(int(state.range(0)));
   const bool crowned = state.range(1) != 0;
-  std::vector<Override> o = {{"belt.block.contact", "mesh"}};
+  std::vector<Override> o = {{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}};
   if (crowned) {
     o.push_back({"belt.block.mesh", std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_crowned_flank.obj"});
     o.push_back({"contact.flank_points", "8"});

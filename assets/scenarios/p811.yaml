@@ -81,7 +81,7 @@ belt:
                                 # only destabilises (no band tracking; docs/element_model.md)
     mesh: parametric            # or a mesh file in the block frame
     contact: parametric         # or mesh: contacts read off the block's convex pieces (docs/block_mesh.md)
-    rocking_edge_radius: 0      # m, convex rocking edge (docs/element_model.md); 0: sharp
+    rocking_edge_radius: 0.005  # m, convex rocking edge that rolls on its neighbour (docs/element_model.md); 0: sharp
   rings:
     layers: 12                  # per pack
     thickness: 0.000185         # m per layer
@@ -134,8 +134,8 @@ friction:
 contact:                        # element-level simulator penalty contacts (estimates)
   tangential: spring-slider     # elastic stick, the friction law as sliding limit
   flank_points: 3               # per flank, over its height: 6 per block
-  flank_rows: 1                 # across the thickness; 1: one point per level where the flank meets the cone
-  saddle_points: 1              # per saddle, across the thickness
+  flank_rows: 2                 # across the thickness, for pitch stiffness; 1: one point per level where the flank meets the cone
+  saddle_points: 2              # per saddle, across the thickness, for pitch stiffness
   block_pulley:                 # per flank level (split over the rows): 3 give 1.5e8 N/m per flank, a steel line contact
     stiffness: 5.0e7            # of the flank's length (E* L / 4); stiffer flanks share the load
     damping_ratio: 0.2          # unevenly between blocks (rigid sheaves amplify um of play)
@@ -168,16 +168,16 @@ contact:                        # element-level simulator penalty contacts (esti
     stick_creep_velocity: 0
     stick_creep_length: 0
   ring_pillar:                  # per layer edge on one block's neck: E* L / 4 of a 1.8 mm line is
-    enabled: false              # 5e7 N/m; softer, so it never sets the step (0.1 um under 1 N); off
-                                # until the validation is rerun with it (docs/element_model.md)
+    enabled: true               # 5e7 N/m; softer, so it never sets the step (0.1 um under 1 N)
+                                # (docs/element_model.md)
     stiffness: 1.0e7
     damping_ratio: 0.2
     tangential_stiffness: 5.0e6
     stick_relaxation_time: 0
     stick_creep_velocity: 0
     stick_creep_length: 0
-  ring_ring_normal: belt-plane  # blocks: the lower layer's surface across the nearest block (not yet
-                                # the default, docs/element_model.md)
+  ring_ring_normal: blocks      # the lower layer's surface across the nearest block; belt-plane: in the
+                                # belt plane (docs/element_model.md)
   nose:
     stiffness: 1.0e8
     damping_ratio: 0.2

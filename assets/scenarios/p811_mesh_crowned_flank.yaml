@@ -6,5 +6,6 @@ belt:
   block:
     mesh: ../meshes/block_p811_crowned_flank.obj
     contact: mesh
+    rocking_edge_radius: 0      # the mesh's front face is the rocking edge (the reference's 5 mm is the parametric block's)
 contact:
   flank_points: 8

@@ -6,3 +6,4 @@ belt:
   block:
     mesh: ../meshes/block_p811_edge_down_1mm.obj
     contact: mesh
+    rocking_edge_radius: 0      # the mesh's front face is the rocking edge (the reference's 5 mm is the parametric block's)

@@ -400,10 +400,20 @@ void check_consistency(const Scenario& s, const Entries& entries) {
     fail("belt.block." + leaf, problem.substr(leaf.size() + 1), "see docs/scenario.md, belt.block");
   }
   if (s.belt.block_contact == "mesh") {
-    // The mesh's front face is the rocking edge: a cylinder put on it would hide it.
+    // The mesh's front face is the rocking edge: a cylinder put on it would hide it. The
+    // reference's own edge is the parametric block's, so a scenario that only switches to a mesh
+    // is named where it does so, and told which key to zero.
     if (s.belt.rocking_edge_radius > 0) {
-      fail("belt.block.rocking_edge_radius", "a convex rocking edge of the keys cannot be laid over the mesh's own front face",
-           "0 with belt.block.contact: mesh (model the edge's shape in the mesh)");
+      const bool reference_edge = entries.at("belt.block.rocking_edge_radius").file == reference_name;
+      const std::string problem = "a convex rocking edge of the keys cannot be laid over the mesh's own front face";
+      const std::string allowed = "0 with belt.block.contact: mesh (model the edge's shape in the mesh)";
+      if (reference_edge) {
+        fail("belt.block.contact",
+             "mesh needs belt.block.rocking_edge_radius: 0; the reference scenario's " + short_number(s.belt.rocking_edge_radius * 1e3) +
+                 " mm edge is the parametric block's, and " + problem,
+             "belt.block.rocking_edge_radius " + allowed);
+      }
+      fail("belt.block.rocking_edge_radius", problem, allowed);
     }
     const Entry& e = entries.at(s.belt.block_mesh == "parametric" ? "belt.block.contact" : "belt.block.mesh");
     const BlockContactFeatures f = load_block_contact(s, e.file, e.line);  // InputError when unusable

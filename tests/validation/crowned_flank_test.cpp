@@ -39,7 +39,7 @@ FlankPressure flank_pressure(const Model& m, const Data& d) {
 
 TEST(CrownedFlank, PressesTheFlankAboutTheCrownsTop) {
   const std::string mid_mesh = std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_crowned_flank.obj";
-  const Model flat = test::reference_model({{"belt.block.contact", "mesh"}, {"contact.flank_points", "8"}});
+  const Model flat = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"contact.flank_points", "8"}});
   const BlockGeometry& g = flat.block.geom;
   // The asset's crown tops the flank's middle; a second one, written here, its upper quarter.
   const double y0 = g.bottom_y(), y1 = g.saddle_height;
@@ -54,7 +54,7 @@ TEST(CrownedFlank, PressesTheFlankAboutTheCrownsTop) {
     double top;
   };
   for (const Crown& c : {Crown{mid_mesh, 0.5 * (y0 + y1)}, Crown{high_mesh, high.flank_crown_height}}) {
-    const Model crowned = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.mesh", c.mesh}, {"contact.flank_points", "8"}});
+    const Model crowned = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"belt.block.mesh", c.mesh}, {"contact.flank_points", "8"}});
     const FlankPressure b = flank_pressure(crowned, scenes::loaded_belt(crowned, 3000));
     std::printf("flank pressure: flat centre %.3f mm spread %.3f mm (%.0f N); crowned at %.3f mm: centre %.3f mm spread %.3f mm (%.0f N)\n",
                 a.centre * 1e3, a.spread * 1e3, a.total, c.top * 1e3, b.centre * 1e3, b.spread * 1e3, b.total);

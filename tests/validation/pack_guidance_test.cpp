@@ -41,7 +41,8 @@ Data one_block_one_layer(const Model& m, const Vec3& centre) {
                              : Vec3(0.0, m.block.geom.saddle_height + (k + 0.5) * m.ring.thickness + 1e-6, m.ring.pack_z[pack]);
     for (int i = 0; i < n; ++i) d.rings.pos[std::size_t(l) * n + i] = line + Vec3((i - n / 2) * spacing, 0.0, 0.0);
   }
-  for (std::size_t c = 0; c < d.saddle_hint.size(); ++c) d.saddle_hint[c] = d.head_hint[c] = {n / 2 - 1, 0.5};
+  for (SplineHint& h : d.saddle_hint) h = {n / 2 - 1, 0.5};
+  for (SplineHint& h : d.head_hint) h = {n / 2 - 1, 0.5};
   for (SplineHint& h : d.pillar_hint) h = {n / 2 - 1, 0.5};
   return d;
 }
@@ -51,7 +52,8 @@ Vec3 saddle_point_world(const Model& m, const Data& d, int pack) {
 }
 
 TEST(PackGuidance, CrownedSaddleForceFollowsTheCrownNormal) {
-  const Model m = test::reference_model({{"belt.block.saddle_crown_radius_mm", "150"}, {"belt.rings.layers", "3"}});
+  // One saddle point, so the whole pack stiffness acts at the point the geometry is set up for.
+  const Model m = test::reference_model({{"belt.block.saddle_crown_radius_mm", "150"}, {"belt.rings.layers", "3"}, {"contact.saddle_points", "1"}});
   const double R = 0.15, k = m.block_ring.stiffness, half_t = 0.5 * m.ring.thickness;
   const double delta = 2e-6;  // the layer's inner surface this far into the saddle
   for (double e : {-4e-4, 0.0, 2.5e-4}) {
@@ -79,7 +81,7 @@ TEST(PackGuidance, CrownedSaddleForceFollowsTheCrownNormal) {
 }
 
 TEST(PackGuidance, FlatSaddleHasNoLateralForce) {
-  const Model m = test::reference_model({{"belt.block.saddle_crown_radius_mm", "0"}, {"belt.rings.layers", "3"}});
+  const Model m = test::reference_model({{"belt.block.saddle_crown_radius_mm", "0"}, {"belt.rings.layers", "3"}, {"contact.saddle_points", "1"}});
   const double half_t = 0.5 * m.ring.thickness;
   const Vec3 centre(0.0, m.block.geom.saddle_height + half_t - 2e-6, m.ring.pack_z[0] + 3e-4);
   Data d = one_block_one_layer(m, centre);
@@ -92,7 +94,7 @@ TEST(PackGuidance, FlatSaddleHasNoLateralForce) {
 // Pack 0 (on the block's +z side) pushed delta into the neck: its edge at neck_width/2 - delta.
 TEST(PackGuidance, PackPushedIntoTheNeckGetsThePillarPenalty) {
   const Model m = test::reference_model(
-      {{"belt.block.saddle_crown_radius_mm", "0"}, {"belt.rings.layers", "3"}, {"contact.ring_pillar.enabled", "true"}});
+      {{"belt.block.saddle_crown_radius_mm", "0"}, {"belt.rings.layers", "3"}, {"contact.ring_pillar.enabled", "true"}, {"contact.saddle_points", "1"}});
   ASSERT_TRUE(m.ring_pillar_on);
   const double half_t = 0.5 * m.ring.thickness, delta = 3e-6;
   const double z = 0.5 * m.block.geom.neck_width + 0.5 * m.ring.width - delta;
@@ -131,8 +133,10 @@ Offsets pack_offsets(const Model& m, const Data& d) {
     const Mat3& R = d.block_rot[b];
     const Vec3 up = R * m.block.radial_axis, axial = R * m.block.axial_axis;
     for (int pack = 0; pack < 2; ++pack) {
-      const Vec3 s = d.blocks.pos[b] + R * m.block.saddle_points[std::size_t(pack) * m.block.saddle_per_pack];
-      const SplineHint& h = d.saddle_hint[b * 2 + pack];
+      // The saddle's middle point and its walking hint (records (b * 2 + pack) * points + i).
+      const int points = m.block.saddle_per_pack;
+      const Vec3 s = d.blocks.pos[b] + R * m.block.middle_saddle_point(pack);
+      const SplineHint& h = d.saddle_hint[std::size_t(b * 2 + pack) * points + points / 2];
       for (int k = 0; k < m.ring.layers; ++k) {
         const std::size_t base = std::size_t(m.ring.layer_index(pack, k)) * n;
         const Vec3 q = s + ((k + 0.5) * m.ring.thickness) * up;

@@ -67,8 +67,10 @@ Settled press_into_groove(const Model& m, double start, double F, double duratio
 }
 
 // The creep laws as the tests set them, whatever the reference's defaults.
+// One row of flank points: the closed forms below count the points of one line along each flank.
 std::vector<Override> flank_creep(double tau, double length, const std::string& bound = "all") {
-  return {{"contact.block_pulley.stick_relaxation_time", std::to_string(tau)},
+  return {{"contact.flank_rows", "1"},
+          {"contact.block_pulley.stick_relaxation_time", std::to_string(tau)},
           {"contact.block_pulley.stick_creep_length", std::to_string(length)},
           {"contact.block_pulley.stick_creep_bound", bound}};
 }

@@ -152,7 +152,7 @@ TEST(Golden, ReferenceRunMatchesTheStoredHash) {
   const std::vector<Aggregate> a = aggregates(d);
   // THE GOLDEN VALUE. A commit that changes the physics updates it on purpose and says so in its
   // message (README, "Changing the physics"); one that should not change the physics must not.
-  constexpr std::uint64_t golden = 0xebbb1450deaaaef2ull;
+  constexpr std::uint64_t golden = 0xc0e2d801fda3def8ull;
   const std::uint64_t h = golden_hash(a, golden_digits);
   if (h != golden) {
     for (const Aggregate& x : a) std::printf("  %-28s %.*e\n", x.name.c_str(), golden_digits + 2, x.value);

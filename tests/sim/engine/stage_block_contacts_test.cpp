@@ -11,8 +11,11 @@
 namespace pushbelt {
 namespace {
 
-TEST(BlockSheave, ClampedBlockBalancesTheClampingForceThroughTheWedge) {
-  const Model m = test::reference_model();
+// One row of flank points (each level's point where the flat flank is tangent to the cone) and the
+// reference's two rows across the thickness (fixed points t / 4 either side of the mid-plane, which
+// sit x^2 / (2 r), about 2 um, further out on the cone, so they are pressed in by 6 um).
+void clamped_block_balances_through_the_wedge(int rows) {
+  const Model m = test::reference_model({{"contact.flank_rows", std::to_string(rows)}});
   Data d = make_data(m);
   test::park_everything(m, d);
   // Block 0 on the secondary, at the middle of the wrap, pushed radially inward by dr: every
@@ -20,7 +23,7 @@ TEST(BlockSheave, ClampedBlockBalancesTheClampingForceThroughTheWedge) {
   // flat flank is tangent to the cone, its mid-plane radial here).
   const BeltCurve curve = pitch_curve(m);
   const PathPoint p = curve.at(curve.segment_start(PathSegment::secondary_arc) + 0.5 * curve.segment_length(PathSegment::secondary_arc));
-  const double dr = 2e-6;
+  const double dr = rows == 1 ? 2e-6 : 6e-6;
   const double zb = m.pulley[secondary].belt_plane_z(d.pulley[secondary].c);
   // Rocking edge half a thickness ahead of the path point, so the block's mid-plane is radial.
   const Vec3 edge = p.position + 0.5 * m.block.geom.thickness * p.tangent - dr * p.normal;
@@ -35,8 +38,13 @@ TEST(BlockSheave, ClampedBlockBalancesTheClampingForceThroughTheWedge) {
   for (int j = 0; j < np; ++j) {
     const ContactPoint& c = d.flank[j];
     ASSERT_TRUE(c.active) << "point " << j;
-    EXPECT_NEAR(c.penetration, delta, 1e-4 * delta) << "point " << j;
-    EXPECT_NEAR(c.normal_force, m.block_pulley.stiffness * delta, 1e-3 * m.block_pulley.stiffness * delta);
+    if (rows == 1) {
+      EXPECT_NEAR(c.penetration, delta, 1e-4 * delta) << "point " << j;
+      EXPECT_NEAR(c.normal_force, m.block_pulley.stiffness * delta, 1e-3 * m.block_pulley.stiffness * delta);
+    } else {
+      EXPECT_GT(c.penetration, 0.3 * delta) << "point " << j;
+      EXPECT_LT(c.penetration, delta) << "point " << j;
+    }
     total_normal += c.normal_force;
   }
   const SheaveReaction& r = d.acc.sheave[0];
@@ -47,10 +55,18 @@ TEST(BlockSheave, ClampedBlockBalancesTheClampingForceThroughTheWedge) {
   EXPECT_NEAR(r.axial_fixed, -r.axial_moveable, 1e-6 * axial);
   // Radial: the sheaves push the block outward with 2 tan(beta) times the clamping force.
   const Vec3 radial_dir = (p.position - pm.axis).normalized();
-  EXPECT_NEAR(d.acc.block_force[0].dot(radial_dir), 2.0 * std::tan(std::atan(pm.tan_beta)) * axial, 1e-6 * axial);
+  // (Two rows: each point's cone normal is turned by x / r about the axis, so its radial part is
+  // cos(x / r) of it, 4e-5 less at x = t / 4.)
+  const double turned = rows == 1 ? 1e-6 : 1e-4;
+  EXPECT_NEAR(d.acc.block_force[0].dot(radial_dir), 2.0 * std::tan(std::atan(pm.tan_beta)) * axial, turned * axial);
   EXPECT_NEAR(d.acc.block_force[0].z(), 0.0, 1e-9 * axial);
   // No motion, no friction, no torque on the shaft.
   EXPECT_NEAR(r.torque, 0.0, 1e-9);
+}
+
+TEST(BlockSheave, ClampedBlockBalancesTheClampingForceThroughTheWedge) {
+  clamped_block_balances_through_the_wedge(1);
+  clamped_block_balances_through_the_wedge(2);
 }
 
 TEST(BlockSheave, BlockOutsideTheGrooveFeelsNothing) {
@@ -69,7 +85,9 @@ TEST(BlockSheave, BlockOutsideTheGrooveFeelsNothing) {
 }
 
 TEST(BlockBlock, NoForceBeforeContactAndMomentumKeptThroughTheImpact) {
-  const Model m = test::reference_model();
+  // The sharp edge, so the gap between the faces is the gap the front points close (the rolling
+  // edge's centre is set for the arcs' relative pitch: unpitched neighbours touch um earlier).
+  const Model m = test::reference_model({{"belt.block.rocking_edge_radius", "0"}});
   Data d = make_data(m);
   test::park_everything(m, d);
   // Block 1 at rest, block 0 behind it with a 20 um gap closing at 0.5 m/s, far from everything.
@@ -108,7 +126,7 @@ TEST(BlockBlock, NoForceBeforeContactAndMomentumKeptThroughTheImpact) {
 // pair stage presses where the edge's profile touches a plane of that pitch (block_geometry.hpp
 // rocking_edge_contact), moving down the edge as theta grows, not on one ridge.
 TEST(BlockBlock, RoundedMeshEdgeTouchesWhereItsProfileMeetsThePitchedNeighbour) {
-  const Model m = test::reference_model({{"belt.block.contact", "mesh"},
+  const Model m = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"},
                                          {"belt.block.mesh", std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_rounded_edge_5mm.obj"}});
   ASSERT_TRUE(m.block.rocking_edge.rolls());
   const double t = m.block.geom.thickness, depth = 0.2e-6;

@@ -17,8 +17,10 @@ namespace pushbelt {
 namespace {
 
 // LOW at about half the pushbelt model's torque capacity at 20 kN (tau 0.5 of the quick plan).
+// One row of flank points: the sinks below are those of every flank point pressed in alike (two
+// rows across the thickness sit x^2 / (2 R) apart on the cone).
 const std::vector<Override> low_loaded = {{"operation.ratio", "0.45"}, {"operation.primary_torque", "42"},
-                                          {"operation.primary_speed", "300"}};
+                                          {"operation.primary_speed", "300"}, {"contact.flank_rows", "1"}};
 
 std::vector<Override> with(std::vector<Override> a, const std::vector<Override>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -146,7 +148,7 @@ TEST(WarmStart, AtMedAndZeroTorqueTheRadiiMoveByTheSinkOnly) {
   // operating one): the model's band tension is the rings' assembly tension and both pulleys carry
   // Fs, so both sink alike, and the secondary's radius grows by what the primary's sinks (the two
   // wraps equal, the loop's length kept).
-  const Model m = scenes::reference_model({{"operation.primary_torque", "0"}, {"simulation.warm_start", "reduced"}});
+  const Model m = scenes::reference_model({{"operation.primary_torque", "0"}, {"simulation.warm_start", "reduced"}, {"contact.flank_rows", "1"}});
   ASSERT_NEAR(m.warm.forces.Fs, 20000.0, 1e-9);
   ASSERT_NEAR(m.warm.forces.psi, 1.0, 1e-9);
   const double sink = m.warm.sink[primary];

@@ -242,14 +242,15 @@ TEST(Model, BlockMeshGivesTheBlockItsMassAndInertia) {
 // from the asset file, builds the parametric block's contact model: to rounding when generated, to
 // assimp's single precision (1e-7 of a coordinate, 1e-9 m) when read.
 TEST(Model, MeshContactOfTheReferencePiecesIsTheParametricModel) {
-  const Model parametric = test::reference_model();
+  // The pieces have the sharp edge: the parametric block with the reference's 5 mm edge off.
+  const Model parametric = test::reference_model({{"belt.block.rocking_edge_radius", "0"}});
   const std::string asset = std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_pieces.obj";
   struct Case {
     std::vector<Override> overrides;
     double position, mass;  // tolerances [m], [-]
   };
-  for (const Case& c : {Case{{{"belt.block.contact", "mesh"}}, 1e-11, 1e-9},
-                        Case{{{"belt.block.contact", "mesh"}, {"belt.block.mesh", asset}}, 2e-9, 1e-6}}) {
+  for (const Case& c : {Case{{{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}}, 1e-11, 1e-9},
+                        Case{{{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"belt.block.mesh", asset}}, 2e-9, 1e-6}}) {
     const Model m = test::reference_model(c.overrides);
     const double tol = c.position;
     const BlockModel &a = parametric.block, &b = m.block;
@@ -278,7 +279,7 @@ TEST(Model, MeshContactOfTheReferencePiecesIsTheParametricModel) {
 TEST(Model, MovedRockingEdgeSetsTheBlockCountOnItsLoop) {
   const Model parametric = test::reference_model();
   const Model m = test::reference_model(
-      {{"belt.block.contact", "mesh"}, {"belt.block.mesh", std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_edge_down_1mm.obj"}});
+      {{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"belt.block.mesh", std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_edge_down_1mm.obj"}});
   EXPECT_NEAR(m.block.edge_height, -1e-3, 1e-9);
   EXPECT_EQ(parametric.block.edge_height, 0.0);
   const Scenario s = load_scenario(std::nullopt, {});
@@ -293,9 +294,9 @@ TEST(Model, MovedRockingEdgeSetsTheBlockCountOnItsLoop) {
 // over the mesh's taper, where the sharp reference pieces keep the one ridge.
 TEST(Model, RoundedRockingEdgeOfTheMeshRollsOnItsProfile) {
   const std::string assets = std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/";
-  const Model sharp = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.mesh", assets + "block_p811_pieces.obj"}});
+  const Model sharp = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"belt.block.mesh", assets + "block_p811_pieces.obj"}});
   EXPECT_FALSE(sharp.block.rocking_edge.rolls());
-  const Model m = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.mesh", assets + "block_p811_rounded_edge_5mm.obj"}});
+  const Model m = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"belt.block.mesh", assets + "block_p811_rounded_edge_5mm.obj"}});
   const RockingEdge& e = m.block.rocking_edge;
   ASSERT_TRUE(e.rolls());
   EXPECT_EQ(e.radius, 0.0);
@@ -319,20 +320,20 @@ TEST(Model, RoundedRockingEdgeOfTheMeshRollsOnItsProfile) {
 // out of a file of them read back in single precision; a key that the mesh's saddles do not have
 // is refused, as it would be dropped silently.
 TEST(Model, SaddleCrownOfTheMeshIsTheModels) {
-  const Model reference = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.saddle_crown_radius_mm", "150"}});
+  const Model reference = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"belt.block.saddle_crown_radius_mm", "150"}});
   EXPECT_NEAR(reference.block.geom.saddle_crown_radius, 0.15, 1e-3 * 0.15);
   BlockGeometry g = load_scenario(std::nullopt, {}).belt.block;
   g.saddle_crown_radius = 0.15;
   const std::string path = testing::TempDir() + "/pushbelt_crowned_saddle.obj";
   write_named_obj(reference_block_pieces(g), path);
-  const Model file = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.mesh", path}, {"belt.block.saddle_crown_radius_mm", "150"}});
+  const Model file = test::reference_model({{"belt.block.contact", "mesh"}, {"belt.block.rocking_edge_radius", "0"}, {"belt.block.mesh", path}, {"belt.block.saddle_crown_radius_mm", "150"}});
   EXPECT_NEAR(file.block.geom.saddle_crown_radius, 0.15, 1e-3 * 0.15);
   // The same file with the key left level, and the flat reference file with a crowned key.
-  const auto level = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.mesh=" + path);
+  const auto level = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.rocking_edge_radius=0 --set belt.block.mesh=" + path);
   EXPECT_EQ(level.status, 2);
   EXPECT_NE(level.err.find("belt.block.saddle_crown_radius_mm"), std::string::npos) << level.err;
   EXPECT_NE(level.err.find("the key says level, the saddles of the mesh are crowned to 150"), std::string::npos) << level.err;
-  const auto crowned = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.saddle_crown_radius_mm=150 --set belt.block.mesh=" +
+  const auto crowned = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.rocking_edge_radius=0 --set belt.block.saddle_crown_radius_mm=150 --set belt.block.mesh=" +
                                           std::string(PUSHBELT_SOURCE_DIR) + "/assets/meshes/block_p811_pieces.obj");
   EXPECT_EQ(crowned.status, 2);
   EXPECT_NE(crowned.err.find("the key says crowned to 150 mm, the saddles of the mesh are level"), std::string::npos) << crowned.err;
@@ -346,7 +347,7 @@ TEST(Model, BadBlockPieceFilesAreRefused) {
   auto refused = [&](std::vector<NamedMesh> parts, const std::string& expected, const std::string& name) {
     const std::string path = testing::TempDir() + "/pushbelt_bad_pieces_" + name + ".obj";
     write_named_obj(parts, path);
-    const auto r = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.mesh=" + path);
+    const auto r = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.rocking_edge_radius=0 --set belt.block.mesh=" + path);
     EXPECT_EQ(r.status, 2) << name;
     EXPECT_NE(r.err.find("belt.block.mesh"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(expected), std::string::npos) << name << ": " << r.err;
@@ -365,7 +366,7 @@ TEST(Model, BadBlockPieceFilesAreRefused) {
   for (auto& v : wide[0].mesh.vertices) v.z() += 2e-4;
   refused(wide, "falls outside the groove: its +z flank stands", "outside_groove");
   // The single-surface block mesh has no named pieces at all.
-  const auto r = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.mesh=" + std::string(PUSHBELT_SOURCE_DIR) +
+  const auto r = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.rocking_edge_radius=0 --set belt.block.mesh=" + std::string(PUSHBELT_SOURCE_DIR) +
                                     "/assets/meshes/block_p811.obj");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("has no flank piece"), std::string::npos) << r.err;
@@ -373,6 +374,12 @@ TEST(Model, BadBlockPieceFilesAreRefused) {
   const auto e = test::run_pushbelt("scenario --set belt.block.contact=mesh --set belt.block.rocking_edge_radius=0.005");
   EXPECT_EQ(e.status, 2);
   EXPECT_NE(e.err.find("belt.block.rocking_edge_radius"), std::string::npos) << e.err;
+  // A scenario that only switches to a mesh is named at its belt.block.contact and told to zero
+  // the reference's edge.
+  const auto only = test::run_pushbelt("scenario --set belt.block.contact=mesh");
+  EXPECT_EQ(only.status, 2);
+  EXPECT_NE(only.err.find("belt.block.contact"), std::string::npos) << only.err;
+  EXPECT_NE(only.err.find("needs belt.block.rocking_edge_radius: 0"), std::string::npos) << only.err;
 }
 
 TEST(Model, RunCommandNeedsAnOutputDirectory) {
