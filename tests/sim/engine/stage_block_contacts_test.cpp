@@ -85,8 +85,8 @@ TEST(BlockSheave, BlockOutsideTheGrooveFeelsNothing) {
 }
 
 TEST(BlockBlock, NoForceBeforeContactAndMomentumKeptThroughTheImpact) {
-  // The sharp edge, so the gap between the faces is the gap the front points close (the rolling
-  // edge's centre is set for the arcs' relative pitch: unpitched neighbours touch um earlier).
+  // The sharp edge: the four front points on the front face's plane, the gap the one between the
+  // faces (an unpitched neighbour of the rolling edge touches the same plane, on the cylinder's top).
   const Model m = test::reference_model({{"belt.block.rocking_edge_radius", "0"}});
   Data d = make_data(m);
   test::park_everything(m, d);
